@@ -144,8 +144,8 @@ class Builder {
     else if (base == "HOURGLASS") hourglass(b);
     else if (base == "CONTROL_SHELL") control_shell(b);
     else if (base == "CONTROL_HOURGLASS") {
-      default_hourglass_ = 0.1 * b.cards.front().real("qh");
-      hourglass_type(b, b.cards.front(), "ihq");
+      const CardRecord& c = b.cards.front();
+      default_hourglass_ = {hourglass_form(b, c, "ihq", HourglassForm::viscous), c.real("qh")};
     }
   }
 
@@ -329,20 +329,26 @@ class Builder {
     }
   }
 
+  // *HOURGLASS IHQ = 0 takes the type of *CONTROL_HOURGLASS, read after all blocks are seen.
   void hourglass(const KeywordBlock& b) {
     const CardRecord& c = *main_card(b);
-    if (!hourglass_.emplace(c.integer("hgid"), 0.1 * c.real("qm")).second)
+    const bool inherits = c.integer("ihq") == 0;
+    const PartHourglass entry{{hourglass_form(b, c, "ihq", HourglassForm::viscous), c.real("qm")}, inherits};
+    if (!hourglass_.emplace(c.integer("hgid"), entry).second)
       error(b, c, "hgid", "hourglass " + std::to_string(c.integer("hgid")) + " is defined twice");
-    hourglass_type(b, c, "ihq");
   }
 
-  // The shell has the Belytschko-Tsay stiffness form (IHQ 4 and 5 for shells); other types would
-  // be a different resistance: named, so that nobody believes they are running them.
-  void hourglass_type(const KeywordBlock& b, const CardRecord& c, const char* field) {
+  // Shells know LS-DYNA's two Belytschko-Tsay forms: IHQ 1-3 viscous, IHQ 4-5 stiffness. Other
+  // types (solid-element forms, type 8 for fully integrated shells) are named and run as the
+  // stiffness form, so that nobody believes they are running them.
+  HourglassForm hourglass_form(const KeywordBlock& b, const CardRecord& c, const char* field, HourglassForm if_zero) {
     const std::int64_t ihq = c.integer(field);
-    if (c.has(field) && ihq != 0 && ihq != 4 && ihq != 5)
+    if (ihq == 0) return if_zero;
+    if (ihq >= 1 && ihq <= 3) return HourglassForm::viscous;
+    if (ihq != 4 && ihq != 5)
       diagnostics_.warning(at(b, c), label(b), field,
-                           "IHQ=" + std::to_string(ihq) + ": shells use the Belytschko-Tsay stiffness form (IHQ 4/5) with r = QM/10");
+                           "IHQ=" + std::to_string(ihq) + ": not a shell hourglass type; runs as the stiffness form (IHQ 4)");
+    return HourglassForm::stiffness;
   }
 
   // --- second pass ----------------------------------------------------------------------------
@@ -410,7 +416,7 @@ class Builder {
         diagnostics_.error(at(*section_blocks_[s]), label(*section_blocks_[s]), "nip",
                            "NIP=" + std::to_string(section_nip_[s]) + " is not available for the " +
                                (lobatto_ ? "Lobatto (3..5)" : "Gauss (1..10)") + " rule");
-      model_.sections[s].hourglass = default_hourglass_;
+      model_.sections[s].hourglass = default_hourglass_;  // QM = 0.1, viscous, unless *CONTROL_HOURGLASS says
       model_.sections[s].update_thickness = model_.thickness_update;
     }
     link_contacts(part_index);
@@ -419,7 +425,9 @@ class Builder {
     for (std::size_t p = 0; p < model_.parts.size(); ++p)
       if (part_hourglass_[p] != 0 && model_.parts[p].section >= 0) {
         ShellSection copy = model_.sections[static_cast<std::size_t>(model_.parts[p].section)];
-        copy.hourglass = hourglass_[part_hourglass_[p]];
+        const PartHourglass& own = hourglass_[part_hourglass_[p]];
+        copy.hourglass = own.hourglass;
+        if (own.inherits_form) copy.hourglass.form = default_hourglass_.form;
         model_.section_id.push_back(model_.section_id[static_cast<std::size_t>(model_.parts[p].section)]);
         model_.parts[p].section = static_cast<int>(model_.sections.size());
         model_.sections.push_back(std::move(copy));
@@ -657,7 +665,11 @@ class Builder {
   std::unordered_map<std::int64_t, int> node_index_, section_index_, material_index_, curve_index_;
   std::unordered_map<std::int64_t, std::vector<int>> node_sets_;
   std::unordered_map<std::int64_t, std::vector<std::int64_t>> part_sets_;
-  std::unordered_map<std::int64_t, double> hourglass_;
+  struct PartHourglass {
+    ShellHourglass hourglass;
+    bool inherits_form = false;  // IHQ = 0: the *CONTROL_HOURGLASS type
+  };
+  std::unordered_map<std::int64_t, PartHourglass> hourglass_;
   std::vector<int> section_nip_;
   std::vector<const KeywordBlock*> section_blocks_;
   std::vector<PendingPart> pending_parts_;
@@ -665,7 +677,7 @@ class Builder {
   std::vector<const KeywordBlock*> pending_contacts_;
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;
-  double default_hourglass_ = 0.01;  // QM = 0.1 maps to the Belytschko-Tsay coefficient r = 0.01
+  ShellHourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1
 };
 
 }  // namespace

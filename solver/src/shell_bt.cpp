@@ -140,8 +140,8 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& ma
     mh[i] = Vec3(A * (B2[i] * M[1] + B1[i] * M[2] - 0.25 * Qyz), A * (-B1[i] * M[0] - B2[i] * M[2] + 0.25 * Qxz), 0.0);
   }
 
-  // Hourglass: the mode h = (1, -1, 1, -1) made orthogonal to linear fields, resisted by the
-  // Belytschko-Tsay stiffness form, accumulated in the co-rotational frame.
+  // Hourglass: the mode h = (1, -1, 1, -1) made orthogonal to linear fields, resisted in the
+  // co-rotational frame by the Belytschko-Tsay viscous or stiffness form.
   const double h[4] = {1.0, -1.0, 1.0, -1.0};
   double hx = 0, hy = 0, BtB = 0;
   for (int i = 0; i < 4; ++i) hx += h[i] * xh[i], hy += h[i] * yh[i], BtB += B1[i] * B1[i] + B2[i] * B2[i];
@@ -162,18 +162,29 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& ma
   // rotation terms take them out again (Belytschko-Wong-Chiang).
   rate[3] -= 0.25 * z_gamma * sum_wy;
   rate[4] += 0.25 * z_gamma * sum_wx;
-  const double r = section.hourglass;
-  const double c_bending = r / 192.0 * E * t * t * t * A * BtB;
-  const double c_transverse = r / 12.0 * kappa * G * t * t * t * BtB;
-  const double c_membrane = r / 8.0 * E * t * A * BtB;
-  const double c[5] = {c_bending, c_bending, c_transverse, c_membrane, c_membrane};
+  // Mode coefficients at full stiffness (r = 1): bending x, y; transverse w; membrane x, y.
+  const double c_bending = E * t * t * t * A * BtB / 192.0;
+  const double c_transverse = kappa * G * t * t * t * BtB / 12.0;
+  const double c_membrane = E * t * A * BtB / 8.0;
+  const double full[5] = {c_bending, c_bending, c_transverse, c_membrane, c_membrane};
   double hourglass_power = 0.0;
-  for (int k = 0; k < 5; ++k) {
-    const double before = state.hourglass[static_cast<std::size_t>(k)];
-    state.hourglass[static_cast<std::size_t>(k)] += c[k] * rate[k] * dt;
-    hourglass_power += 0.5 * (before + state.hourglass[static_cast<std::size_t>(k)]) * rate[k] * dt;
+  std::array<double, 5> Q;
+  if (section.hourglass.form == HourglassForm::stiffness) {
+    const double r = 0.1 * section.hourglass.qm;
+    for (std::size_t k = 0; k < 5; ++k) {
+      const double before = state.hourglass[k];
+      state.hourglass[k] += r * full[k] * rate[k] * dt;
+      hourglass_power += 0.5 * (before + state.hourglass[k]) * rate[k] * dt;
+    }
+    Q = state.hourglass;
+  } else {
+    const double node_mass = 0.25 * density(material) * t * A, node_inertia = node_mass * t * t / 12.0;
+    const double mass[5] = {node_inertia, node_inertia, node_mass, node_mass, node_mass};
+    for (std::size_t k = 0; k < 5; ++k) {
+      Q[k] = section.hourglass.qm * std::sqrt(full[k] * mass[k]) * rate[k];
+      hourglass_power += Q[k] * rate[k] * dt;  // dissipated, never negative
+    }
   }
-  const auto& Q = state.hourglass;
   for (int i = 0; i < 4; ++i) {
     fh[i] += gamma[i] * Vec3(Q[3], Q[4], Q[2]);
     mh[i] += gamma[i] * Vec3(Q[0], Q[1], 0.0);

@@ -1,7 +1,8 @@
 #pragma once
 // The Belytschko-Lin-Tsay shell (LS-DYNA ELFORM = 2): four nodes, one in-plane integration point,
 // Mindlin kinematics in a co-rotational frame, NIP points through the thickness, and the
-// Belytschko-Tsay stiffness hourglass control. One element at a time; the domain loops over them.
+// Belytschko-Tsay hourglass control in its viscous or stiffness form. One element at a time; the
+// domain loops over them.
 //
 // Units: consistent (e.g. mm, ms, g, N, MPa). Forces and moments returned are internal forces:
 // the equation of motion is M a = f_external - f_internal.
@@ -28,11 +29,26 @@ struct ThicknessPoints {
 /// Returns empty vectors for a count the rule does not have.
 ThicknessPoints thickness_points(int n_points, ThicknessRule rule);
 
+/// LS-DYNA's shell hourglass types: IHQ 1-3 are one viscous form, IHQ 4-5 one stiffness form.
+enum class HourglassForm { viscous, stiffness };
+
+/// Hourglass control of a section (*HOURGLASS / *CONTROL_HOURGLASS).
+///  - stiffness: the Belytschko-Tsay resultants Q += C q_dot dt with r = QM / 10 (QM 0.1 -> 0.01);
+///  - viscous: Q = c q_dot with c = QM sqrt(C(r = 1) m), QM times the critical damping each mode
+///    would have under the full-stiffness coefficient (m: the nodal mass rho t A / 4, or its
+///    rotary inertia m t^2 / 12 for the bending modes). For the membrane mode of a square element
+///    this is c = QM rho c_0 t sqrt(A) / 4, the Flanagan-Belytschko viscous form with V^(2/3)
+///    read as t sqrt(A).
+struct ShellHourglass {
+  HourglassForm form = HourglassForm::viscous;  ///< LS-DYNA's default, IHQ = 1
+  double qm = 0.1;                              ///< QM, dimensionless
+};
+
 struct ShellSection {
   double thickness = 0.0;
   double shear_factor = 5.0 / 6.0;  ///< SHRF: multiplies the transverse shear resultants
   ThicknessPoints points;
-  double hourglass = 0.01;  ///< stiffness coefficient r of Belytschko-Tsay (r_theta = r_w = r_m)
+  ShellHourglass hourglass;
   bool update_thickness = false;  ///< thin and thicken with the thickness strain (LS-DYNA ISTUPD)
 };
 
@@ -40,7 +56,7 @@ struct ShellSection {
 struct ShellElementState {
   std::vector<ShellPointState> points;       ///< one per thickness point
   std::array<double, 2> transverse_shear{};  ///< sigma_xz, sigma_yz (elastic, constant through t)
-  std::array<double, 5> hourglass{};         ///< Q: bending x, y; transverse w; membrane x, y
+  std::array<double, 5> hourglass{};         ///< Q: bending x, y; transverse w; membrane x, y (stiffness form)
   double thickness = 0.0;                    ///< current (updated from the thickness strain)
 };
 

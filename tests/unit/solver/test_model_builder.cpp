@@ -95,6 +95,27 @@ TEST(ModelBuilder, EveryProblemIsNamedAtItsLineAndField) {
   EXPECT_EQ(b.diagnostics.n_errors(), std::size(expected)) << errors(b.diagnostics);
 }
 
+TEST(ModelBuilder, HourglassTypeZeroTakesTheControlTypeAndOtherTypesAreNamed) {
+  // *HOURGLASS IHQ = 0 inherits *CONTROL_HOURGLASS IHQ = 5 (a stiffness form) with its own QM;
+  // IHQ = 8 (fully integrated shells only) is named in a warning and runs as the stiffness form.
+  const Built b = build("*ELEMENT_SHELL\n       1       1       1       2       3       4\n       2       2       1       2       3       4\n"
+                        "*PART\none\n         1         1         1         0         7\n*PART\ntwo\n         2         1         1         0         8\n"
+                        "*SECTION_SHELL\n         1         2       1.0         3\n       1.0\n"
+                        "*HOURGLASS\n         7         0      0.03\n*HOURGLASS\n         8         8\n"
+                        "*CONTROL_HOURGLASS\n         5      0.07\n"
+                        "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n");
+  ASSERT_FALSE(b.diagnostics.has_errors()) << errors(b.diagnostics);
+  const Model& m = b.model;
+  const ShellSection& one = m.sections.at(static_cast<std::size_t>(m.parts.at(0).section));
+  const ShellSection& two = m.sections.at(static_cast<std::size_t>(m.parts.at(1).section));
+  EXPECT_EQ(one.hourglass.form, HourglassForm::stiffness);
+  EXPECT_DOUBLE_EQ(one.hourglass.qm, 0.03);
+  EXPECT_EQ(two.hourglass.form, HourglassForm::stiffness);
+  EXPECT_DOUBLE_EQ(two.hourglass.qm, 0.1);
+  ASSERT_EQ(b.diagnostics.n_warnings(), 1u) << errors(b.diagnostics);
+  EXPECT_NE(keyword::to_string(b.diagnostics.all().front()).find("IHQ=8"), std::string::npos);
+}
+
 TEST(ModelBuilder, ControlShellAndHourglassApplyWhereTheyBelong) {
   // INTGRD on card 2 selects Lobatto; ISTUPD defaults to no thickness change; a part's own
   // *HOURGLASS does not leak into another part that shares its section; FAIL = 0 is "no failure".
@@ -109,8 +130,10 @@ TEST(ModelBuilder, ControlShellAndHourglassApplyWhereTheyBelong) {
   const ShellSection& one = m.sections.at(static_cast<std::size_t>(m.parts.at(0).section));
   const ShellSection& two = m.sections.at(static_cast<std::size_t>(m.parts.at(1).section));
   EXPECT_EQ(one.points.zeta.front(), -1.0);  // Lobatto samples the surfaces
-  EXPECT_DOUBLE_EQ(one.hourglass, 0.005);    // QM = 0.05 -> r = QM / 10
-  EXPECT_DOUBLE_EQ(two.hourglass, 0.01);     // the default QM = 0.1
+  EXPECT_EQ(one.hourglass.form, HourglassForm::stiffness);  // IHQ = 4
+  EXPECT_DOUBLE_EQ(one.hourglass.qm, 0.05);
+  EXPECT_EQ(two.hourglass.form, HourglassForm::viscous);  // LS-DYNA's default IHQ = 1
+  EXPECT_DOUBLE_EQ(two.hourglass.qm, 0.1);
   EXPECT_FALSE(m.thickness_update);
   EXPECT_FALSE(one.update_thickness);
 }

@@ -1,7 +1,7 @@
 // The Belytschko-Lin-Tsay shell against closed-form answers at the element level: quadrature
 // exactness, rigid motions free of strain, the membrane patch test on a distorted quad (constant
 // strain reproduced exactly, nodal forces equal to the boundary tractions), pure bending energy,
-// and the critical time step.
+// the hourglass modes under the stiffness and viscous forms, and the critical time step.
 
 #include <gtest/gtest.h>
 
@@ -180,10 +180,116 @@ TEST(ShellBT, RigidRotationOfAWarpedElementStoresNoHourglassEnergy) {
   for (std::size_t i = 0; i < 4; ++i) n.v[i] = omega.cross(n.x[i]), n.w[i] = omega;
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, 1e-3, m, s, state, f);
-  for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_LT(f.force[i].norm(), 1e-9) << i;
-    EXPECT_LT(f.moment[i].norm(), 1e-9) << i;
+  for (HourglassForm form : {HourglassForm::stiffness, HourglassForm::viscous}) {
+    ShellSection s_form = s;
+    s_form.hourglass.form = form;
+    ShellElementState state = initial_state(s_form);
+    ShellForces f;
+    shell_bt_forces(n, 1e-3, m, s_form, state, f);
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_LT(f.force[i].norm(), 1e-9) << i;
+      EXPECT_LT(f.moment[i].norm(), 1e-9) << i;
+    }
+    EXPECT_NEAR(f.hourglass_power, 0.0, 1e-12);
+    for (double q : state.hourglass) EXPECT_NEAR(q, 0.0, 1e-12);
   }
-  for (double q : state.hourglass) EXPECT_NEAR(q, 0.0, 1e-12);
+}
+
+namespace {
+
+// One free square element (side L, lumped masses rho t A / 4, rotary inertia m t^2 / 12) started
+// in a pure hourglass mode h = (1, -1, 1, -1) and advanced by central differences. The mode has no
+// strain, so the hourglass control is all that resists it: with modal stiffness C the coordinate
+// a of u_i = h_i a obeys m a'' = -4 r C a (stiffness form) or m a'' = -4 QM sqrt(C m) a'
+// (viscous form), where C is the full-stiffness coefficient of the mode.
+enum class Mode { membrane, transverse, bending };
+struct ModeRun {
+  double quarter_period = 0.0;   ///< first time the modal velocity crosses zero
+  double energy_ratio = 0.0;     ///< kinetic energy at `horizon` over the initial
+  double hourglass_energy = 0.0; ///< integrated hourglass power at `horizon`
+  double initial_energy = 0.0;
+};
+ModeRun run_mode(Mode mode, HourglassForm form, double horizon, double dt) {
+  const double L = 10.0;
+  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  ShellSection s = section(3);
+  s.hourglass = {form, 0.1};
+  const double mass = rho * t * L * L / 4.0, inertia = mass * t * t / 12.0;
+  const double h[4] = {1.0, -1.0, 1.0, -1.0};
+  ShellNodes n;
+  n.x = {Vec3(0, 0, 0), Vec3(L, 0, 0), Vec3(L, L, 0), Vec3(0, L, 0)};
+  const Vec3 direction = mode == Mode::membrane ? Vec3::UnitX() : mode == Mode::transverse ? Vec3::UnitZ() : Vec3::UnitX();
+  const double v0 = mode == Mode::bending ? 1e-3 : 1e-2;  // small: the geometry hardly changes
+  for (std::size_t i = 0; i < 4; ++i) {
+    n.v[i].setZero(), n.w[i].setZero();
+    (mode == Mode::bending ? n.w[i] : n.v[i]) = h[i] * v0 * direction;
+  }
+  auto kinetic = [&] {
+    double k = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) k += 0.5 * mass * n.v[i].squaredNorm() + 0.5 * inertia * n.w[i].squaredNorm();
+    return k;
+  };
+  ModeRun run;
+  run.initial_energy = kinetic();
+  ShellElementState state = initial_state(s);
+  ShellForces f;
+  for (double time = 0.0; time < horizon - 0.5 * dt; time += dt) {
+    shell_bt_forces(n, dt, m, s, state, f);
+    run.hourglass_energy += f.hourglass_power;
+    const double modal_before = h[0] * (mode == Mode::bending ? n.w[0] : n.v[0]).dot(direction);
+    for (std::size_t i = 0; i < 4; ++i) {
+      n.v[i] -= dt / mass * f.force[i];
+      n.w[i] -= dt / inertia * f.moment[i];
+      n.x[i] += dt * n.v[i];
+    }
+    const double modal_after = h[0] * (mode == Mode::bending ? n.w[0] : n.v[0]).dot(direction);
+    if (run.quarter_period == 0.0 && modal_before > 0.0 && modal_after <= 0.0)
+      run.quarter_period = time + dt * modal_before / (modal_before - modal_after);
+  }
+  run.energy_ratio = kinetic() / run.initial_energy;
+  return run;
+}
+
+// Full-stiffness modal coefficients of the square element (BtB = 2 / L^2) and the modal mass.
+double mode_stiffness(Mode mode) {
+  const double L = 10.0, A = L * L, BtB = 2.0 / (L * L), G = E / (2.0 * (1.0 + nu));
+  switch (mode) {
+    case Mode::membrane: return E * t * A * BtB / 8.0;
+    case Mode::transverse: return 5.0 / 6.0 * G * t * t * t * BtB / 12.0;
+    case Mode::bending: return E * t * t * t * A * BtB / 192.0;
+  }
+  return 0.0;
+}
+double mode_mass(Mode mode) {
+  const double mass = rho * t * 100.0 / 4.0;
+  return mode == Mode::bending ? mass * t * t / 12.0 : mass;
+}
+
+}  // namespace
+
+TEST(ShellBT, StiffnessHourglassOscillatesAtTheModalFrequency) {
+  // omega = 2 sqrt(r C / m) with r = QM / 10; the quarter period found by central differences with
+  // 1/20000 of a period per step is within (omega dt)^2 / 24 of the exact one, far inside 0.1 %.
+  for (Mode mode : {Mode::membrane, Mode::transverse, Mode::bending}) {
+    const double omega = 2.0 * std::sqrt(0.01 * mode_stiffness(mode) / mode_mass(mode));
+    const double period = 2.0 * M_PI / omega;
+    const ModeRun run = run_mode(mode, HourglassForm::stiffness, 0.6 * period, period / 20000.0);
+    EXPECT_NEAR(run.quarter_period / (0.25 * period), 1.0, 1e-3) << static_cast<int>(mode);
+    // Stored, not dissipated: kinetic + hourglass energy stays the initial kinetic energy, up to
+    // the half-step offset of the velocities (omega dt / 2 = 1.6e-4).
+    EXPECT_NEAR((run.energy_ratio * run.initial_energy + run.hourglass_energy) / run.initial_energy, 1.0, 1e-3);
+  }
+}
+
+TEST(ShellBT, ViscousHourglassDampsTheModeAtItsRate) {
+  // The modal velocity decays as exp(-lambda t), lambda = 4 QM sqrt(C / m): after lambda t = 1 the
+  // kinetic energy is e^-2 of the initial, and all of the loss is hourglass energy. Steps of
+  // 1/1000 of the decay time give a discrete decay within 0.1 % of the exponential.
+  for (Mode mode : {Mode::membrane, Mode::transverse, Mode::bending}) {
+    const double lambda = 4.0 * 0.1 * std::sqrt(mode_stiffness(mode) / mode_mass(mode));
+    const ModeRun run = run_mode(mode, HourglassForm::viscous, 1.0 / lambda, 1e-3 / lambda);
+    EXPECT_NEAR(run.energy_ratio / std::exp(-2.0), 1.0, 2e-3) << static_cast<int>(mode);
+    EXPECT_EQ(run.quarter_period, 0.0);  // pure damping: the modal velocity never reverses
+    EXPECT_NEAR((run.energy_ratio * run.initial_energy + run.hourglass_energy) / run.initial_energy, 1.0, 1e-3);
+  }
 }
