@@ -5,3 +5,18 @@ add_test(NAME example_keyword_tour_flatten_equal
          COMMAND ${CMAKE_COMMAND} -DDECK=$<TARGET_FILE:deck> -DIN=${CMAKE_CURRENT_SOURCE_DIR}/keyword_tour/tube.k
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tube_flat.k -P ${CMAKE_CURRENT_SOURCE_DIR}/flatten_and_diff.cmake)
 set_tests_properties(example_keyword_tour_check example_keyword_tour_flatten_equal PROPERTIES LABELS fast)
+
+# The square tube: the first 0.3 ms on every push (model checks, contact set-up, output files);
+# the whole 60 mm crush is the slow validation test tests/validation/test_square_tube_crush.cpp.
+add_test(NAME example_square_tube_start
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|run|${CMAKE_CURRENT_SOURCE_DIR}/square_tube/tube.k|-o|${CMAKE_CURRENT_BINARY_DIR}/square_tube|--end-time|0.3|--quiet"
+                 -DEXPECT=0 -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
+set_tests_properties(example_square_tube_start PROPERTIES LABELS fast)
+# The committed mesh is what make_tube.py writes (where Python is installed).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME example_square_tube_mesh_current
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/square_tube
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/square_tube_mesh -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_is_current.cmake)
+  set_tests_properties(example_square_tube_mesh_current PROPERTIES LABELS fast)
+endif()

@@ -1,11 +1,12 @@
 // twoscale: the explicit two-scale solver.
 //
-//   twoscale run DECK -o DIR [--threads N] [--quiet]
+//   twoscale run DECK -o DIR [--threads N] [--end-time T] [--quiet]
 //
 // Exit codes: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ int main(int argc, char** argv) {
   run->add_flag("-q,--quiet", quiet, "no progress line");
   int threads = 0;
   run->add_option("-t,--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(CLI::PositiveNumber);
+  double end_time = 0.0;
+  run->add_option("--end-time", end_time, "stop at this time instead of *CONTROL_TERMINATION ENDTIM (a quick look at a deck)")
+      ->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,10 +58,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> warnings;
   if (!report(diagnostics, warnings)) return kInputError;
   keyword::Diagnostics model_diagnostics;
-  const solver::Model model = solver::build_model(deck, model_diagnostics);
+  solver::Model model = solver::build_model(deck, model_diagnostics);
   if (!report(model_diagnostics, warnings)) {
     std::cerr << deck_path << ": " << model_diagnostics.n_errors() << " error(s): nothing was run\n";
     return kInputError;
+  }
+  if (end_time > 0.0) {
+    std::ostringstream note;
+    note << "--end-time " << end_time << " replaces *CONTROL_TERMINATION ENDTIM " << model.end_time;
+    warnings.push_back(note.str());
+    model.end_time = end_time;
   }
   std::error_code ec;
   std::filesystem::create_directories(output, ec);

@@ -1,0 +1,11 @@
+# Runs SOURCE/make_tube.py in WORK and requires its tube_mesh.k to equal SOURCE/tube_mesh.k.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND "${PYTHON}" "${SOURCE}/make_tube.py" WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "make_tube.py failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/tube_mesh.k" "${SOURCE}/tube_mesh.k" RESULT_VARIABLE differ)
+if(NOT differ EQUAL 0)
+  message(FATAL_ERROR "examples/square_tube/tube_mesh.k is not what make_tube.py writes: rerun the script")
+endif()
