@@ -59,7 +59,7 @@ double shell_bt_time_step(const std::array<Vec3, 4>& x, const ShellMaterial& mat
   return (triangle ? 2.0 : 1.0) * shell_area(x) / longest / c;
 }
 
-void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& material, const ShellSection& section,
+void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& law, const ShellSection& section,
                      ShellElementState& state, ShellForces& out) {
   const auto& x = nodes.x;
   // Co-rotational frame: e3 normal to the diagonals, e1 along side 1-2 projected on the plane.
@@ -106,8 +106,7 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& ma
   }
 
   const double t = state.thickness;
-  const double E = young_modulus(material), nu = poisson_ratio(material);
-  const double G = E / (2.0 * (1.0 + nu));
+  const double E = law.young, G = law.shear_modulus;
   const double kappa = section.shear_factor;
   // Through-thickness integration of the resultants: N = sum sigma w t/2, M = -sum z sigma w t/2.
   double N[3] = {0, 0, 0}, M[3] = {0, 0, 0}, power = 0.0, thickness_strain = 0.0;
@@ -118,7 +117,7 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& ma
     const std::array<double, 3> increment{dt * (dx + z * kx), dt * (dy + z * ky), 0.5 * dt * (gxy + z * kxy)};
     ShellPointState& p = state.points[g];
     const std::array<double, 3> before = p.stress;
-    thickness_strain += 0.5 * weight[g] * update_plane_stress(material, increment, p);
+    thickness_strain += 0.5 * weight[g] * update_plane_stress(law, increment, p);
     // Stress power by the midpoint rule: sigma_mid : d eps.
     power += w * (0.5 * (before[0] + p.stress[0]) * increment[0] + 0.5 * (before[1] + p.stress[1]) * increment[1] +
                   (before[2] + p.stress[2]) * increment[2]);
@@ -178,7 +177,7 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& ma
     }
     Q = state.hourglass;
   } else {
-    const double node_mass = 0.25 * density(material) * t * A, node_inertia = node_mass * t * t / 12.0;
+    const double node_mass = 0.25 * law.density * t * A, node_inertia = node_mass * t * t / 12.0;
     const double mass[5] = {node_inertia, node_inertia, node_mass, node_mass, node_mass};
     for (std::size_t k = 0; k < 5; ++k) {
       Q[k] = section.hourglass.qm * std::sqrt(full[k] * mass[k]) * rate[k];

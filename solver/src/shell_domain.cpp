@@ -21,6 +21,7 @@ ShellDomain::ShellDomain(const Model& model) : model_(model) {
   previous_reaction_moment_ = reaction_moment_;
   rotation_increment_.assign(n, Vec3::Zero());
   mass_.assign(n, 0.0);
+  for (const ShellMaterial& material : model.materials) laws_.push_back(plane_stress_law(material));
   inertia_.assign(n, 0.0);
   elements_.reserve(model.n_shells());
   element_mass_.assign(model.n_shells(), 0.0);
@@ -156,7 +157,7 @@ void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFail
     }
     const Part& part = model_.parts[static_cast<std::size_t>(model_.shell_part[e])];
     ShellForces& out = element_forces_[e];
-    shell_bt_forces(nodes, dt_previous, model_.materials[static_cast<std::size_t>(part.material)],
+    shell_bt_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
                     model_.sections[static_cast<std::size_t>(part.section)], elements_[e], out);
   }
   double internal = 0.0, hourglass = 0.0;

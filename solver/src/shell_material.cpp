@@ -17,41 +17,27 @@ double poisson_ratio(const ShellMaterial& m) {
 
 namespace {
 
-double update_elastic(const ElasticMaterial& m, const std::array<double, 3>& d, ShellPointState& s) {
-  const double c = m.young / (1.0 - m.poisson * m.poisson);
-  const double shear = m.young / (1.0 + m.poisson);  // 2G: sigma_xy = 2G eps_xy
-  s.stress[0] += c * (d[0] + m.poisson * d[1]);
-  s.stress[1] += c * (d[1] + m.poisson * d[0]);
-  s.stress[2] += shear * d[2];
-  return -m.poisson / (1.0 - m.poisson) * (d[0] + d[1]);
-}
-
-// Yield stress against effective plastic strain, piecewise linear, extended along the end segments.
-struct YieldCurve {
-  const double* strain;
-  const double* stress;
-  std::size_t n;
-  // The yield stress at p, the hardening slope there and where that slope ends (infinity on the
-  // last segment, which extends).
-  double at(double p, double& slope, double& segment_end) const {
-    segment_end = std::numeric_limits<double>::infinity();
-    if (n == 1) {
-      slope = 0.0;
-      return stress[0];
-    }
-    std::size_t i = 1;
-    while (i + 1 < n && p > strain[i]) ++i;  // curves are short: a scan beats a search
-    if (i + 1 < n) segment_end = strain[i];
-    slope = (stress[i] - stress[i - 1]) / (strain[i] - strain[i - 1]);
-    return stress[i - 1] + slope * (p - strain[i - 1]);
+// Yield stress at effective plastic strain p, the hardening slope there and where that slope ends
+// (infinity on the last segment, which extends, and for a linear law).
+double yield_at(const PlaneStressLaw& law, double p, double& slope, double& segment_end) {
+  segment_end = std::numeric_limits<double>::infinity();
+  const std::size_t n = law.curve_points;
+  if (n == 0) {
+    slope = law.linear_hardening;
+    return law.initial_yield + slope * p;
   }
-};
-
-// The J2 law of one update: elastic constants, kinematic modulus H_k, isotropic yield curve.
-struct J2Law {
-  double G, lambda, kinematic;
-  YieldCurve yield;
-};
+  if (n == 1) {
+    slope = 0.0;
+    return law.curve_stress[0];
+  }
+  const double* strain = law.curve_strain;
+  const double* stress = law.curve_stress;
+  std::size_t i = 1;
+  while (i + 1 < n && p > strain[i]) ++i;  // curves are short: a scan beats a search
+  if (i + 1 < n) segment_end = strain[i];
+  slope = (stress[i] - stress[i - 1]) / (strain[i] - strain[i - 1]);
+  return stress[i - 1] + slope * (p - strain[i - 1]);
+}
 
 // The 3D radial return for a given thickness increment dzz: the in-plane stress, the back stress,
 // the plastic strain increment and sigma_zz with its slope in dzz.
@@ -63,8 +49,8 @@ struct Return3D {
   double dsigma_zz;  // d sigma_zz / d d_zz, for Newton's method
 };
 
-Return3D radial_return(const J2Law& law, const std::array<double, 3>& d, double dzz, const ShellPointState& s) {
-  const double G = law.G, lambda = law.lambda;
+Return3D radial_return(const PlaneStressLaw& law, const std::array<double, 3>& d, double dzz, const ShellPointState& s) {
+  const double G = law.shear_modulus, lambda = law.lambda;
   const double trace = d[0] + d[1] + dzz;
   // Trial stress (xx, yy, zz, xy); sigma_zz^n = 0.
   const double txx = s.stress[0] + lambda * trace + 2.0 * G * d[0];
@@ -76,7 +62,7 @@ Return3D radial_return(const J2Law& law, const std::array<double, 3>& d, double 
                         txy - s.back_stress[3]};
   const double q2 = 1.5 * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + 2.0 * xi[3] * xi[3]);
   double hardening = 0.0, segment_end = 0.0;
-  const double yield = law.yield.at(s.plastic_strain, hardening, segment_end);
+  const double yield = yield_at(law, s.plastic_strain, hardening, segment_end);
   Return3D r{{txx, tyy, txy}, s.back_stress, 0.0, tzz, lambda + 2.0 * G};
   if (q2 <= yield * yield) return r;
   const double q = std::sqrt(q2), inv_q = 1.0 / q;
@@ -87,7 +73,7 @@ Return3D radial_return(const J2Law& law, const std::array<double, 3>& d, double 
   // across the segments until the residual vanishes.
   if (s.plastic_strain + dp > segment_end) {
     for (int iteration = 0; iteration < 20; ++iteration) {
-      const double y = law.yield.at(s.plastic_strain + dp, hardening, segment_end);
+      const double y = yield_at(law, s.plastic_strain + dp, hardening, segment_end);
       const double residual = q - (3.0 * G + law.kinematic) * dp - y;
       if (std::fabs(residual) <= 1e-12 * q) break;
       dp += residual / (3.0 * G + law.kinematic + hardening);
@@ -106,50 +92,68 @@ Return3D radial_return(const J2Law& law, const std::array<double, 3>& d, double 
   return r;
 }
 
-double update_j2(const J2Law& law, double poisson, double yield_scale, const std::array<double, 3>& d,
-                 ShellPointState& s) {
-  // The elastic plane-stress guess is exact while the point stays elastic.
-  double dzz = -poisson / (1.0 - poisson) * (d[0] + d[1]);
+}  // namespace
+
+PlaneStressLaw plane_stress_law(const ShellMaterial& material) {
+  PlaneStressLaw law;
+  std::visit([&](const auto& m) { law.density = m.density, law.young = m.young, law.poisson = m.poisson; }, material);
+  const double E = law.young, nu = law.poisson;
+  law.shear_modulus = E / (2.0 * (1.0 + nu));
+  law.plane_modulus = E / (1.0 - nu * nu);
+  law.thickness_ratio = -nu / (1.0 - nu);
+  law.lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  if (const auto* p = std::get_if<PlasticKinematicMaterial>(&material)) {
+    // Bilinear: the isotropic part beta E_p as a linear yield law, the rest kinematic, with the
+    // plastic modulus E_p = E E_t / (E - E_t).
+    const double plastic_modulus = E * p->tangent / (E - p->tangent);
+    law.elastic = false;
+    law.kinematic = (1.0 - p->beta) * plastic_modulus;
+    law.initial_yield = p->yield_stress;
+    law.linear_hardening = p->beta * plastic_modulus;
+  } else if (const auto* c = std::get_if<PiecewiseLinearMaterial>(&material)) {
+    law.elastic = false;
+    law.curve_strain = c->plastic_strain.data();
+    law.curve_stress = c->yield_stress.data();
+    law.curve_points = c->plastic_strain.size();
+    law.initial_yield = c->yield_stress.front();
+  }
+  // Below 1e-6 sigma_y, sigma_zz is far below anything the stress resolves.
+  law.sigma_zz_tolerance = 1e-6 * law.initial_yield;
+  return law;
+}
+
+double update_plane_stress(const PlaneStressLaw& law, const std::array<double, 3>& d, ShellPointState& s) {
+  // The elastic plane-stress trial: the whole update while the point stays elastic.
+  const double dzz_elastic = law.thickness_ratio * (d[0] + d[1]);
+  const double sxx = s.stress[0] + law.plane_modulus * (d[0] + law.poisson * d[1]);
+  const double syy = s.stress[1] + law.plane_modulus * (d[1] + law.poisson * d[0]);
+  const double sxy = s.stress[2] + 2.0 * law.shear_modulus * d[2];
+  if (law.elastic) {
+    s.stress = {sxx, syy, sxy};
+    return dzz_elastic;
+  }
+  // Yield check on the trial relative stress xi = sigma - alpha (sigma_zz = 0).
+  const double* a = s.back_stress.data();
+  const double xx = sxx - a[0], yy = syy - a[1], zz = -a[2], p = (xx + yy + zz) * (1.0 / 3.0);
+  const double q2 = 1.5 * ((xx - p) * (xx - p) + (yy - p) * (yy - p) + (zz - p) * (zz - p) + 2.0 * (sxy - a[3]) * (sxy - a[3]));
+  double slope = 0.0, segment_end = 0.0;
+  const double yield = yield_at(law, s.plastic_strain, slope, segment_end);
+  if (q2 <= yield * yield) {
+    s.stress = {sxx, syy, sxy};
+    return dzz_elastic;
+  }
+  // Plastic: Newton's method on d_zz for sigma_zz = 0 with the slope of the 3D return. sigma_zz
+  // grows monotonically with d_zz.
+  double dzz = dzz_elastic;
   Return3D r = radial_return(law, d, dzz, s);
-  if (r.plastic_increment > 0.0) {
-    // Newton's method on d_zz for sigma_zz = 0 with the slope of the return. sigma_zz grows
-    // monotonically with d_zz; below 1e-6 sigma_y it is far below anything the stress resolves.
-    const double tolerance = 1e-6 * yield_scale;
-    for (int iteration = 0; iteration < 25 && std::fabs(r.sigma_zz) > tolerance; ++iteration) {
-      dzz -= r.sigma_zz / r.dsigma_zz;
-      r = radial_return(law, d, dzz, s);
-    }
+  for (int iteration = 0; iteration < 25 && std::fabs(r.sigma_zz) > law.sigma_zz_tolerance; ++iteration) {
+    dzz -= r.sigma_zz / r.dsigma_zz;
+    r = radial_return(law, d, dzz, s);
   }
   s.stress = r.stress;
   s.back_stress = r.back_stress;
   s.plastic_strain += r.plastic_increment;
   return dzz;
-}
-
-double update_plastic(const PlasticKinematicMaterial& m, const std::array<double, 3>& d, ShellPointState& s) {
-  const double G = m.young / (2.0 * (1.0 + m.poisson));
-  const double K = m.young / (3.0 * (1.0 - 2.0 * m.poisson));
-  const double plastic_modulus = m.young * m.tangent / (m.young - m.tangent);  // E_p = E E_t / (E - E_t)
-  // Bilinear: the isotropic part beta E_p as a two-point yield curve, the rest kinematic.
-  const double strain[2] = {0.0, 1.0}, stress[2] = {m.yield_stress, m.yield_stress + m.beta * plastic_modulus};
-  const J2Law law{G, K - 2.0 * G / 3.0, (1.0 - m.beta) * plastic_modulus, {strain, stress, 2}};
-  return update_j2(law, m.poisson, m.yield_stress, d, s);
-}
-
-double update_piecewise(const PiecewiseLinearMaterial& m, const std::array<double, 3>& d, ShellPointState& s) {
-  const double G = m.young / (2.0 * (1.0 + m.poisson));
-  const double K = m.young / (3.0 * (1.0 - 2.0 * m.poisson));
-  const J2Law law{G, K - 2.0 * G / 3.0, 0.0, {m.plastic_strain.data(), m.yield_stress.data(), m.plastic_strain.size()}};
-  return update_j2(law, m.poisson, m.yield_stress.front(), d, s);
-}
-
-}  // namespace
-
-double update_plane_stress(const ShellMaterial& material, const std::array<double, 3>& strain_increment,
-                           ShellPointState& state) {
-  if (const auto* e = std::get_if<ElasticMaterial>(&material)) return update_elastic(*e, strain_increment, state);
-  if (const auto* p = std::get_if<PlasticKinematicMaterial>(&material)) return update_plastic(*p, strain_increment, state);
-  return update_piecewise(std::get<PiecewiseLinearMaterial>(material), strain_increment, state);
 }
 
 }  // namespace solver

@@ -3,7 +3,8 @@
 // enough for at least 50,000 shells. Runs a fixed number of cycles on 1 and 2 threads and prints
 // the cost per element-cycle split into element forces, contact and the rest, and the speed-up.
 //
-//   bench_shell_crush [--size H] [--cycles N]     (default H = 0.68 mm: 52,156 shells; N = 400)
+//   bench_shell_crush [--size H] [--cycles N] [--threads T]
+//     (default H = 0.68 mm: 52,156 shells; N = 400; T: 1 and 2, or only T)
 
 #include <chrono>
 #include <cmath>
@@ -70,10 +71,12 @@ std::string deck(double h) {
 int main(int argc, char** argv) {
   double h = 0.68;
   long cycles = 400;
+  int only_threads = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     if (option == "--size") h = std::atof(argv[i + 1]);
     else if (option == "--cycles") cycles = std::atol(argv[i + 1]);
+    else if (option == "--threads") only_threads = std::atoi(argv[i + 1]);
   }
   keyword::Diagnostics d;
   keyword::ReadOptions options;
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
   std::printf("%8s %12s %12s %12s %12s %10s\n", "threads", "whole us", "elements us", "contact us", "rest us", "speed-up");
   double single = 0.0;
   for (int threads : {1, 2}) {
+    if (only_threads > 0 && threads != only_threads) continue;
     omp_set_num_threads(threads);
     solver::ShellDomain domain(model);
     const auto start = std::chrono::steady_clock::now();

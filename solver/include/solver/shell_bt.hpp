@@ -77,7 +77,7 @@ struct ShellForces {
 /// Advances the element over `dt` with the given velocities and returns its internal forces.
 /// Precondition: the four nodes are distinct, or N3 = N4 (a triangle). An inverted element
 /// (area <= 0) is reported through `forces.area` and its state is left unchanged.
-void shell_bt_forces(const ShellNodes& nodes, double dt, const ShellMaterial& material, const ShellSection& section,
+void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& law, const ShellSection& section,
                      ShellElementState& state, ShellForces& forces);
 
 /// The element's stable time step: L_s / c with c = sqrt(E / (rho (1 - nu^2))) and

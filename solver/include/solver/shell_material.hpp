@@ -7,6 +7,7 @@
 // (eps_xy = gamma_xy / 2).
 
 #include <array>
+#include <cstddef>
 #include <variant>
 #include <vector>
 
@@ -46,11 +47,38 @@ double density(const ShellMaterial& material);
 double young_modulus(const ShellMaterial& material);
 double poisson_ratio(const ShellMaterial& material);
 
+/// The constants of one material's plane-stress update, derived once per material so that the
+/// loop over integration points does no divisions. It views the material's yield curve: the
+/// material must outlive the law.
+struct PlaneStressLaw {
+  double density = 0.0, young = 0.0, poisson = 0.0, shear_modulus = 0.0;
+  bool elastic = true;         ///< *MAT_ELASTIC: no yield check at all
+  double plane_modulus = 0.0;  ///< E / (1 - nu^2)
+  double thickness_ratio = 0.0;  ///< -nu / (1 - nu): elastic d_zz per (d_xx + d_yy)
+  // J2 plasticity (MAT_003, MAT_024): Lame lambda, kinematic modulus H_k, the isotropic yield
+  // stress against effective plastic strain: a curve when `curve_points` > 0, otherwise linear.
+  double lambda = 0.0, kinematic = 0.0;
+  const double* curve_strain = nullptr;
+  const double* curve_stress = nullptr;
+  std::size_t curve_points = 0;
+  double initial_yield = 0.0, linear_hardening = 0.0;
+  double sigma_zz_tolerance = 0.0;  ///< |sigma_zz| accepted as zero by the plastic iteration
+};
+
+/// Precondition: the material's constants are valid (E > 0, 0 <= nu < 0.5, 0 <= tangent < E,
+/// 0 <= beta <= 1, a yield curve with strains increasing from 0).
+PlaneStressLaw plane_stress_law(const ShellMaterial& material);
+
 /// Advances `state` by the in-plane strain increment (d_xx, d_yy, d_xy tensor components) under
 /// plane stress. Returns the thickness strain increment d_zz that keeps sigma_zz = 0 (for the
-/// thickness update). Precondition: the material's constants are valid (E > 0, 0 <= nu < 0.5,
-/// 0 <= tangent < E, 0 <= beta <= 1).
-double update_plane_stress(const ShellMaterial& material, const std::array<double, 3>& strain_increment,
+/// thickness update).
+double update_plane_stress(const PlaneStressLaw& law, const std::array<double, 3>& strain_increment,
                            ShellPointState& state);
+
+/// The same for a single call (tests, tools): derives the law first.
+inline double update_plane_stress(const ShellMaterial& material, const std::array<double, 3>& strain_increment,
+                                  ShellPointState& state) {
+  return update_plane_stress(plane_stress_law(material), strain_increment, state);
+}
 
 }  // namespace solver

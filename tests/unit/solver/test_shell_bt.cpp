@@ -69,7 +69,7 @@ TEST(ShellBT, RigidMotionsProduceNoForces) {
   }
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, 1e-3, m, s, state, f);
+  shell_bt_forces(n, 1e-3, plane_stress_law(m), s, state, f);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_LT(f.force[i].norm(), 1e-9);
     EXPECT_LT(f.moment[i].norm(), 1e-9);
@@ -92,7 +92,7 @@ TEST(ShellBT, MembranePatchTestOnADistortedQuad) {
   const double dt = 0.1;
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, dt, m, s, state, f);
+  shell_bt_forces(n, dt, plane_stress_law(m), s, state, f);
   // Expected stress: plane-stress Hooke's law of the strain increment, at every point.
   const double exx = L[0][0] * dt, eyy = L[1][1] * dt, exy = 0.5 * (L[0][1] + L[1][0]) * dt;
   const double c = E / (1 - nu * nu);
@@ -135,7 +135,7 @@ TEST(ShellBT, PureBendingStoresTheEnergyOfThePlateStiffness) {
   const double dt = 0.5;
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, dt, m, s, state, f);
+  shell_bt_forces(n, dt, plane_stress_law(m), s, state, f);
   // Energy of the step from zero: 1/2 D kappa^2 A with D = E t^3 / (12 (1 - nu^2)).
   const double D = E * t * t * t / (12 * (1 - nu * nu));
   const double kappa = curvature_rate * dt;
@@ -165,7 +165,7 @@ TEST(ShellBT, InvertedElementIsReported) {
   for (std::size_t i = 0; i < 4; ++i) n.v[i].setZero(), n.w[i].setZero();
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, 1e-3, m, s, state, f);
+  shell_bt_forces(n, 1e-3, plane_stress_law(m), s, state, f);
   EXPECT_LE(f.area, 0.0);
 }
 
@@ -185,7 +185,7 @@ TEST(ShellBT, RigidRotationOfAWarpedElementStoresNoHourglassEnergy) {
     s_form.hourglass.form = form;
     ShellElementState state = initial_state(s_form);
     ShellForces f;
-    shell_bt_forces(n, 1e-3, m, s_form, state, f);
+    shell_bt_forces(n, 1e-3, plane_stress_law(m), s_form, state, f);
     for (std::size_t i = 0; i < 4; ++i) {
       EXPECT_LT(f.force[i].norm(), 1e-9) << i;
       EXPECT_LT(f.moment[i].norm(), 1e-9) << i;
@@ -234,7 +234,7 @@ ModeRun run_mode(Mode mode, HourglassForm form, double horizon, double dt) {
   ShellElementState state = initial_state(s);
   ShellForces f;
   for (double time = 0.0; time < horizon - 0.5 * dt; time += dt) {
-    shell_bt_forces(n, dt, m, s, state, f);
+    shell_bt_forces(n, dt, plane_stress_law(m), s, state, f);
     run.hourglass_energy += f.hourglass_power;
     const double modal_before = h[0] * (mode == Mode::bending ? n.w[0] : n.v[0]).dot(direction);
     for (std::size_t i = 0; i < 4; ++i) {
