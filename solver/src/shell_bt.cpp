@@ -50,13 +50,11 @@ ShellElementState initial_state(const ShellSection& section) {
 
 double shell_area(const std::array<Vec3, 4>& x) { return 0.5 * (x[2] - x[0]).cross(x[3] - x[1]).norm(); }
 
-double shell_bt_time_step(const std::array<Vec3, 4>& x, const ShellMaterial& material) {
-  const double E = young_modulus(material), nu = poisson_ratio(material), rho = density(material);
-  const double c = std::sqrt(E / (rho * (1.0 - nu * nu)));
-  double longest = 0.0;
-  for (int i = 0; i < 4; ++i) longest = std::max(longest, (x[static_cast<std::size_t>((i + 1) % 4)] - x[static_cast<std::size_t>(i)]).norm());
+double shell_bt_time_step(const std::array<Vec3, 4>& x, const PlaneStressLaw& law) {
+  double longest_squared = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) longest_squared = std::max(longest_squared, (x[(i + 1) % 4] - x[i]).squaredNorm());
   const bool triangle = (x[2] - x[3]).squaredNorm() == 0.0;
-  return (triangle ? 2.0 : 1.0) * shell_area(x) / longest / c;
+  return (triangle ? 2.0 : 1.0) * shell_area(x) / (std::sqrt(longest_squared) * law.plate_wave_speed);
 }
 
 void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& law, const ShellSection& section,
@@ -177,10 +175,16 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& l
     }
     Q = state.hourglass;
   } else {
-    const double node_mass = 0.25 * law.density * t * A, node_inertia = node_mass * t * t / 12.0;
-    const double mass[5] = {node_inertia, node_inertia, node_mass, node_mass, node_mass};
+    // c_k = QM sqrt(C_k m_k) with m = rho t A / 4 (rotary inertia m t^2 / 12 for bending), in
+    // closed form: two square roots instead of five.
+    const double rho = law.density, root = std::sqrt(E * rho * BtB);
+    const double c_membrane_viscous = t * A * root / std::sqrt(32.0);
+    const double c_bending_viscous = t * t * t * A * root / 96.0;
+    const double c_transverse_viscous = t * std::sqrt(kappa * G * rho * t * t * A * BtB / 48.0);
+    const double viscous[5] = {c_bending_viscous, c_bending_viscous, c_transverse_viscous, c_membrane_viscous,
+                               c_membrane_viscous};
     for (std::size_t k = 0; k < 5; ++k) {
-      Q[k] = section.hourglass.qm * std::sqrt(full[k] * mass[k]) * rate[k];
+      Q[k] = section.hourglass.qm * viscous[k] * rate[k];
       hourglass_power += Q[k] * rate[k] * dt;  // dissipated, never negative
     }
   }

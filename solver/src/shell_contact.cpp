@@ -1,5 +1,7 @@
 #include "solver/shell_contact.hpp"
 
+#include "solver/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,5 +1,7 @@
 #include "solver/shell_domain.hpp"
 
+#include "solver/parallel.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,7 @@ ShellDomain::ShellDomain(const Model& model) : model_(model) {
   x_previous_ = x_;
   v_ = model.initial_velocity;
   w_ = model.initial_angular_velocity;
+  v_old_ = v_, w_old_ = w_;
   force_.assign(n, Vec3::Zero());
   moment_.assign(n, Vec3::Zero());
   reaction_force_.assign(n, Vec3::Zero());
@@ -114,8 +117,8 @@ double ShellDomain::stable_time_step(int* controlling_element) {
     for (std::size_t k = 0; k < 4; ++k) corners[k] = x_[static_cast<std::size_t>(model_.shell_nodes[e][k])];
     const Part& part = model_.parts[static_cast<std::size_t>(model_.shell_part[e])];
     // The step grows with the square root of the density: scaled mass, longer step.
-    element_time_step_[e] = shell_bt_time_step(corners, model_.materials[static_cast<std::size_t>(part.material)]) *
-                            std::sqrt(element_mass_scale_[e]);
+    const double step = shell_bt_time_step(corners, laws_[static_cast<std::size_t>(part.material)]);
+    element_time_step_[e] = element_mass_scale_[e] == 1.0 ? step : step * std::sqrt(element_mass_scale_[e]);
   }
   const double target = std::fabs(model_.mass_scaling_step);
   if (target > 0.0) {
@@ -133,22 +136,34 @@ double ShellDomain::stable_time_step(int* controlling_element) {
       element_time_step_[e] = target;
     }
   }
-  double dt = std::numeric_limits<double>::infinity();
-  int which = -1;
-  for (std::size_t e = 0; e < model_.n_shells(); ++e)
-    if (element_time_step_[e] < dt) dt = element_time_step_[e], which = static_cast<int>(e);
-  if (controlling_element) *controlling_element = which;
-  stable_step_ = model_.time_step_scale * dt;
+  struct Smallest {
+    double dt = std::numeric_limits<double>::infinity();
+    int element = -1;
+    Smallest& operator+=(const Smallest& o) {
+      if (o.dt < dt) *this = o;  // blocks come in order: a tie keeps the first element
+      return *this;
+    }
+  };
+  const Smallest smallest = block_reduce<Smallest>(model_.n_shells(), [&](std::size_t e, Smallest& m) {
+    if (element_time_step_[e] < m.dt) m = {element_time_step_[e], static_cast<int>(e)};
+  });
+  if (controlling_element) *controlling_element = smallest.element;
+  stable_step_ = model_.time_step_scale * smallest.dt;
   return stable_step_;
 }
 
-// Element forces in parallel into per-element buffers, then gathered per node in a fixed order:
-// the result is the same whatever the number of threads.
+// Element forces in parallel into per-element buffers, then gathered per node in a fixed order;
+// energies summed in fixed blocks: the result is the same whatever the number of threads.
 void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFailure>& failure) {
-  const auto n_shells = static_cast<std::ptrdiff_t>(model_.n_shells());
-#pragma omp parallel for schedule(static) if (parallel_worthwhile(n_shells))
-  for (std::ptrdiff_t i = 0; i < n_shells; ++i) {
-    const auto e = static_cast<std::size_t>(i);
+  struct Powers {
+    double internal = 0.0, hourglass = 0.0;
+    std::size_t failed = std::numeric_limits<std::size_t>::max();  // the first element that failed
+    Powers& operator+=(const Powers& o) {
+      internal += o.internal, hourglass += o.hourglass, failed = std::min(failed, o.failed);
+      return *this;
+    }
+  };
+  const Powers powers = block_reduce<Powers>(model_.n_shells(), [&](std::size_t e, Powers& sum) {
     const auto& corners = model_.shell_nodes[e];
     ShellNodes nodes;
     for (std::size_t k = 0; k < 4; ++k) {
@@ -159,19 +174,18 @@ void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFail
     ShellForces& out = element_forces_[e];
     shell_bt_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
                     model_.sections[static_cast<std::size_t>(part.section)], elements_[e], out);
-  }
-  double internal = 0.0, hourglass = 0.0;
-  for (std::size_t e = 0; e < model_.n_shells(); ++e) {
+    if (!(out.area > 0.0) || !std::isfinite(out.internal_power)) sum.failed = std::min(sum.failed, e);
+    sum.internal += out.internal_power;
+    sum.hourglass += out.hourglass_power;
+  });
+  if (powers.failed < model_.n_shells()) {
+    const std::size_t e = powers.failed;
     const ShellForces& out = element_forces_[e];
-    if (!(out.area > 0.0) || !std::isfinite(out.internal_power)) {
-      const Part& part = model_.parts[static_cast<std::size_t>(model_.shell_part[e])];
-      failure = NumericalFailure{"shell " + std::to_string(model_.shell_id[e]) + " (part " + std::to_string(part.id) + ") " +
-                                 (out.area > 0.0 ? "produced a non-finite stress" : "inverted (area " + std::to_string(out.area) + ")") +
-                                 " at cycle " + std::to_string(cycle_) + ", time " + std::to_string(global_.time)};
-      return;
-    }
-    internal += out.internal_power;
-    hourglass += out.hourglass_power;
+    const Part& part = model_.parts[static_cast<std::size_t>(model_.shell_part[e])];
+    failure = NumericalFailure{"shell " + std::to_string(model_.shell_id[e]) + " (part " + std::to_string(part.id) + ") " +
+                               (out.area > 0.0 ? "produced a non-finite stress" : "inverted (area " + std::to_string(out.area) + ")") +
+                               " at cycle " + std::to_string(cycle_) + ", time " + std::to_string(global_.time)};
+    return;
   }
   const auto n_nodes = static_cast<std::ptrdiff_t>(x_.size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_nodes))
@@ -186,8 +200,8 @@ void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFail
     force_[n] = f;
     moment_[n] = m;
   }
-  global_.internal += internal;
-  global_.hourglass += hourglass;
+  global_.internal += powers.internal;
+  global_.hourglass += powers.hourglass;
 }
 
 void ShellDomain::apply_constraints(double t_half, double t_next, double dt_average, double dt) {
@@ -260,34 +274,49 @@ std::optional<NumericalFailure> ShellDomain::step(double dt) {
     // The penalty follows the stable step, not a last step cut short to meet the end time.
     const double stiffness_step = stable_step_ > 0.0 ? stable_step_ : dt;
     for (ShellContact& contact : contacts_) contact.add_forces(time_, x_, v_, mass_, stiffness_step, contact_force_);
-    for (std::size_t n = 0; n < x_.size(); ++n) force_[n] -= contact_force_[n];  // force_ holds internal forces
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(static_cast<std::ptrdiff_t>(x_.size())))
+    for (std::ptrdiff_t n = 0; n < static_cast<std::ptrdiff_t>(x_.size()); ++n)
+      force_[static_cast<std::size_t>(n)] -= contact_force_[static_cast<std::size_t>(n)];  // force_ holds internal forces
     contact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
-  v_old_ = v_;  // buffers reused from step to step: no allocation in the loop
-  w_old_ = w_;
-  const std::vector<Vec3>& v_old = v_old_;
+  const std::vector<Vec3>& v_old = v_old_;  // buffers reused from step to step: no allocation
   const std::vector<Vec3>& w_old = w_old_;
-  for (std::size_t n = 0; n < x_.size(); ++n) {
+  const auto n_nodes = static_cast<std::ptrdiff_t>(x_.size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n_nodes))
+  for (std::ptrdiff_t i = 0; i < n_nodes; ++i) {
+    const auto n = static_cast<std::size_t>(i);
+    v_old_[n] = v_[n], w_old_[n] = w_[n];
     if (mass_[n] > 0.0) v_[n] -= (dt_average / mass_[n]) * force_[n];
     if (inertia_[n] > 0.0) w_[n] -= (dt_average / inertia_[n]) * moment_[n];
   }
   apply_constraints(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
 
   // External work of the reactions over the last step (trapezoid), kinetic energy at t^n.
-  double work = 0.0, kinetic = 0.0, contact_work = 0.0;
   const double half_previous = cycle_ == 0 || dt_average <= 0.0 ? 0.0 : 0.5 * dt_previous_ / dt_average;
-  Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
-  for (std::size_t n = 0; n < x_.size(); ++n) {
-    work += 0.5 * (previous_reaction_force_[n] + reaction_force_[n]).dot(x_[n] - x_previous_[n]);
-    work += 0.5 * (previous_reaction_moment_[n] + reaction_moment_[n]).dot(rotation_increment_[n]);
-    if (!contacts_.empty()) contact_work += 0.5 * (previous_contact_force_[n] + contact_force_[n]).dot(x_[n] - x_previous_[n]);
+  const bool contact = !contacts_.empty();
+  struct Totals {
+    double work = 0.0, kinetic = 0.0, contact_work = 0.0;
+    Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();
+    Totals& operator+=(const Totals& o) {
+      work += o.work, kinetic += o.kinetic, contact_work += o.contact_work;
+      momentum += o.momentum, angular += o.angular;
+      return *this;
+    }
+  };
+  const Totals totals = block_reduce<Totals>(x_.size(), [&](std::size_t n, Totals& sum) {
+    const Vec3 moved = x_[n] - x_previous_[n];
+    sum.work += 0.5 * (previous_reaction_force_[n] + reaction_force_[n]).dot(moved);
+    sum.work += 0.5 * (previous_reaction_moment_[n] + reaction_moment_[n]).dot(rotation_increment_[n]);
+    if (contact) sum.contact_work += 0.5 * (previous_contact_force_[n] + contact_force_[n]).dot(moved);
     // v^n = v^{n-1/2} + (dt_prev / 2) a^n, with a^n = (v^{n+1/2} - v^{n-1/2}) / dt_average.
     const Vec3 v_now = v_old[n] + half_previous * (v_[n] - v_old[n]);
     const Vec3 w_now = w_old[n] + half_previous * (w_[n] - w_old[n]);
-    kinetic += 0.5 * (mass_[n] * v_now.squaredNorm() + inertia_[n] * w_now.squaredNorm());
-    momentum += mass_[n] * v_now;
-    angular += x_[n].cross(mass_[n] * v_now) + inertia_[n] * w_now;
-  }
+    sum.kinetic += 0.5 * (mass_[n] * v_now.squaredNorm() + inertia_[n] * w_now.squaredNorm());
+    sum.momentum += mass_[n] * v_now;
+    sum.angular += x_[n].cross(mass_[n] * v_now) + inertia_[n] * w_now;
+  });
+  const double work = totals.work, kinetic = totals.kinetic, contact_work = totals.contact_work;
+  const Vec3 momentum = totals.momentum, angular = totals.angular;
   if (!std::isfinite(kinetic) || !std::isfinite(work)) {
     v_ = v_old_, w_ = w_old_;
     return NumericalFailure{"velocities stopped being finite at cycle " + std::to_string(cycle_) + ", time " +
@@ -295,17 +324,19 @@ std::optional<NumericalFailure> ShellDomain::step(double dt) {
   }
   global_.external_work += work;
   global_.contact -= contact_work;  // what the contact forces took out of the motion
-  if (!contacts_.empty()) previous_contact_force_ = contact_force_;
+  if (!contacts_.empty()) previous_contact_force_.swap(contact_force_);  // zeroed at the next step
   global_.kinetic = kinetic;
   global_.momentum = momentum;
   global_.angular_momentum = angular;
   global_.dt = dt;
-  previous_reaction_force_ = reaction_force_;
-  previous_reaction_moment_ = reaction_moment_;
+  previous_reaction_force_.swap(reaction_force_);  // zeroed by the next apply_constraints
+  previous_reaction_moment_.swap(reaction_moment_);
 
   // Positions to t^{n+1}.
-  x_previous_ = x_;
-  for (std::size_t n = 0; n < x_.size(); ++n) {
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n_nodes))
+  for (std::ptrdiff_t i = 0; i < n_nodes; ++i) {
+    const auto n = static_cast<std::size_t>(i);
+    x_previous_[n] = x_[n];
     x_[n] += dt * v_[n];
     rotation_increment_[n] = dt * w_[n];
   }

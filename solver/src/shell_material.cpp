@@ -100,6 +100,7 @@ PlaneStressLaw plane_stress_law(const ShellMaterial& material) {
   const double E = law.young, nu = law.poisson;
   law.shear_modulus = E / (2.0 * (1.0 + nu));
   law.plane_modulus = E / (1.0 - nu * nu);
+  law.plate_wave_speed = std::sqrt(law.plane_modulus / law.density);
   law.thickness_ratio = -nu / (1.0 - nu);
   law.lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
   if (const auto* p = std::get_if<PlasticKinematicMaterial>(&material)) {

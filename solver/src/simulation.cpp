@@ -73,11 +73,13 @@ void write_summary(std::FILE* log, const Model& model, ShellDomain& domain) {
                  static_cast<long long>(model.shell_id[static_cast<std::size_t>(controlling)]));
   // The smallest element steps: where a mesh would gain most from a coarser element.
   std::vector<std::pair<double, std::size_t>> steps;
+  std::vector<PlaneStressLaw> laws;
+  for (const ShellMaterial& material : model.materials) laws.push_back(plane_stress_law(material));
   for (std::size_t e = 0; e < model.n_shells(); ++e) {
     std::array<Vec3, 4> x;
     for (std::size_t k = 0; k < 4; ++k) x[k] = model.position[static_cast<std::size_t>(model.shell_nodes[e][k])];
     const Part& part = model.parts[static_cast<std::size_t>(model.shell_part[e])];
-    steps.emplace_back(shell_bt_time_step(x, model.materials[static_cast<std::size_t>(part.material)]), e);
+    steps.emplace_back(shell_bt_time_step(x, laws[static_cast<std::size_t>(part.material)]), e);
   }
   const std::size_t shown = std::min<std::size_t>(5, steps.size());
   std::partial_sort(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(shown), steps.end());

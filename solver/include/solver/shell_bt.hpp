@@ -82,11 +82,7 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& l
 
 /// The element's stable time step: L_s / c with c = sqrt(E / (rho (1 - nu^2))) and
 /// L_s = (1 + beta) A / (longest side), beta = 1 for triangles, 0 for quads (LS-DYNA ISDO = 0).
-double shell_bt_time_step(const std::array<Vec3, 4>& x, const ShellMaterial& material);
-
-/// Whether a loop over `n` items is worth a parallel region: below a few hundred items the
-/// start-up of the threads costs more than the work (and a busy machine makes it far worse).
-inline bool parallel_worthwhile(std::ptrdiff_t n) { return n >= 500; }
+double shell_bt_time_step(const std::array<Vec3, 4>& x, const PlaneStressLaw& law);
 
 /// Mid-surface area of the (possibly warped) quadrilateral, from the diagonals' cross product.
 double shell_area(const std::array<Vec3, 4>& x);

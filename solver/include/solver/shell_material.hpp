@@ -54,6 +54,7 @@ struct PlaneStressLaw {
   double density = 0.0, young = 0.0, poisson = 0.0, shear_modulus = 0.0;
   bool elastic = true;         ///< *MAT_ELASTIC: no yield check at all
   double plane_modulus = 0.0;  ///< E / (1 - nu^2)
+  double plate_wave_speed = 0.0;  ///< sqrt(E / (rho (1 - nu^2))), for the time step
   double thickness_ratio = 0.0;  ///< -nu / (1 - nu): elastic d_zz per (d_xx + d_yy)
   // J2 plasticity (MAT_003, MAT_024): Lame lambda, kinematic modulus H_k, the isotropic yield
   // stress against effective plastic strain: a curve when `curve_points` > 0, otherwise linear.

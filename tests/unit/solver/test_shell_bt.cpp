@@ -150,10 +150,10 @@ TEST(ShellBT, TimeStepIsTheSideOverThePlateWaveSpeed) {
   const ShellMaterial m = ElasticMaterial{rho, E, nu};
   const std::array<Vec3, 4> square{Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(4, 4, 0), Vec3(0, 4, 0)};
   const double c = std::sqrt(E / (rho * (1 - nu * nu)));
-  EXPECT_NEAR(shell_bt_time_step(square, m), 4.0 / c, 1e-15);
+  EXPECT_NEAR(shell_bt_time_step(square, plane_stress_law(m)), 4.0 / c, 1e-15);
   // A triangle (N3 = N4): L_s = 2 A / longest side.
   const std::array<Vec3, 4> triangle{Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(0, 3, 0), Vec3(0, 3, 0)};
-  EXPECT_NEAR(shell_bt_time_step(triangle, m), 2.0 * 6.0 / 5.0 / c, 1e-15);
+  EXPECT_NEAR(shell_bt_time_step(triangle, plane_stress_law(m)), 2.0 * 6.0 / 5.0 / c, 1e-15);
 }
 
 TEST(ShellBT, InvertedElementIsReported) {
