@@ -188,9 +188,11 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& l
       hourglass_power += Q[k] * rate[k] * dt;  // dissipated, never negative
     }
   }
+  // The forces are the rates' duals, warping terms included, so that their power is Q . q_dot.
+  const Vec3 warping_moment(0.25 * z_gamma * Q[4], -0.25 * z_gamma * Q[3], 0.0);
   for (int i = 0; i < 4; ++i) {
     fh[i] += gamma[i] * Vec3(Q[3], Q[4], Q[2]);
-    mh[i] += gamma[i] * Vec3(Q[0], Q[1], 0.0);
+    mh[i] += gamma[i] * Vec3(Q[0], Q[1], 0.0) + warping_moment;
   }
 
   for (std::size_t i = 0; i < 4; ++i) {

@@ -2,6 +2,8 @@
 # builder, shell domain). Each test states its expected number and why its tolerance holds.
 add_executable(shell_verification_tests test_shell_verification.cpp)
 target_link_libraries(shell_verification_tests PRIVATE solver GTest::gtest_main)
+target_compile_definitions(shell_verification_tests PRIVATE
+                           KEYWORD_TOUR_DECK="${CMAKE_SOURCE_DIR}/examples/keyword_tour/tube.k")
 gtest_discover_tests(shell_verification_tests PROPERTIES LABELS sanitize)
 set_property(DIRECTORY APPEND PROPERTY LABELS fast)
 

@@ -3,13 +3,16 @@
 //  - one element in uniaxial tension, loaded and reversed: the bilinear curve and the Bauschinger
 //    shift of kinematic hardening (reverse yield at sigma_max - 2 sigma_0), within 1 %;
 //  - a cantilever strip in free vibration: first frequency against Euler-Bernoulli within 2 %, and
-//    total energy conserved within 1 % over several periods.
+//    total energy conserved within 1 % over several periods;
+//  - the same results on one thread and on two.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <omp.h>
 
 #include "keyword/reader.hpp"
 #include "solver/model_builder.hpp"
@@ -380,4 +383,33 @@ TEST(ShellVerification, NeighbouringShellsAreNotInContact) {
   while (domain.time() < 0.05) ASSERT_FALSE(domain.step(domain.stable_time_step()).has_value());
   EXPECT_EQ(domain.contacts().at(0).n_active(), 0u);
   EXPECT_EQ(domain.global().kinetic, 0.0);  // nothing moves a plate at rest
+}
+
+// The keyword-tour tube (960 shells, self-contact) for 2,500 cycles (2 mm of crush, the first folds in contact) on one thread and on two: the
+// element loop, the contact and every sum run in parallel, and the fixed block order of the sums
+// makes the results the same to the last bit.
+TEST(ShellRun, ResultsDoNotDependOnTheThreadCount) {
+  keyword::Diagnostics d;
+  const keyword::Deck deck = keyword::read_deck(KEYWORD_TOUR_DECK, d);
+  const Model model = build_model(deck, d);
+  ASSERT_FALSE(d.has_errors());
+  ASSERT_GE(model.n_shells(), 500u);  // large enough for the parallel paths
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    ShellDomain domain(model);
+    for (int c = 0; c < 2500; ++c) EXPECT_FALSE(domain.step(domain.stable_time_step()).has_value());
+    return std::make_pair(domain.positions(), domain.global());
+  };
+  const int before = omp_get_max_threads();
+  const auto [x1, g1] = run(1);
+  const auto [x2, g2] = run(2);
+  omp_set_num_threads(before);
+  ASSERT_EQ(x1.size(), x2.size());
+  for (std::size_t n = 0; n < x1.size(); ++n) EXPECT_EQ(x1[n], x2[n]) << "node " << n;
+  EXPECT_EQ(g1.kinetic, g2.kinetic);
+  EXPECT_EQ(g1.internal, g2.internal);
+  EXPECT_EQ(g1.external_work, g2.external_work);
+  EXPECT_EQ(g1.contact, g2.contact);
+  EXPECT_GT(g1.internal, 0.0);
+  EXPECT_GT(g1.contact, 0.0) << "the contact should be working by then";
 }

@@ -293,3 +293,53 @@ TEST(ShellBT, ViscousHourglassDampsTheModeAtItsRate) {
     EXPECT_NEAR((run.energy_ratio * run.initial_energy + run.hourglass_energy) / run.initial_energy, 1.0, 1e-3);
   }
 }
+
+TEST(ShellBT, WarpedElementConservesEnergyInFreeMotion) {
+  // A warped element (corners 0.5 mm alternately out of plane) set moving in every mode at once,
+  // elastic, with the stiffness hourglass (which stores energy, so nothing is lost to hide an
+  // error): kinetic plus internal energy stays the initial kinetic energy. The hourglass rates
+  // of a warped element involve the rotations, so the hourglass moments must carry the dual
+  // terms, or the forces do work that the rates do not count.
+  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  ShellSection s = section(3);
+  s.hourglass = {HourglassForm::stiffness, 0.1};
+  const PlaneStressLaw law = plane_stress_law(m);
+  ShellNodes n;
+  n.x = {Vec3(0, 0, 0.5), Vec3(10, 0, -0.5), Vec3(10, 10, 0.5), Vec3(0, 10, -0.5)};
+  // Lumped as the domain lumps it: the rotary inertia scaled to m max(t^2 / 12, A / 8).
+  const double mass = rho * t * 100.0 / 4.0, inertia = mass * 100.0 / 8.0;
+  // Fixed, mixed velocities (mm/ms, rad/ms): far below anything that distorts the element.
+  const double v[4][6] = {{1e-3, -2e-3, 3e-3, 1e-4, -2e-4, 0.0},
+                          {-2e-3, 1e-3, -1e-3, -3e-4, 1e-4, 1e-4},
+                          {3e-3, 2e-3, 2e-3, 2e-4, 3e-4, -1e-4},
+                          {-1e-3, -3e-3, -2e-3, -1e-4, -2e-4, 2e-4}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    n.v[i] = Vec3(v[i][0], v[i][1], v[i][2]);
+    n.w[i] = Vec3(v[i][3], v[i][4], v[i][5]);
+  }
+  double initial = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) initial += 0.5 * mass * n.v[i].squaredNorm() + 0.5 * inertia * n.w[i].squaredNorm();
+  const double dt = 0.3 * shell_bt_time_step(n.x, law);
+  ShellElementState state = initial_state(s);
+  ShellForces f;
+  double internal = 0.0, worst = 0.0;
+  for (int step = 0; step < 4000; ++step) {
+    shell_bt_forces(n, dt, law, s, state, f);
+    internal += f.internal_power;
+    // The leapfrog conserves m v^{n-1/2} . v^{n+1/2} / 2 plus the stored energy at t^n (exactly,
+    // for a linear system): the kinetic energy across the step.
+    double kinetic = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Vec3 v_before = n.v[i], w_before = n.w[i];
+      n.v[i] -= dt / mass * f.force[i];
+      n.w[i] -= dt / inertia * f.moment[i];
+      n.x[i] += dt * n.v[i];
+      kinetic += 0.5 * mass * v_before.dot(n.v[i]) + 0.5 * inertia * w_before.dot(n.w[i]);
+    }
+    if (step > 0) worst = std::max(worst, std::fabs(kinetic + internal - initial) / initial);
+  }
+  EXPECT_GT(internal, 0.1 * initial);  // the modes did exchange energy with the element
+  // Small motions, so the element is all but linear: the balance holds to 1e-6. Without the
+  // dual terms of the warping it is off by half a percent.
+  EXPECT_LT(worst, 1e-6);
+}
