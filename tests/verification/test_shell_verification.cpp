@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <omp.h>
@@ -397,12 +399,16 @@ TEST(ShellRun, ResultsDoNotDependOnTheThreadCount) {
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     ShellDomain domain(model);
-    for (int c = 0; c < 2500; ++c) EXPECT_FALSE(domain.step(domain.stable_time_step()).has_value());
-    return std::make_pair(domain.positions(), domain.global());
+    std::size_t most_in_contact = 0;
+    for (int c = 0; c < 2500; ++c) {
+      EXPECT_FALSE(domain.step(domain.stable_time_step()).has_value());
+      most_in_contact = std::max(most_in_contact, domain.contacts().at(0).n_active());
+    }
+    return std::make_tuple(domain.positions(), domain.global(), most_in_contact);
   };
   const int before = omp_get_max_threads();
-  const auto [x1, g1] = run(1);
-  const auto [x2, g2] = run(2);
+  const auto [x1, g1, contacts1] = run(1);
+  const auto [x2, g2, contacts2] = run(2);
   omp_set_num_threads(before);
   ASSERT_EQ(x1.size(), x2.size());
   for (std::size_t n = 0; n < x1.size(); ++n) EXPECT_EQ(x1[n], x2[n]) << "node " << n;
@@ -411,5 +417,6 @@ TEST(ShellRun, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(g1.external_work, g2.external_work);
   EXPECT_EQ(g1.contact, g2.contact);
   EXPECT_GT(g1.internal, 0.0);
-  EXPECT_GT(g1.contact, 0.0) << "the contact should be working by then";
+  EXPECT_EQ(contacts1, contacts2);
+  EXPECT_GT(contacts1, 0u) << "the contact should be working by then";
 }
