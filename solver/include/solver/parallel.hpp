@@ -16,7 +16,7 @@ inline bool parallel_worthwhile(std::ptrdiff_t n) { return n >= 500; }
 /// last bit whatever the number of threads. `Partial` needs a value-initialised zero and +=.
 template <class Partial, class Body>
 Partial block_reduce(std::size_t n, Body&& body) {
-  constexpr std::size_t block = 2048;
+  constexpr std::size_t block = 256;  // fixed: the sums may not depend on the thread count
   const std::size_t n_blocks = (n + block - 1) / block;
   std::vector<Partial> partial(n_blocks, Partial{});
   const auto count = static_cast<std::ptrdiff_t>(n_blocks);
