@@ -119,51 +119,69 @@ void ShellContact::search(const std::vector<Vec3>& x) {
   for (double t : segment_thickness_) thickest = std::max(thickest, t);
   const double reach = thickest + margin_;  // half thicknesses of both sides plus the margin
   // Bounding boxes of the segments, grown by the reach; a uniform grid of cells at least as large.
-  std::vector<Vec3> low(segments_.size()), high(segments_.size());
-  Vec3 world_low = Vec3::Constant(std::numeric_limits<double>::infinity()), world_high = -world_low;
-  double extent = 0.0;
-  for (std::size_t s = 0; s < segments_.size(); ++s) {
-    low[s] = high[s] = x[static_cast<std::size_t>(segments_[s][0])];
-    for (int n : segments_[s]) {
-      low[s] = low[s].cwiseMin(x[static_cast<std::size_t>(n)]);
-      high[s] = high[s].cwiseMax(x[static_cast<std::size_t>(n)]);
+  const std::size_t n_segments = segments_.size();
+  low_.resize(n_segments), high_.resize(n_segments);
+  struct Bounds {
+    Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
+    double extent = 0.0;
+    Bounds& operator+=(const Bounds& o) {
+      low = low.cwiseMin(o.low), high = high.cwiseMax(o.high), extent = std::max(extent, o.extent);
+      return *this;
     }
-    low[s].array() -= reach;
-    high[s].array() += reach;
-    extent = std::max(extent, (high[s] - low[s]).maxCoeff());
-    world_low = world_low.cwiseMin(low[s]);
-    world_high = world_high.cwiseMax(high[s]);
-  }
-  const double cell = extent;
-  auto index = [&](const Vec3& p, int axis) { return static_cast<std::int64_t>(std::floor((p[axis] - world_low[axis]) / cell)); };
-  const std::int64_t nx = index(world_high, 0) + 1, ny = index(world_high, 1) + 1;
-  auto key = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return (k * ny + j) * nx + i; };
-  std::vector<std::pair<std::int64_t, int>> cells;  // (cell, segment), sorted below
-  for (std::size_t s = 0; s < segments_.size(); ++s)
-    for (std::int64_t k = index(low[s], 2); k <= index(high[s], 2); ++k)
-      for (std::int64_t j = index(low[s], 1); j <= index(high[s], 1); ++j)
-        for (std::int64_t i = index(low[s], 0); i <= index(high[s], 0); ++i) cells.emplace_back(key(i, j, k), static_cast<int>(s));
-  std::sort(cells.begin(), cells.end());
-  for (std::size_t c = 0; c < nodes_.size(); ++c) {
+  };
+  const Bounds world = block_reduce<Bounds>(n_segments, [&](std::size_t s, Bounds& b) {
+    Vec3 lo = x[static_cast<std::size_t>(segments_[s][0])], hi = lo;
+    for (int n : segments_[s]) lo = lo.cwiseMin(x[static_cast<std::size_t>(n)]), hi = hi.cwiseMax(x[static_cast<std::size_t>(n)]);
+    lo.array() -= reach;
+    hi.array() += reach;
+    low_[s] = lo, high_[s] = hi;
+    b.low = b.low.cwiseMin(lo), b.high = b.high.cwiseMax(hi), b.extent = std::max(b.extent, (hi - lo).maxCoeff());
+  });
+  const double cell = world.extent;
+  auto index = [&](const Vec3& p, int axis) { return static_cast<std::int64_t>(std::floor((p[axis] - world.low[axis]) / cell)); };
+  const std::int64_t nx = index(world.high, 0) + 1, ny = index(world.high, 1) + 1, nz = index(world.high, 2) + 1;
+  auto key = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return static_cast<std::size_t>((k * ny + j) * nx + i); };
+  // The segments of each cell in compressed rows (a counting sort: one pass to count, one to fill).
+  auto for_cells = [&](std::size_t s, auto&& visit) {
+    for (std::int64_t k = index(low_[s], 2); k <= index(high_[s], 2); ++k)
+      for (std::int64_t j = index(low_[s], 1); j <= index(high_[s], 1); ++j)
+        for (std::int64_t i = index(low_[s], 0); i <= index(high_[s], 0); ++i) visit(key(i, j, k));
+  };
+  cell_offset_.assign(static_cast<std::size_t>(nx * ny * nz) + 1, 0);
+  for (std::size_t s = 0; s < n_segments; ++s) for_cells(s, [&](std::size_t c) { ++cell_offset_[c + 1]; });
+  for (std::size_t c = 0; c + 1 < cell_offset_.size(); ++c) cell_offset_[c + 1] += cell_offset_[c];
+  cell_segments_.resize(cell_offset_.back());
+  fill_ = cell_offset_;
+  for (std::size_t s = 0; s < n_segments; ++s) for_cells(s, [&](std::size_t c) { cell_segments_[fill_[c]++] = static_cast<int>(s); });
+
+  // Each node against the segments of its cell, in parallel; the blocks' pairs joined in block
+  // order, so the candidate list is the same whatever the number of threads.
+  struct Pairs {
+    std::vector<std::pair<int, int>> list;
+    Pairs& operator+=(const Pairs& o) {
+      list.insert(list.end(), o.list.begin(), o.list.end());
+      return *this;
+    }
+  };
+  Pairs found = block_reduce<Pairs>(nodes_.size(), [&](std::size_t c, Pairs& pairs) {
     const Vec3& p = x[static_cast<std::size_t>(nodes_[c])];
-    if ((p.array() < world_low.array()).any() || (p.array() > world_high.array()).any()) continue;
-    const std::int64_t k0 = key(index(p, 0), index(p, 1), index(p, 2));
-    auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k0, -1));
-    for (; it != cells.end() && it->first == k0; ++it) {
-      const auto s = static_cast<std::size_t>(it->second);
-      const auto& seg = segments_[s];
-      const auto first = neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbour_offset_[c]);
-      const auto last = neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbour_offset_[c + 1]);
+    if ((p.array() < world.low.array()).any() || (p.array() > world.high.array()).any()) return;
+    const std::size_t k0 = key(index(p, 0), index(p, 1), index(p, 2));
+    const auto first = neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbour_offset_[c]);
+    const auto last = neighbours_.begin() + static_cast<std::ptrdiff_t>(neighbour_offset_[c + 1]);
+    for (std::size_t at = cell_offset_[k0]; at < cell_offset_[k0 + 1]; ++at) {
+      const auto s = static_cast<std::size_t>(cell_segments_[at]);
+      if ((p.array() < low_[s].array()).any() || (p.array() > high_[s].array()).any()) continue;
       bool neighbour = false;  // its own element, or one that shares a node with it
-      for (int n : seg) neighbour |= std::binary_search(first, last, n);
+      for (int n : segments_[s]) neighbour |= std::binary_search(first, last, n);
       if (neighbour) continue;
-      if ((p.array() < low[s].array()).any() || (p.array() > high[s].array()).any()) continue;
       // Keep the pair only if the node is within reach plus margin of the segment itself.
-      const double distance = (p - closest_on_segment(p, x, seg).point).norm();
+      const double distance = (p - closest_on_segment(p, x, segments_[s]).point).norm();
       const double pair_reach = 0.5 * (node_thickness_[c] + segment_thickness_[s]);
-      if (distance <= pair_reach + margin_) candidates_.emplace_back(static_cast<int>(c), it->second);
+      if (distance <= pair_reach + margin_) pairs.list.emplace_back(static_cast<int>(c), static_cast<int>(s));
     }
-  }
+  });
+  candidates_ = std::move(found.list);
 }
 
 void ShellContact::add_forces(double time, const std::vector<Vec3>& x, const std::vector<Vec3>& v,

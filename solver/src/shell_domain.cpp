@@ -163,7 +163,7 @@ void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFail
       return *this;
     }
   };
-  const Powers powers = block_reduce<Powers>(model_.n_shells(), [&](std::size_t e, Powers& sum) {
+  const Powers powers = element_blocks_.reduce<Powers>(model_.n_shells(), [&](std::size_t e, Powers& sum) {
     const auto& corners = model_.shell_nodes[e];
     ShellNodes nodes;
     for (std::size_t k = 0; k < 4; ++k) {

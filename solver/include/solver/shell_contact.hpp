@@ -44,6 +44,10 @@ class ShellContact {
   std::vector<double> segment_thickness_;
   std::vector<std::pair<int, int>> candidates_;  // (contact node, segment)
   std::vector<Vec3> x_at_search_;
+  // Search buffers, kept from search to search: segment boxes, the cell grid in compressed rows.
+  std::vector<Vec3> low_, high_;
+  std::vector<std::size_t> cell_offset_, fill_;
+  std::vector<int> cell_segments_;
   // Per candidate pair, from the last call: force on the node, the segment corners and weights.
   std::vector<Vec3> pair_force_;
   std::vector<std::array<int, 3>> pair_corner_;

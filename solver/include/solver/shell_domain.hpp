@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/model.hpp"
+#include "solver/parallel.hpp"
 #include "solver/shell_contact.hpp"
 
 namespace solver {
@@ -89,6 +90,7 @@ class ShellDomain {
   std::vector<std::size_t> corner_offset_, corners_;      // node -> element corners (4 e + k)
   std::vector<double> element_mass_;
   std::vector<Vec3> reaction_force_, reaction_moment_;  // per node, last step
+  BalancedBlocks element_blocks_;                       // the element loop's split over threads
   std::vector<PlaneStressLaw> laws_;                    // per material, views model_.materials
   std::vector<Vec3> previous_reaction_force_, previous_reaction_moment_;
   std::vector<Reaction> reactions_;
