@@ -102,9 +102,10 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double per = 1e6 / (static_cast<double>(model.n_shells()) * static_cast<double>(cycles));
     if (threads == 1) single = seconds;
-    std::printf("%8d %12.3f %12.3f %12.3f %12.3f %10.2f\n", threads, seconds * per, domain.element_seconds() * per,
-                domain.contact_seconds() * per, (seconds - domain.element_seconds() - domain.contact_seconds()) * per,
-                single / seconds);
+    std::printf("%8d %12.3f %12.3f %12.3f %12.3f ", threads, seconds * per, domain.element_seconds() * per,
+                domain.contact_seconds() * per, (seconds - domain.element_seconds() - domain.contact_seconds()) * per);
+    if (single > 0.0) std::printf("%10.2f\n", single / seconds);
+    else std::printf("%10s\n", "-");  // no one-thread run to compare with
   }
   return 0;
 }
