@@ -1,5 +1,6 @@
 #include "solver/field_output.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -76,12 +77,12 @@ struct FieldOutput::Impl {
       attribute("shell id", "Cell", "/mesh/shell_id", e, 1, "Int");
       attribute("part id", "Cell", "/mesh/part_id", e, 1, "Int");
       attribute("thickness", "Cell", frame + "/thickness", e, 1);
-      attribute("plastic strain mid", "Cell", frame + "/plastic_strain_mid", e, 1);
-      attribute("plastic strain top", "Cell", frame + "/plastic_strain_top", e, 1);
-      attribute("von Mises mid", "Cell", frame + "/von_mises_mid", e, 1);
-      attribute("von Mises top", "Cell", frame + "/von_mises_top", e, 1);
-      attribute("stress mid", "Cell", frame + "/stress_mid", e, 3);
-      attribute("stress top", "Cell", frame + "/stress_top", e, 3);
+      for (const char* surface : {"mid", "top", "bottom"}) {
+        const std::string at(surface);
+        attribute(("plastic strain " + at).c_str(), "Cell", frame + "/plastic_strain_" + at, e, 1);
+        attribute(("von Mises " + at).c_str(), "Cell", frame + "/von_mises_" + at, e, 1);
+        attribute(("stress " + at).c_str(), "Cell", frame + "/stress_" + at, e, 3);
+      }
       x += "   </Grid>\n";
     }
     x += "  </Grid>\n </Domain>\n</Xdmf>\n";
@@ -152,31 +153,29 @@ void FieldOutput::write_frame(double time, const ShellDomain& domain) {
   write_dataset(group, "position", position.data(), n, 3);
   write_dataset(group, "displacement", displacement.data(), n, 3);
   write_dataset(group, "velocity", velocity.data(), n, 3);
-  std::vector<double> thickness(e), eps_mid(e), eps_top(e), vm_mid(e), vm_top(e), s_mid(3 * e), s_top(3 * e);
-  for (std::size_t i = 0; i < e; ++i) {
-    const ShellElementState& s = domain.element_states()[i];
-    thickness[i] = s.thickness;
-    // Mid: the middle point (for an even count, the mean of the two around the mid-surface).
-    const std::size_t np = s.points.size(), lo = (np - 1) / 2, hi = np / 2;
-    const ShellPointState& top = s.points.back();
-    eps_mid[i] = 0.5 * (s.points[lo].plastic_strain + s.points[hi].plastic_strain);
-    eps_top[i] = top.plastic_strain;
-    std::array<double, 3> mid{};
-    for (int k = 0; k < 3; ++k) {
-      mid[static_cast<std::size_t>(k)] = 0.5 * (s.points[lo].stress[static_cast<std::size_t>(k)] + s.points[hi].stress[static_cast<std::size_t>(k)]);
-      s_mid[3 * i + static_cast<std::size_t>(k)] = mid[static_cast<std::size_t>(k)];
-      s_top[3 * i + static_cast<std::size_t>(k)] = top.stress[static_cast<std::size_t>(k)];
-    }
-    vm_mid[i] = von_mises(mid);
-    vm_top[i] = von_mises(top.stress);
-  }
+  std::vector<double> thickness(e);
+  for (std::size_t i = 0; i < e; ++i) thickness[i] = domain.element_states()[i].thickness;
   write_dataset(group, "thickness", thickness.data(), e, 1);
-  write_dataset(group, "plastic_strain_mid", eps_mid.data(), e, 1);
-  write_dataset(group, "plastic_strain_top", eps_top.data(), e, 1);
-  write_dataset(group, "von_mises_mid", vm_mid.data(), e, 1);
-  write_dataset(group, "von_mises_top", vm_top.data(), e, 1);
-  write_dataset(group, "stress_mid", s_mid.data(), e, 3);
-  write_dataset(group, "stress_top", s_top.data(), e, 3);
+  // Per surface: the middle point (for an even count, the mean of the two around the mid-surface),
+  // the outermost point on the top (zeta > 0) and on the bottom, as d3plot reports them.
+  std::vector<double> eps(e), vm(e), stress(3 * e);
+  for (const char* surface : {"mid", "top", "bottom"}) {
+    const std::string at(surface);
+    for (std::size_t i = 0; i < e; ++i) {
+      const auto& points = domain.element_states()[i].points;
+      const std::size_t np = points.size();
+      const std::size_t lo = at == "mid" ? (np - 1) / 2 : at == "top" ? np - 1 : 0;
+      const std::size_t hi = at == "mid" ? np / 2 : lo;
+      std::array<double, 3> sigma{};
+      for (std::size_t k = 0; k < 3; ++k) sigma[k] = 0.5 * (points[lo].stress[k] + points[hi].stress[k]);
+      eps[i] = 0.5 * (points[lo].plastic_strain + points[hi].plastic_strain);
+      vm[i] = von_mises(sigma);
+      for (std::size_t k = 0; k < 3; ++k) stress[3 * i + k] = sigma[k];
+    }
+    write_dataset(group, "plastic_strain_" + at, eps.data(), e, 1);
+    write_dataset(group, "von_mises_" + at, vm.data(), e, 1);
+    write_dataset(group, "stress_" + at, stress.data(), e, 3);
+  }
   H5Gclose(group);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush");
   impl_->times.push_back(time);
