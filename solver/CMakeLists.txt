@@ -6,7 +6,7 @@ add_library(solver
   src/shell_bt.cpp
   src/shell_contact.cpp
   src/shell_domain.cpp
-  src/shell_material.cpp
+  src/material.cpp
   src/simulation.cpp
 )
 target_include_directories(solver PUBLIC include)

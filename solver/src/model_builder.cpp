@@ -244,7 +244,7 @@ class Builder {
     if (!(rho > 0.0)) error(b, c, "ro", "density must be positive");
     if (!(E > 0.0)) error(b, c, "e", "Young's modulus must be positive");
     if (!(nu >= 0.0 && nu < 0.5)) error(b, c, "pr", "Poisson's ratio must be in [0, 0.5)");
-    ShellMaterial m = ElasticMaterial{rho, E, nu};
+    Material m = ElasticMaterial{rho, E, nu};
     if (b.resolved.schema->name == "MAT_PLASTIC_KINEMATIC") {
       PlasticKinematicMaterial p{rho, E, nu, c.real("sigy"), c.real("etan"), c.real("beta")};
       if (!(p.yield_stress > 0.0)) error(b, c, "sigy", "yield stress must be positive");
@@ -267,7 +267,7 @@ class Builder {
 
   // *MAT_PIECEWISE_LINEAR_PLASTICITY: the yield curve from LCSS (resolved once all curves are
   // read), else from the EPS/ES table, else bilinear from SIGY and ETAN.
-  ShellMaterial piecewise(const KeywordBlock& b, const CardRecord& c, double rho, double E, double nu) {
+  Material piecewise(const KeywordBlock& b, const CardRecord& c, double rho, double E, double nu) {
     PiecewiseLinearMaterial m{rho, E, nu, {}, {}};
     // FAIL = 0 (or the 1e21 default) means no failure; a failure strain or a user criterion does not run.
     if (c.real("fail") != 0.0 && c.real("fail") < 1e20) error(b, c, "fail", "failure (FAIL) is not supported yet");

@@ -50,14 +50,14 @@ ShellElementState initial_state(const ShellSection& section) {
 
 double shell_area(const std::array<Vec3, 4>& x) { return 0.5 * (x[2] - x[0]).cross(x[3] - x[1]).norm(); }
 
-double shell_bt_time_step(const std::array<Vec3, 4>& x, const PlaneStressLaw& law) {
+double shell_bt_time_step(const std::array<Vec3, 4>& x, const MaterialLaw& law) {
   double longest_squared = 0.0;
   for (std::size_t i = 0; i < 4; ++i) longest_squared = std::max(longest_squared, (x[(i + 1) % 4] - x[i]).squaredNorm());
   const bool triangle = (x[2] - x[3]).squaredNorm() == 0.0;
   return (triangle ? 2.0 : 1.0) * shell_area(x) / (std::sqrt(longest_squared) * law.plate_wave_speed);
 }
 
-void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& law, const ShellSection& section,
+void shell_bt_forces(const ShellNodes& nodes, double dt, const MaterialLaw& law, const ShellSection& section,
                      ShellElementState& state, ShellForces& out) {
   const auto& x = nodes.x;
   // Co-rotational frame: e3 normal to the diagonals, e1 along side 1-2 projected on the plane.

@@ -24,7 +24,7 @@ ShellDomain::ShellDomain(const Model& model) : model_(model) {
   previous_reaction_moment_ = reaction_moment_;
   rotation_increment_.assign(n, Vec3::Zero());
   mass_.assign(n, 0.0);
-  for (const ShellMaterial& material : model.materials) laws_.push_back(plane_stress_law(material));
+  for (const Material& material : model.materials) laws_.push_back(material_law(material));
   inertia_.assign(n, 0.0);
   elements_.reserve(model.n_shells());
   element_mass_.assign(model.n_shells(), 0.0);

@@ -73,8 +73,8 @@ void write_summary(std::FILE* log, const Model& model, ShellDomain& domain) {
                  static_cast<long long>(model.shell_id[static_cast<std::size_t>(controlling)]));
   // The smallest element steps: where a mesh would gain most from a coarser element.
   std::vector<std::pair<double, std::size_t>> steps;
-  std::vector<PlaneStressLaw> laws;
-  for (const ShellMaterial& material : model.materials) laws.push_back(plane_stress_law(material));
+  std::vector<MaterialLaw> laws;
+  for (const Material& material : model.materials) laws.push_back(material_law(material));
   for (std::size_t e = 0; e < model.n_shells(); ++e) {
     std::array<Vec3, 4> x;
     for (std::size_t k = 0; k < 4; ++k) x[k] = model.position[static_cast<std::size_t>(model.shell_nodes[e][k])];

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "solver/shell_bt.hpp"
-#include "solver/shell_material.hpp"
+#include "solver/material.hpp"
 
 namespace solver {
 
@@ -73,7 +73,7 @@ struct Model {
   std::vector<Part> parts;
   std::vector<ShellSection> sections;
   std::vector<std::int64_t> section_id;
-  std::vector<ShellMaterial> materials;
+  std::vector<Material> materials;
   std::vector<std::int64_t> material_id;
   std::vector<Curve> curves;
   std::vector<PrescribedMotion> prescribed;

@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "solver/shell_material.hpp"
+#include "solver/material.hpp"
 
 namespace solver {
 
@@ -77,12 +77,12 @@ struct ShellForces {
 /// Advances the element over `dt` with the given velocities and returns its internal forces.
 /// Precondition: the four nodes are distinct, or N3 = N4 (a triangle). An inverted element
 /// (area <= 0) is reported through `forces.area` and its state is left unchanged.
-void shell_bt_forces(const ShellNodes& nodes, double dt, const PlaneStressLaw& law, const ShellSection& section,
+void shell_bt_forces(const ShellNodes& nodes, double dt, const MaterialLaw& law, const ShellSection& section,
                      ShellElementState& state, ShellForces& forces);
 
 /// The element's stable time step: L_s / c with c = sqrt(E / (rho (1 - nu^2))) and
 /// L_s = (1 + beta) A / (longest side), beta = 1 for triangles, 0 for quads (LS-DYNA ISDO = 0).
-double shell_bt_time_step(const std::array<Vec3, 4>& x, const PlaneStressLaw& law);
+double shell_bt_time_step(const std::array<Vec3, 4>& x, const MaterialLaw& law);
 
 /// Mid-surface area of the (possibly warped) quadrilateral, from the diagonals' cross product.
 double shell_area(const std::array<Vec3, 4>& x);

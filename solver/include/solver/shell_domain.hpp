@@ -91,7 +91,7 @@ class ShellDomain {
   std::vector<double> element_mass_;
   std::vector<Vec3> reaction_force_, reaction_moment_;  // per node, last step
   BalancedBlocks element_blocks_;                       // the element loop's split over threads
-  std::vector<PlaneStressLaw> laws_;                    // per material, views model_.materials
+  std::vector<MaterialLaw> laws_;                    // one per material
   std::vector<Vec3> previous_reaction_force_, previous_reaction_moment_;
   std::vector<Reaction> reactions_;
   GlobalState global_;

@@ -55,7 +55,7 @@ TEST(ThicknessPoints, IntegratePolynomialsExactly) {
 }
 
 TEST(ShellBT, RigidMotionsProduceNoForces) {
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   const ShellSection s = section();
   // A tilted element spinning about an axis through a corner, and translating.
   const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
@@ -69,7 +69,7 @@ TEST(ShellBT, RigidMotionsProduceNoForces) {
   }
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, 1e-3, plane_stress_law(m), s, state, f);
+  shell_bt_forces(n, 1e-3, material_law(m), s, state, f);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_LT(f.force[i].norm(), 1e-9);
     EXPECT_LT(f.moment[i].norm(), 1e-9);
@@ -78,7 +78,7 @@ TEST(ShellBT, RigidMotionsProduceNoForces) {
 }
 
 TEST(ShellBT, MembranePatchTestOnADistortedQuad) {
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   const ShellSection s = section(3);
   // Velocity linear in x and y: constant strain rate d = sym(L).
   const double L[2][2] = {{2e-3, 5e-4}, {-3e-4, -1e-3}};
@@ -92,7 +92,7 @@ TEST(ShellBT, MembranePatchTestOnADistortedQuad) {
   const double dt = 0.1;
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, dt, plane_stress_law(m), s, state, f);
+  shell_bt_forces(n, dt, material_law(m), s, state, f);
   // Expected stress: plane-stress Hooke's law of the strain increment, at every point.
   const double exx = L[0][0] * dt, eyy = L[1][1] * dt, exy = 0.5 * (L[0][1] + L[1][0]) * dt;
   const double c = E / (1 - nu * nu);
@@ -123,7 +123,7 @@ TEST(ShellBT, MembranePatchTestOnADistortedQuad) {
 }
 
 TEST(ShellBT, PureBendingStoresTheEnergyOfThePlateStiffness) {
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   const ShellSection s = section(2);  // two Gauss points integrate z^2 exactly
   ShellNodes n;
   n.x = {Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 5, 0), Vec3(0, 5, 0)};
@@ -135,7 +135,7 @@ TEST(ShellBT, PureBendingStoresTheEnergyOfThePlateStiffness) {
   const double dt = 0.5;
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, dt, plane_stress_law(m), s, state, f);
+  shell_bt_forces(n, dt, material_law(m), s, state, f);
   // Energy of the step from zero: 1/2 D kappa^2 A with D = E t^3 / (12 (1 - nu^2)).
   const double D = E * t * t * t / (12 * (1 - nu * nu));
   const double kappa = curvature_rate * dt;
@@ -147,17 +147,17 @@ TEST(ShellBT, PureBendingStoresTheEnergyOfThePlateStiffness) {
 }
 
 TEST(ShellBT, TimeStepIsTheSideOverThePlateWaveSpeed) {
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   const std::array<Vec3, 4> square{Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(4, 4, 0), Vec3(0, 4, 0)};
   const double c = std::sqrt(E / (rho * (1 - nu * nu)));
-  EXPECT_NEAR(shell_bt_time_step(square, plane_stress_law(m)), 4.0 / c, 1e-15);
+  EXPECT_NEAR(shell_bt_time_step(square, material_law(m)), 4.0 / c, 1e-15);
   // A triangle (N3 = N4): L_s = 2 A / longest side.
   const std::array<Vec3, 4> triangle{Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(0, 3, 0), Vec3(0, 3, 0)};
-  EXPECT_NEAR(shell_bt_time_step(triangle, plane_stress_law(m)), 2.0 * 6.0 / 5.0 / c, 1e-15);
+  EXPECT_NEAR(shell_bt_time_step(triangle, material_law(m)), 2.0 * 6.0 / 5.0 / c, 1e-15);
 }
 
 TEST(ShellBT, InvertedElementIsReported) {
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   const ShellSection s = section();
   ShellNodes n;
   n.x = {Vec3(0, 0, 0), Vec3(0, 4, 0), Vec3(4, 4, 0), Vec3(4, 0, 0)};  // clockwise seen from +z ...
@@ -165,14 +165,14 @@ TEST(ShellBT, InvertedElementIsReported) {
   for (std::size_t i = 0; i < 4; ++i) n.v[i].setZero(), n.w[i].setZero();
   ShellElementState state = initial_state(s);
   ShellForces f;
-  shell_bt_forces(n, 1e-3, plane_stress_law(m), s, state, f);
+  shell_bt_forces(n, 1e-3, material_law(m), s, state, f);
   EXPECT_LE(f.area, 0.0);
 }
 
 TEST(ShellBT, RigidRotationOfAWarpedElementStoresNoHourglassEnergy) {
   // A warped quad (corners alternately 1 mm out of plane) spinning about x: without the warping
   // terms the membrane hourglass rates would not vanish.
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   const ShellSection s = section();
   ShellNodes n;
   n.x = {Vec3(0, 0, 0), Vec3(10, 0, 1), Vec3(11, 9, 0), Vec3(-1, 10, 1)};
@@ -185,7 +185,7 @@ TEST(ShellBT, RigidRotationOfAWarpedElementStoresNoHourglassEnergy) {
     s_form.hourglass.form = form;
     ShellElementState state = initial_state(s_form);
     ShellForces f;
-    shell_bt_forces(n, 1e-3, plane_stress_law(m), s_form, state, f);
+    shell_bt_forces(n, 1e-3, material_law(m), s_form, state, f);
     for (std::size_t i = 0; i < 4; ++i) {
       EXPECT_LT(f.force[i].norm(), 1e-9) << i;
       EXPECT_LT(f.moment[i].norm(), 1e-9) << i;
@@ -211,7 +211,7 @@ struct ModeRun {
 };
 ModeRun run_mode(Mode mode, HourglassForm form, double horizon, double dt) {
   const double L = 10.0;
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   ShellSection s = section(3);
   s.hourglass = {form, 0.1};
   const double mass = rho * t * L * L / 4.0, inertia = mass * t * t / 12.0;
@@ -234,7 +234,7 @@ ModeRun run_mode(Mode mode, HourglassForm form, double horizon, double dt) {
   ShellElementState state = initial_state(s);
   ShellForces f;
   for (double time = 0.0; time < horizon - 0.5 * dt; time += dt) {
-    shell_bt_forces(n, dt, plane_stress_law(m), s, state, f);
+    shell_bt_forces(n, dt, material_law(m), s, state, f);
     run.hourglass_energy += f.hourglass_power;
     const double modal_before = h[0] * (mode == Mode::bending ? n.w[0] : n.v[0]).dot(direction);
     for (std::size_t i = 0; i < 4; ++i) {
@@ -300,10 +300,10 @@ TEST(ShellBT, WarpedElementConservesEnergyInFreeMotion) {
   // error): kinetic plus internal energy stays the initial kinetic energy. The hourglass rates
   // of a warped element involve the rotations, so the hourglass moments must carry the dual
   // terms, or the forces do work that the rates do not count.
-  const ShellMaterial m = ElasticMaterial{rho, E, nu};
+  const Material m = ElasticMaterial{rho, E, nu};
   ShellSection s = section(3);
   s.hourglass = {HourglassForm::stiffness, 0.1};
-  const PlaneStressLaw law = plane_stress_law(m);
+  const MaterialLaw law = material_law(m);
   ShellNodes n;
   n.x = {Vec3(0, 0, 0.5), Vec3(10, 0, -0.5), Vec3(10, 10, 0.5), Vec3(0, 10, -0.5)};
   // Lumped as the domain lumps it: the rotary inertia scaled to m max(t^2 / 12, A / 8).
