@@ -666,7 +666,7 @@ class Builder {
   std::unordered_map<std::int64_t, std::vector<int>> node_sets_;
   std::unordered_map<std::int64_t, std::vector<std::int64_t>> part_sets_;
   struct PartHourglass {
-    ShellHourglass hourglass;
+    Hourglass hourglass;
     bool inherits_form = false;  // IHQ = 0: the *CONTROL_HOURGLASS type
   };
   std::unordered_map<std::int64_t, PartHourglass> hourglass_;
@@ -677,7 +677,7 @@ class Builder {
   std::vector<const KeywordBlock*> pending_contacts_;
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;
-  ShellHourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1
+  Hourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1
 };
 
 }  // namespace

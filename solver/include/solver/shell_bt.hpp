@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "solver/hourglass.hpp"
 #include "solver/material.hpp"
 
 namespace solver {
@@ -29,26 +30,18 @@ struct ThicknessPoints {
 /// Returns empty vectors for a count the rule does not have.
 ThicknessPoints thickness_points(int n_points, ThicknessRule rule);
 
-/// LS-DYNA's shell hourglass types: IHQ 1-3 are one viscous form, IHQ 4-5 one stiffness form.
-enum class HourglassForm { viscous, stiffness };
-
-/// Hourglass control of a section (*HOURGLASS / *CONTROL_HOURGLASS).
+/// The shell's hourglass resistance for a section's QM (hourglass.hpp):
 ///  - stiffness: the Belytschko-Tsay resultants Q += C q_dot dt with r = QM / 10 (QM 0.1 -> 0.01);
 ///  - viscous: Q = c q_dot with c = QM sqrt(C(r = 1) m), QM times the critical damping each mode
 ///    would have under the full-stiffness coefficient (m: the nodal mass rho t A / 4, or its
 ///    rotary inertia m t^2 / 12 for the bending modes). For the membrane mode of a square element
 ///    this is c = QM rho c_0 t sqrt(A) / 4, the Flanagan-Belytschko viscous form with V^(2/3)
 ///    read as t sqrt(A).
-struct ShellHourglass {
-  HourglassForm form = HourglassForm::viscous;  ///< LS-DYNA's default, IHQ = 1
-  double qm = 0.1;                              ///< QM, dimensionless
-};
-
 struct ShellSection {
   double thickness = 0.0;
   double shear_factor = 5.0 / 6.0;  ///< SHRF: multiplies the transverse shear resultants
   ThicknessPoints points;
-  ShellHourglass hourglass;
+  Hourglass hourglass;
   bool update_thickness = false;  ///< thin and thicken with the thickness strain (LS-DYNA ISTUPD)
 };
 
