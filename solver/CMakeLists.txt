@@ -8,6 +8,7 @@ add_library(solver
   src/shell_domain.cpp
   src/material.cpp
   src/simulation.cpp
+  src/solid_hex.cpp
 )
 target_include_directories(solver PUBLIC include)
 target_link_libraries(solver PUBLIC keyword Eigen3::Eigen OpenMP::OpenMP_CXX)

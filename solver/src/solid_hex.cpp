@@ -1,0 +1,180 @@
+#include "solver/solid_hex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace solver {
+
+namespace {
+
+// The corners of the reference cube [-1, 1]^3 in *ELEMENT_SOLID order.
+constexpr double sx[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
+constexpr double sy[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
+constexpr double sz[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+
+// V = sum c_IJK x_I y_J z_K with c_IJK = integral over the cube of det[grad N_I, grad N_J,
+// grad N_K]: the integrand has degree two in each coordinate, so 2 x 2 x 2 Gauss points give it
+// exactly. Computed once; about a third of the 512 coefficients are nonzero.
+struct VolumeTerm {
+  std::uint8_t i, j, k;
+  double c;
+};
+const std::vector<VolumeTerm>& volume_terms() {
+  static const std::vector<VolumeTerm> terms = [] {
+    const double g = 1.0 / std::sqrt(3.0);
+    double c[8][8][8] = {};
+    for (double xi : {-g, g})
+      for (double eta : {-g, g})
+        for (double zeta : {-g, g}) {
+          Vec3 grad[8];
+          for (int n = 0; n < 8; ++n)
+            grad[n] = 0.125 * Vec3(sx[n] * (1 + sy[n] * eta) * (1 + sz[n] * zeta), sy[n] * (1 + sx[n] * xi) * (1 + sz[n] * zeta),
+                                   sz[n] * (1 + sx[n] * xi) * (1 + sy[n] * eta));
+          for (int i = 0; i < 8; ++i)
+            for (int j = 0; j < 8; ++j)
+              for (int k = 0; k < 8; ++k) c[i][j][k] += grad[i].dot(grad[j].cross(grad[k]));  // unit weights
+        }
+    std::vector<VolumeTerm> list;
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j)
+        for (int k = 0; k < 8; ++k)
+          if (std::fabs(c[i][j][k]) > 1e-14)
+            list.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j), static_cast<std::uint8_t>(k), c[i][j][k]});
+    return list;
+  }();
+  return terms;
+}
+
+using Tensor = Eigen::Matrix3d;
+
+Tensor tensor(const std::array<double, 6>& s) {
+  Tensor t;
+  t << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+  return t;
+}
+std::array<double, 6> voigt(const Tensor& t) { return {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(2, 0)}; }
+
+// sigma : d for symmetric tensors in the (xx, yy, zz, xy, yz, zx) components.
+double contract(const std::array<double, 6>& s, const std::array<double, 6>& d) {
+  return s[0] * d[0] + s[1] * d[1] + s[2] * d[2] + 2.0 * (s[3] * d[3] + s[4] * d[4] + s[5] * d[5]);
+}
+
+}  // namespace
+
+std::array<Vec3, 8> hex_volume_gradient(const std::array<Vec3, 8>& x) {
+  std::array<Vec3, 8> b;
+  for (auto& v : b) v.setZero();
+  // dV/dx_I = sum c_IJK y_J z_K, and cyclically for y (z, x) and z (x, y): c is unchanged by
+  // cyclic permutations of its indices.
+  for (const VolumeTerm& t : volume_terms()) {
+    const Vec3 &xj = x[t.j], &xk = x[t.k];
+    b[t.i] += t.c * Vec3(xj.y() * xk.z(), xj.z() * xk.x(), xj.x() * xk.y());
+  }
+  return b;
+}
+
+double hex_volume(const std::array<Vec3, 8>& x) {
+  const auto b = hex_volume_gradient(x);
+  double v = 0.0;
+  for (std::size_t i = 0; i < 8; ++i) v += x[i].dot(b[i]);
+  return v / 3.0;
+}
+
+namespace {
+
+std::array<std::array<double, 8>, 4> hourglass_vectors(const std::array<Vec3, 8>& x, const std::array<Vec3, 8>& b, double volume) {
+  std::array<std::array<double, 8>, 4> gamma;
+  for (int a = 0; a < 4; ++a) {
+    double base[8];
+    for (int n = 0; n < 8; ++n)
+      base[n] = a == 0 ? sx[n] * sy[n] : a == 1 ? sy[n] * sz[n] : a == 2 ? sz[n] * sx[n] : sx[n] * sy[n] * sz[n];
+    Vec3 moment = Vec3::Zero();  // sum_J x_J Gamma_J
+    for (std::size_t n = 0; n < 8; ++n) moment += base[n] * x[n];
+    for (std::size_t n = 0; n < 8; ++n) gamma[static_cast<std::size_t>(a)][n] = base[n] - b[n].dot(moment) / volume;
+  }
+  return gamma;
+}
+
+}  // namespace
+
+std::array<std::array<double, 8>, 4> hex_hourglass_vectors(const std::array<Vec3, 8>& x) {
+  const auto b = hex_volume_gradient(x);
+  double volume = 0.0;
+  for (std::size_t i = 0; i < 8; ++i) volume += x[i].dot(b[i]);
+  return hourglass_vectors(x, b, volume / 3.0);
+}
+
+void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const Hourglass& hourglass, HexState& state,
+                HexForces& out) {
+  for (auto& f : out.force) f.setZero();
+  out.internal_power = out.hourglass_power = 0.0;
+  const auto b = hex_volume_gradient(nodes.x);
+  double volume = 0.0;
+  for (std::size_t i = 0; i < 8; ++i) volume += nodes.x[i].dot(b[i]);
+  volume /= 3.0;
+  out.volume = volume;
+  if (!(volume > 0.0)) return;
+
+  // Velocity gradient L = sum_I v_I (x) b_I / V; its symmetric part is the strain rate.
+  Tensor L = Tensor::Zero();
+  for (std::size_t i = 0; i < 8; ++i) L += nodes.v[i] * b[i].transpose();
+  L /= volume;
+  const Tensor D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
+  // Jaumann: the stress and back stress turn with the material's spin over the step.
+  SolidPointState& p = state.point;
+  const Tensor sigma = tensor(p.stress), alpha = tensor(p.back_stress);
+  p.stress = voigt(sigma + dt * (W * sigma - sigma * W));
+  p.back_stress = voigt(alpha + dt * (W * alpha - alpha * W));
+  const std::array<double, 6> before = p.stress;
+  const std::array<double, 6> increment = voigt(dt * D);
+  update_solid(law, increment, p);
+  std::array<double, 6> mid;
+  for (std::size_t k = 0; k < 6; ++k) mid[k] = 0.5 * (before[k] + p.stress[k]);
+  out.internal_power = volume * contract(mid, increment);  // the spin does no work
+  const Tensor s = tensor(p.stress);
+  for (std::size_t i = 0; i < 8; ++i) out.force[i] = s * b[i];
+
+  // Hourglass: rates of the four modes, resisted by the viscous or the stiffness form.
+  const auto gamma = hourglass_vectors(nodes.x, b, volume);
+  double power = 0.0;
+  if (hourglass.form == HourglassForm::viscous) {
+    const double a = 0.25 * hourglass.qm * law.density * law.dilatational_wave_speed * std::cbrt(volume * volume);
+    for (std::size_t m = 0; m < 4; ++m) {
+      Vec3 rate = Vec3::Zero();
+      for (std::size_t i = 0; i < 8; ++i) rate += gamma[m][i] * nodes.v[i];
+      for (std::size_t i = 0; i < 8; ++i) out.force[i] += a * gamma[m][i] * rate;
+      power += a * rate.squaredNorm() * dt;  // dissipated
+    }
+  } else {
+    double bb = 0.0;
+    for (const Vec3& bi : b) bb += bi.squaredNorm();
+    const double k = hourglass.qm * (law.lambda + 2.0 * law.shear_modulus) * bb / (8.0 * volume);
+    for (std::size_t m = 0; m < 4; ++m) {
+      Vec3 rate = Vec3::Zero();
+      for (std::size_t i = 0; i < 8; ++i) rate += gamma[m][i] * nodes.v[i];
+      const Vec3 previous = state.hourglass[m];
+      state.hourglass[m] += k * dt * rate;
+      for (std::size_t i = 0; i < 8; ++i) out.force[i] += gamma[m][i] * state.hourglass[m];
+      power += 0.5 * (previous + state.hourglass[m]).dot(rate) * dt;  // stored
+    }
+  }
+  out.hourglass_power = power;
+  out.internal_power += power;
+}
+
+double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law) {
+  static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  double largest = 0.0;
+  for (const auto& f : faces) {
+    const Vec3 d1 = x[static_cast<std::size_t>(f[2])] - x[static_cast<std::size_t>(f[0])];
+    const Vec3 d2 = x[static_cast<std::size_t>(f[3])] - x[static_cast<std::size_t>(f[1])];
+    largest = std::max(largest, 0.5 * d1.cross(d2).norm());
+  }
+  return hex_volume(x) / largest / law.dilatational_wave_speed;
+}
+
+}  // namespace solver
