@@ -5,7 +5,7 @@ add_library(solver
   src/rk_shape.cpp
   src/shell_bt.cpp
   src/shell_contact.cpp
-  src/shell_domain.cpp
+  src/domain.cpp
   src/material.cpp
   src/simulation.cpp
   src/solid_hex.cpp

@@ -130,7 +130,7 @@ FieldOutput::~FieldOutput() {
 
 int FieldOutput::n_frames() const { return static_cast<int>(impl_->times.size()); }
 
-void FieldOutput::write_frame(double time, const ShellDomain& domain) {
+void FieldOutput::write_frame(double time, const Domain& domain) {
   const Model& model = *impl_->model;
   const std::size_t n = model.n_nodes(), e = model.n_shells();
   const std::string name = "frames/" + std::to_string(impl_->times.size());

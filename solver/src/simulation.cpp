@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "solver/field_output.hpp"
-#include "solver/shell_domain.hpp"
+#include "solver/domain.hpp"
 
 namespace solver {
 namespace {
@@ -55,7 +55,7 @@ std::string duration(double seconds) {
   return buffer;
 }
 
-void write_summary(std::FILE* log, const Model& model, ShellDomain& domain) {
+void write_summary(std::FILE* log, const Model& model, Domain& domain) {
   std::fprintf(log, "model: %s\n", model.title.c_str());
   std::fprintf(log, "  nodes %zu, shells %zu, parts %zu, materials %zu, prescribed motions %zu\n", model.n_nodes(),
                model.n_shells(), model.parts.size(), model.materials.size(), model.prescribed.size());
@@ -94,7 +94,7 @@ void write_summary(std::FILE* log, const Model& model, ShellDomain& domain) {
 
 RunResult run_simulation(const Model& model, const RunOptions& options, std::ostream& progress) {
   RunResult result;
-  ShellDomain domain(model);
+  Domain domain(model);
   const std::string& folder = options.output_folder;
   File log(std::fopen((std::filesystem::path(folder) / "messages.log").c_str(), "w"));
   if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/messages.log", 0, 0.0, 0.0};

@@ -16,7 +16,7 @@
 
 #include "keyword/reader.hpp"
 #include "solver/model_builder.hpp"
-#include "solver/shell_domain.hpp"
+#include "solver/domain.hpp"
 
 namespace {
 
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   for (int threads : {1, 2}) {
     if (only_threads > 0 && threads != only_threads) continue;
     omp_set_num_threads(threads);
-    solver::ShellDomain domain(model);
+    solver::Domain domain(model);
     const auto start = std::chrono::steady_clock::now();
     for (long c = 0; c < cycles; ++c)
       if (domain.step(domain.stable_time_step())) return 3;

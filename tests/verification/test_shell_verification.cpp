@@ -18,7 +18,7 @@
 
 #include "keyword/reader.hpp"
 #include "solver/model_builder.hpp"
-#include "solver/shell_domain.hpp"
+#include "solver/domain.hpp"
 
 using namespace solver;
 
@@ -95,7 +95,7 @@ double reversed_bilinear(double eps, double eps_max, bool loading, double beta) 
 TEST(ShellVerification, UniaxialTensionAndReversalFollowTheBilinearCurve) {
   for (double beta : {0.0, 1.0}) {
     const Model model = build(tension_deck(beta));
-    ShellDomain domain(model);
+    Domain domain(model);
     double eps_max = 0.0, worst = 0.0;
     bool loading = true;
     int checked = 0;
@@ -151,7 +151,7 @@ std::string cantilever_deck(int n_along) {
 
 TEST(ShellVerification, CantileverFirstFrequencyAndEnergyConservation) {
   const Model model = build(cantilever_deck(20));
-  ShellDomain domain(model);
+  Domain domain(model);
   // Euler-Bernoulli: f1 = (1.8751^2 / (2 pi L^2)) sqrt(E I / (rho A)), sqrt(E I/(rho A)) = t sqrt(E/(12 rho)).
   const double f1 = 1.8751 * 1.8751 / (2.0 * M_PI * 100.0 * 100.0) * 1.0 * std::sqrt(E / (12.0 * rho));  // 1/ms
   const std::size_t tip = 20;  // node 21, at x = L
@@ -192,7 +192,7 @@ TEST(ShellVerification, MassScalingHoldsTheStepAndAddsTheMassItNeeds) {
     deck.insert(deck.find(control), "*CONTROL_TIMESTEP\n" + field(0.0) + field(0.9) + field(0.0) + field(0.0) + dt2ms_text + "\n");
     const Model model = build(deck);
     dt2ms = model.mass_scaling_step;  // as the deck's ten columns hold it
-    ShellDomain domain(model);
+    Domain domain(model);
     const double dt = domain.stable_time_step();
     // DT2MS < 0: mass is added until the element's step is |DT2MS|; DT2MS > 0: the element is set
     // to the step DT2MS, here by removing mass. Density scales with the square of the step.
@@ -241,7 +241,7 @@ std::string impact_deck() {
 TEST(ShellVerification, ContactStopsAndReturnsAFallingPlate) {
   const Model model = build(impact_deck());
   ASSERT_EQ(model.contacts.size(), 1u);
-  ShellDomain domain(model);
+  Domain domain(model);
   double lowest = 2.0, energy0 = -1.0, worst_energy = 0.0;
   while (domain.time() < 3.0) {
     const auto failure = domain.step(domain.stable_time_step());
@@ -308,7 +308,7 @@ struct Vibration {
 };
 
 Vibration vibrate(const Model& model, std::size_t node, double duration) {
-  ShellDomain domain(model);
+  Domain domain(model);
   std::vector<double> crossings;
   double previous = 0.0, energy0 = -1.0, worst = 0.0;
   while (domain.time() < duration) {
@@ -381,7 +381,7 @@ TEST(ShellVerification, NeighbouringShellsAreNotInContact) {
        "\n" + field(1.5) + "\n*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
   d += "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n" + ifield(0) + "\n\n\n*END\n";
   const Model model = build(d);
-  ShellDomain domain(model);
+  Domain domain(model);
   while (domain.time() < 0.05) ASSERT_FALSE(domain.step(domain.stable_time_step()).has_value());
   EXPECT_EQ(domain.contacts().at(0).n_active(), 0u);
   EXPECT_EQ(domain.global().kinetic, 0.0);  // nothing moves a plate at rest
@@ -398,7 +398,7 @@ TEST(ShellRun, ResultsDoNotDependOnTheThreadCount) {
   ASSERT_GE(model.n_shells(), 500u);  // large enough for the parallel paths
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
-    ShellDomain domain(model);
+    Domain domain(model);
     std::size_t most_in_contact = 0;
     for (int c = 0; c < 2500; ++c) {
       EXPECT_FALSE(domain.step(domain.stable_time_step()).has_value());

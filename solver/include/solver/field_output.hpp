@@ -12,7 +12,7 @@
 #include <string>
 
 #include "solver/model.hpp"
-#include "solver/shell_domain.hpp"
+#include "solver/domain.hpp"
 
 namespace solver {
 
@@ -28,7 +28,7 @@ class FieldOutput {
   /// Appends a frame: positions, displacement and velocity per node; thickness, effective plastic
   /// strain and in-plane stress (co-rotational xx, yy, xy) at the mid-surface and the outer
   /// (top) integration point, and von Mises stress, per shell.
-  void write_frame(double time, const ShellDomain& domain);
+  void write_frame(double time, const Domain& domain);
 
   [[nodiscard]] int n_frames() const;
 

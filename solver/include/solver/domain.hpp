@@ -1,6 +1,6 @@
 #pragma once
-// The macro-scale domain: the shell model's nodes and elements, advanced by the central
-// difference method. It owns the state (positions, velocities, element states) and computes its
+// A domain: a model's nodes and elements (shells; solids to come), advanced together by the
+// central difference method at one time step. It owns the state (positions, velocities, element states) and computes its
 // forces, its stable time step and its energies. The run loop (simulation.hpp) drives it.
 
 #include <cstdint>
@@ -34,10 +34,10 @@ struct Reaction {
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
 };
 
-class ShellDomain {
+class Domain {
  public:
   /// Precondition: `model` was built without errors; it must outlive the domain (borrowed).
-  explicit ShellDomain(const Model& model);
+  explicit Domain(const Model& model);
 
   /// The largest stable step for the current geometry, TSSFAC included, and the element that sets
   /// it. With mass scaling (DT2MS), adds the mass that keeps every element at its target step.

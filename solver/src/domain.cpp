@@ -1,4 +1,4 @@
-#include "solver/shell_domain.hpp"
+#include "solver/domain.hpp"
 
 #include "solver/parallel.hpp"
 
@@ -9,7 +9,7 @@
 
 namespace solver {
 
-ShellDomain::ShellDomain(const Model& model) : model_(model) {
+Domain::Domain(const Model& model) : model_(model) {
   const std::size_t n = model.n_nodes();
   x_ = model.position;
   x_previous_ = x_;
@@ -69,7 +69,7 @@ ShellDomain::ShellDomain(const Model& model) : model_(model) {
   reactions_.back() = {"spc", 0, Vec3::Zero(), Vec3::Zero()};
 }
 
-bool ShellDomain::all_finite() const {
+bool Domain::all_finite() const {
   for (std::size_t n = 0; n < x_.size(); ++n)
     if (!x_[n].allFinite() || !v_[n].allFinite()) return false;
   for (const ShellElementState& e : elements_) {
@@ -80,20 +80,20 @@ bool ShellDomain::all_finite() const {
   return true;
 }
 
-double ShellDomain::total_mass() const {
+double Domain::total_mass() const {
   double m = 0.0;
   for (double x : mass_) m += x;
   return m;
 }
 
-double ShellDomain::part_mass(int part) const {
+double Domain::part_mass(int part) const {
   double m = 0.0;
   for (std::size_t e = 0; e < element_mass_.size(); ++e)
     if (model_.shell_part[e] == part) m += element_mass_[e];
   return m;
 }
 
-void ShellDomain::add_element_mass(std::size_t e, double mass) {
+void Domain::add_element_mass(std::size_t e, double mass) {
   const auto& corners = model_.shell_nodes[e];
   const bool triangle = corners[2] == corners[3];
   const double share = mass / (triangle ? 3.0 : 4.0);
@@ -108,7 +108,7 @@ void ShellDomain::add_element_mass(std::size_t e, double mass) {
   added_mass_ += mass;
 }
 
-double ShellDomain::stable_time_step(int* controlling_element) {
+double Domain::stable_time_step(int* controlling_element) {
   const auto n_shells = static_cast<std::ptrdiff_t>(model_.n_shells());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_shells))
   for (std::ptrdiff_t i = 0; i < n_shells; ++i) {
@@ -154,7 +154,7 @@ double ShellDomain::stable_time_step(int* controlling_element) {
 
 // Element forces in parallel into per-element buffers, then gathered per node in a fixed order;
 // energies summed in fixed blocks: the result is the same whatever the number of threads.
-void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFailure>& failure) {
+void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>& failure) {
   struct Powers {
     double internal = 0.0, hourglass = 0.0;
     std::size_t failed = std::numeric_limits<std::size_t>::max();  // the first element that failed
@@ -204,7 +204,7 @@ void ShellDomain::compute_forces(double dt_previous, std::optional<NumericalFail
   global_.hourglass += powers.hourglass;
 }
 
-void ShellDomain::apply_constraints(double t_half, double t_next, double dt_average, double dt) {
+void Domain::apply_constraints(double t_half, double t_next, double dt_average, double dt) {
   const double t = global_.time;
   std::fill(reaction_force_.begin(), reaction_force_.end(), Vec3::Zero());
   std::fill(reaction_moment_.begin(), reaction_moment_.end(), Vec3::Zero());
@@ -259,7 +259,7 @@ void ShellDomain::apply_constraints(double t_half, double t_next, double dt_aver
   }
 }
 
-std::optional<NumericalFailure> ShellDomain::step(double dt) {
+std::optional<NumericalFailure> Domain::step(double dt) {
   std::optional<NumericalFailure> failure;
   global_.time = time_;
   // Internal forces at x^n from the velocities of the last half step.
