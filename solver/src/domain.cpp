@@ -49,18 +49,37 @@ Domain::Domain(const Model& model) : model_(model) {
       inertia_[node] += m / (triangle ? 3.0 : 4.0) * scale;
     }
   }
-  // Which element corners meet at each node (compressed rows), for the gather of forces.
+  // Hexahedra: a lumped eighth of the mass at each corner, no rotary inertia.
+  solid_states_.resize(model.n_solids());
+  solid_forces_.resize(model.n_solids());
+  solid_time_step_.resize(model.n_solids());
+  solid_mass_.assign(model.n_solids(), 0.0);
+  for (std::size_t e = 0; e < model.n_solids(); ++e) {
+    std::array<Vec3, 8> corners;
+    for (std::size_t k = 0; k < 8; ++k) corners[k] = x_[static_cast<std::size_t>(model.solid_nodes[e][k])];
+    const Part& part = model.parts[static_cast<std::size_t>(model.solid_part[e])];
+    const double m = density(model.materials[static_cast<std::size_t>(part.material)]) * hex_volume(corners);
+    solid_mass_[e] = m;
+    for (int node : model.solid_nodes[e]) mass_[static_cast<std::size_t>(node)] += m / 8.0;
+  }
+  // Which element corners meet at each node (compressed rows), for the gather of forces: shell
+  // corners are numbered 4 e + k, hexahedron corners after them, 4 n_shells + 8 e + k.
   element_forces_.resize(model.n_shells());
   element_time_step_.resize(model.n_shells());
   element_mass_scale_.assign(model.n_shells(), 1.0);
   corner_offset_.assign(n + 1, 0);
   for (const auto& corners : model.shell_nodes)
     for (int node : corners) ++corner_offset_[static_cast<std::size_t>(node) + 1];
+  for (const auto& corners : model.solid_nodes)
+    for (int node : corners) ++corner_offset_[static_cast<std::size_t>(node) + 1];
   for (std::size_t i = 0; i < n; ++i) corner_offset_[i + 1] += corner_offset_[i];
   corners_.resize(corner_offset_[n]);
   std::vector<std::size_t> fill(corner_offset_.begin(), corner_offset_.end() - 1);
   for (std::size_t e = 0; e < model.n_shells(); ++e)
     for (std::size_t k = 0; k < 4; ++k) corners_[fill[static_cast<std::size_t>(model.shell_nodes[e][k])]++] = 4 * e + k;
+  for (std::size_t e = 0; e < model.n_solids(); ++e)
+    for (std::size_t k = 0; k < 8; ++k)
+      corners_[fill[static_cast<std::size_t>(model.solid_nodes[e][k])]++] = 4 * model.n_shells() + 8 * e + k;
   for (const ContactDefinition& c : model.contacts) contacts_.emplace_back(model, c, model.shell_thickness);
   contact_force_.assign(n, Vec3::Zero());
   previous_contact_force_ = contact_force_;
@@ -72,6 +91,9 @@ Domain::Domain(const Model& model) : model_(model) {
 bool Domain::all_finite() const {
   for (std::size_t n = 0; n < x_.size(); ++n)
     if (!x_[n].allFinite() || !v_[n].allFinite()) return false;
+  for (const HexState& e : solid_states_)
+    for (double s : e.point.stress)
+      if (!std::isfinite(s)) return false;
   for (const ShellElementState& e : elements_) {
     if (!std::isfinite(e.thickness)) return false;
     for (const ShellPointState& p : e.points)
@@ -90,6 +112,8 @@ double Domain::part_mass(int part) const {
   double m = 0.0;
   for (std::size_t e = 0; e < element_mass_.size(); ++e)
     if (model_.shell_part[e] == part) m += element_mass_[e];
+  for (std::size_t e = 0; e < solid_mass_.size(); ++e)
+    if (model_.solid_part[e] == part) m += solid_mass_[e];
   return m;
 }
 
@@ -144,8 +168,19 @@ double Domain::stable_time_step(int* controlling_element) {
       return *this;
     }
   };
-  const Smallest smallest = block_reduce<Smallest>(model_.n_shells(), [&](std::size_t e, Smallest& m) {
-    if (element_time_step_[e] < m.dt) m = {element_time_step_[e], static_cast<int>(e)};
+  const std::size_t shell_count = model_.n_shells();
+  const Smallest smallest = block_reduce<Smallest>(shell_count + model_.n_solids(), [&](std::size_t e, Smallest& m) {
+    double step = 0.0;
+    if (e < shell_count) {
+      step = element_time_step_[e];
+    } else {
+      const std::size_t h = e - shell_count;
+      std::array<Vec3, 8> corners;
+      for (std::size_t k = 0; k < 8; ++k) corners[k] = x_[static_cast<std::size_t>(model_.solid_nodes[h][k])];
+      const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[h])];
+      step = solid_time_step_[h] = hex_time_step(corners, laws_[static_cast<std::size_t>(part.material)]);
+    }
+    if (step < m.dt) m = {step, static_cast<int>(e)};
   });
   if (controlling_element) *controlling_element = smallest.element;
   stable_step_ = model_.time_step_scale * smallest.dt;
@@ -178,6 +213,29 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     sum.internal += out.internal_power;
     sum.hourglass += out.hourglass_power;
   });
+  const Powers solid_powers = solid_blocks_.reduce<Powers>(model_.n_solids(), [&](std::size_t e, Powers& sum) {
+    HexNodes nodes;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const auto n = static_cast<std::size_t>(model_.solid_nodes[e][k]);
+      nodes.x[k] = x_[n], nodes.v[k] = v_[n];
+    }
+    const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[e])];
+    HexForces& out = solid_forces_[e];
+    hex_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
+               model_.solid_sections[static_cast<std::size_t>(part.solid_section)].hourglass, solid_states_[e], out);
+    if (!(out.volume > 0.0) || !std::isfinite(out.internal_power)) sum.failed = std::min(sum.failed, e);
+    sum.internal += out.internal_power;
+    sum.hourglass += out.hourglass_power;
+  });
+  if (solid_powers.failed < model_.n_solids()) {
+    const std::size_t e = solid_powers.failed;
+    const HexForces& out = solid_forces_[e];
+    const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[e])];
+    failure = NumericalFailure{"solid " + std::to_string(model_.solid_id[e]) + " (part " + std::to_string(part.id) + ") " +
+                               (out.volume > 0.0 ? "produced a non-finite stress" : "inverted (volume " + std::to_string(out.volume) + ")") +
+                               " at cycle " + std::to_string(cycle_) + ", time " + std::to_string(global_.time)};
+    return;
+  }
   if (powers.failed < model_.n_shells()) {
     const std::size_t e = powers.failed;
     const ShellForces& out = element_forces_[e];
@@ -188,20 +246,27 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     return;
   }
   const auto n_nodes = static_cast<std::ptrdiff_t>(x_.size());
+  const std::size_t shell_corners = 4 * model_.n_shells();
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_nodes))
   for (std::ptrdiff_t i = 0; i < n_nodes; ++i) {
     const auto n = static_cast<std::size_t>(i);
     Vec3 f = Vec3::Zero(), m = Vec3::Zero();
     for (std::size_t c = corner_offset_[n]; c < corner_offset_[n + 1]; ++c) {
-      const std::size_t e = corners_[c] / 4, k = corners_[c] % 4;  // a triangle's N4 adds at N3
-      f += element_forces_[e].force[k];
-      m += element_forces_[e].moment[k];
+      const std::size_t corner = corners_[c];
+      if (corner < shell_corners) {
+        const std::size_t e = corner / 4, k = corner % 4;  // a triangle's N4 adds at N3
+        f += element_forces_[e].force[k];
+        m += element_forces_[e].moment[k];
+      } else {
+        const std::size_t e = (corner - shell_corners) / 8, k = (corner - shell_corners) % 8;
+        f += solid_forces_[e].force[k];
+      }
     }
     force_[n] = f;
     moment_[n] = m;
   }
-  global_.internal += powers.internal;
-  global_.hourglass += powers.hourglass;
+  global_.internal += powers.internal + solid_powers.internal;
+  global_.hourglass += powers.hourglass + solid_powers.hourglass;
 }
 
 void Domain::apply_constraints(double t_half, double t_next, double dt_average, double dt) {

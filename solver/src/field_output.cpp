@@ -44,9 +44,8 @@ struct FieldOutput::Impl {
   std::vector<double> times;
 
   void write_xdmf() const {
-    const std::size_t n = model->n_nodes(), e = model->n_shells();
+    const std::size_t n = model->n_nodes();
     std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
-    x += "  <Grid Name=\"shells\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     auto item = [&](const std::string& path, std::size_t rows, std::size_t columns, const char* type = "Float") {
       std::string dims = std::to_string(rows);
       if (columns > 1) dims.append(" ").append(std::to_string(columns));
@@ -54,38 +53,58 @@ struct FieldOutput::Impl {
       out.append(type).append("\" Precision=\"8\" Dimensions=\"").append(dims).append("\">fields.h5:").append(path);
       return out.append("</DataItem>");
     };
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      const std::string frame = "/frames/" + std::to_string(k);
-      char time[32];
-      std::snprintf(time, sizeof time, "%.9g", times[k]);
-      x += "   <Grid Name=\"frame " + std::to_string(k) + "\" GridType=\"Uniform\">\n";
-      x += "    <Time Value=\"" + std::string(time) + "\"/>\n";
-      x += "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" + std::to_string(e) + "\">" +
-           item("/mesh/connectivity", e, 4, "Int") + "</Topology>\n";
-      x += "    <Geometry GeometryType=\"XYZ\">" + item(frame + "/position", n, 3) + "</Geometry>\n";
-      // Stress components (xx, yy, xy) are no vector: a "Matrix" keeps ParaView from offering a magnitude.
-      auto attribute = [&](const char* name, const char* center, const std::string& path, std::size_t rows,
-                           std::size_t columns, const char* type = "Float") {
-        const bool is_stress = std::string(name).starts_with("stress");
-        x += "    <Attribute Name=\"" + std::string(name) + "\" Center=\"" + center + "\" AttributeType=\"" +
-             (columns == 3 && !is_stress ? "Vector" : columns == 1 ? "Scalar" : "Matrix") + "\">" +
-             item(path, rows, columns, type) + "</Attribute>\n";
-      };
-      attribute("displacement", "Node", frame + "/displacement", n, 3);
-      attribute("velocity", "Node", frame + "/velocity", n, 3);
-      attribute("node id", "Node", "/mesh/node_id", n, 1, "Int");
-      attribute("shell id", "Cell", "/mesh/shell_id", e, 1, "Int");
-      attribute("part id", "Cell", "/mesh/part_id", e, 1, "Int");
-      attribute("thickness", "Cell", frame + "/thickness", e, 1);
-      for (const char* surface : {"mid", "top", "bottom"}) {
-        const std::string at(surface);
-        attribute(("plastic strain " + at).c_str(), "Cell", frame + "/plastic_strain_" + at, e, 1);
-        attribute(("von Mises " + at).c_str(), "Cell", frame + "/von_mises_" + at, e, 1);
-        attribute(("stress " + at).c_str(), "Cell", frame + "/stress_" + at, e, 3);
+    // One temporal collection per element family (ParaView shows each as a block), sharing the
+    // nodal datasets of each frame.
+    auto collection = [&](const char* family, const char* topology, const std::string& connectivity, std::size_t e,
+                          std::size_t corners, auto&& cell_attributes) {
+      if (e == 0) return;
+      x += std::string("  <Grid Name=\"") + family + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        const std::string frame = "/frames/" + std::to_string(k);
+        char time[32];
+        std::snprintf(time, sizeof time, "%.9g", times[k]);
+        x += "   <Grid Name=\"frame " + std::to_string(k) + "\" GridType=\"Uniform\">\n";
+        x += "    <Time Value=\"" + std::string(time) + "\"/>\n";
+        x += std::string("    <Topology TopologyType=\"") + topology + "\" NumberOfElements=\"" + std::to_string(e) + "\">" +
+             item(connectivity, e, corners, "Int") + "</Topology>\n";
+        x += "    <Geometry GeometryType=\"XYZ\">" + item(frame + "/position", n, 3) + "</Geometry>\n";
+        // Stress components are no vector: "Matrix" (or "Tensor6") keeps ParaView from offering a magnitude.
+        auto attribute = [&](const std::string& name, const char* center, const std::string& path, std::size_t rows,
+                             std::size_t columns, const char* type = "Float") {
+          const bool is_stress = name.starts_with("stress");
+          const char* kind = columns == 1 ? "Scalar" : columns == 6 ? "Tensor6" : columns == 3 && !is_stress ? "Vector" : "Matrix";
+          x += "    <Attribute Name=\"" + name + "\" Center=\"" + center + "\" AttributeType=\"" + kind + "\">" +
+               item(path, rows, columns, type) + "</Attribute>\n";
+        };
+        attribute("displacement", "Node", frame + "/displacement", n, 3);
+        attribute("velocity", "Node", frame + "/velocity", n, 3);
+        attribute("node id", "Node", "/mesh/node_id", n, 1, "Int");
+        cell_attributes(attribute, frame, e);
+        x += "   </Grid>\n";
       }
-      x += "   </Grid>\n";
-    }
-    x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+      x += "  </Grid>\n";
+    };
+    collection("shells", "Quadrilateral", "/mesh/connectivity", model->n_shells(), 4,
+               [](auto& attribute, const std::string& frame, std::size_t e) {
+                 attribute("shell id", "Cell", "/mesh/shell_id", e, 1, "Int");
+                 attribute("part id", "Cell", "/mesh/part_id", e, 1, "Int");
+                 attribute("thickness", "Cell", frame + "/thickness", e, 1);
+                 for (const char* surface : {"mid", "top", "bottom"}) {
+                   const std::string at(surface);
+                   attribute("plastic strain " + at, "Cell", frame + "/plastic_strain_" + at, e, 1);
+                   attribute("von Mises " + at, "Cell", frame + "/von_mises_" + at, e, 1);
+                   attribute("stress " + at, "Cell", frame + "/stress_" + at, e, 3);
+                 }
+               });
+    collection("solids", "Hexahedron", "/mesh/solid_connectivity", model->n_solids(), 8,
+               [](auto& attribute, const std::string& frame, std::size_t e) {
+                 attribute("solid id", "Cell", "/mesh/solid_id", e, 1, "Int");
+                 attribute("part id", "Cell", "/mesh/solid_part_id", e, 1, "Int");
+                 attribute("plastic strain", "Cell", frame + "/solid_plastic_strain", e, 1);
+                 attribute("von Mises", "Cell", frame + "/solid_von_mises", e, 1);
+                 attribute("stress", "Cell", frame + "/solid_stress", e, 6);
+               });
+    x += " </Domain>\n</Xdmf>\n";
     const auto target = folder / "fields.xdmf", temporary = folder / ".fields.xdmf.tmp";
     {
       std::ofstream out(temporary);
@@ -119,6 +138,17 @@ FieldOutput::FieldOutput(const std::string& folder, const Model& model) : impl_(
   write_dataset(mesh, "node_id", model.node_id.data(), n, 1);
   write_dataset(mesh, "shell_id", model.shell_id.data(), e, 1);
   write_dataset(mesh, "part_id", part.data(), e, 1);
+  const std::size_t es = model.n_solids();
+  if (es > 0) {
+    std::vector<std::int64_t> solid_connectivity(8 * es), solid_part(es);
+    for (std::size_t i = 0; i < es; ++i) {
+      for (std::size_t k = 0; k < 8; ++k) solid_connectivity[8 * i + k] = model.solid_nodes[i][k];
+      solid_part[i] = model.parts[static_cast<std::size_t>(model.solid_part[i])].id;
+    }
+    write_dataset(mesh, "solid_connectivity", solid_connectivity.data(), es, 8);
+    write_dataset(mesh, "solid_id", model.solid_id.data(), es, 1);
+    write_dataset(mesh, "solid_part_id", solid_part.data(), es, 1);
+  }
   H5Gclose(mesh);
   H5Gclose(frames);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush");
@@ -175,6 +205,24 @@ void FieldOutput::write_frame(double time, const Domain& domain) {
     write_dataset(group, "plastic_strain_" + at, eps.data(), e, 1);
     write_dataset(group, "von_mises_" + at, vm.data(), e, 1);
     write_dataset(group, "stress_" + at, stress.data(), e, 3);
+  }
+  const std::size_t es = model.n_solids();
+  if (es > 0) {
+    std::vector<double> solid_eps(es), solid_vm(es), solid_stress(6 * es);
+    for (std::size_t i = 0; i < es; ++i) {
+      const SolidPointState& p = domain.solid_states()[i].point;
+      solid_eps[i] = p.plastic_strain;
+      const auto& sg = p.stress;
+      const double mean = (sg[0] + sg[1] + sg[2]) / 3.0;
+      solid_vm[i] = std::sqrt(1.5 * ((sg[0] - mean) * (sg[0] - mean) + (sg[1] - mean) * (sg[1] - mean) + (sg[2] - mean) * (sg[2] - mean) +
+                                     2.0 * (sg[3] * sg[3] + sg[4] * sg[4] + sg[5] * sg[5])));
+      // XDMF's Tensor6 order: xx, xy, xz, yy, yz, zz.
+      const double tensor6[6] = {sg[0], sg[3], sg[5], sg[1], sg[4], sg[2]};
+      for (std::size_t k = 0; k < 6; ++k) solid_stress[6 * i + k] = tensor6[k];
+    }
+    write_dataset(group, "solid_plastic_strain", solid_eps.data(), es, 1);
+    write_dataset(group, "solid_von_mises", solid_vm.data(), es, 1);
+    write_dataset(group, "solid_stress", solid_stress.data(), es, 6);
   }
   H5Gclose(group);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush");

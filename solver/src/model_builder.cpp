@@ -37,6 +37,7 @@ class Builder {
     for (const KeywordBlock& b : deck_.blocks()) first_pass(b);  // sets, curves, sections, materials
     resolve_yield_curves();
     shells();
+    solids();
     for (const KeywordBlock& b : deck_.blocks()) second_pass(b);  // parts, loads, controls, output
     link_parts();
     if (model_.end_time <= 0.0 && model_.end_cycle <= 0)
@@ -87,11 +88,28 @@ class Builder {
     return {deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0};
   }
 
+  void solids() {
+    const auto& s = deck_.mesh().solids;
+    model_.solid_id = s.id;
+    model_.solid_nodes.resize(s.size());
+    model_.solid_part.assign(s.size(), -1);
+    for (std::size_t e = 0; e < s.size(); ++e)
+      for (std::size_t k = 0; k < 8; ++k) {
+        const std::int64_t id = s.nodes[8 * e + k];
+        auto it = node_index_.find(id);
+        if (it == node_index_.end()) {
+          diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", numbered("n", k + 1),
+                             "solid " + std::to_string(s.id[e]) + ": node " + std::to_string(id) +
+                                 (id == 0 ? " (blank)" : "") + " does not exist");
+          model_.solid_nodes[e][k] = 0;
+          continue;
+        }
+        model_.solid_nodes[e][k] = it->second;
+      }
+  }
+
   void shells() {
     const auto& s = deck_.mesh().shells;
-    if (!deck_.mesh().solids.id.empty())
-      diagnostics_.error(block_of(keyword::MeshTable::solids, 0), "*ELEMENT_SOLID", "",
-                         "solid elements are not supported by the shell solver yet");
     model_.shell_id = s.id;
     model_.shell_nodes.resize(s.size());
     model_.shell_part.assign(s.size(), -1);
@@ -140,6 +158,7 @@ class Builder {
     else if (base == "SET_PART_LIST") part_set(b);
     else if (base == "DEFINE_CURVE") curve(b);
     else if (base == "SECTION_SHELL") section(b);
+    else if (base == "SECTION_SOLID") solid_section(b);
     else if (base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY") material(b);
     else if (base == "HOURGLASS") hourglass(b);
     else if (base == "CONTROL_SHELL") control_shell(b);
@@ -232,10 +251,23 @@ class Builder {
     if (thick && thick->real("nloc") != 0.0) error(b, *thick, "nloc", "reference-surface offsets (NLOC) are not supported");
     if (thick && thick->real("marea") != 0.0) error(b, *thick, "marea", "non-structural mass (MAREA) is not supported");
     model_.section_id.push_back(c.integer("secid"));
-    if (!section_index_.emplace(c.integer("secid"), static_cast<int>(model_.sections.size())).second)
+    if (solid_section_index_.count(c.integer("secid")) ||
+        !section_index_.emplace(c.integer("secid"), static_cast<int>(model_.sections.size())).second)
       error(b, c, "secid", "section " + std::to_string(c.integer("secid")) + " is defined twice");
     section_blocks_.push_back(&b);
     model_.sections.push_back(std::move(s));
+  }
+
+  void solid_section(const KeywordBlock& b) {
+    const CardRecord& c = *main_card(b);
+    const std::int64_t elform = c.integer("elform");
+    if (elform != 1)
+      error(b, c, "elform", "ELFORM=" + std::to_string(elform) + " is not supported: the solver has the one-point hexahedron (ELFORM=1)");
+    model_.solid_section_id.push_back(c.integer("secid"));
+    if (section_index_.count(c.integer("secid")) ||
+        !solid_section_index_.emplace(c.integer("secid"), static_cast<int>(model_.solid_sections.size())).second)
+      error(b, c, "secid", "section " + std::to_string(c.integer("secid")) + " is defined twice");
+    model_.solid_sections.emplace_back();
   }
 
   void material(const KeywordBlock& b) {
@@ -369,6 +401,7 @@ class Builder {
     else if (base == "DATABASE_BINARY_D3PLOT") model_.output.d3plot = b.cards.front().real("dt");
     else if (base == "DATABASE_HISTORY_NODE" || base == "DATABASE_HISTORY_NODE_SET") history(b, base.ends_with("_SET"));
     else if (base == "SET_NODE_LIST" || base == "SET_PART_LIST" || base == "DEFINE_CURVE" || base == "SECTION_SHELL" ||
+             base == "SECTION_SOLID" ||
              base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY" ||
              base == "HOURGLASS" ||
              base == "CONTROL_SHELL" || base == "CONTROL_HOURGLASS" || base == "ELEMENT_SHELL_THICKNESS") {
@@ -394,10 +427,13 @@ class Builder {
     std::unordered_map<std::int64_t, int> part_index;
     for (auto& [part, block, card] : pending_parts_) {
       auto section = section_index_.find(card->integer("secid"));
+      auto solid_section = solid_section_index_.find(card->integer("secid"));
       auto material = material_index_.find(card->integer("mid"));
-      if (section == section_index_.end())
-        error(*block, *card, "secid", "section " + std::to_string(card->integer("secid")) + " does not exist (or is not a *SECTION_SHELL)");
-      else part.section = section->second;
+      if (section != section_index_.end()) part.section = section->second;
+      else if (solid_section != solid_section_index_.end()) part.solid_section = solid_section->second;
+      else
+        error(*block, *card, "secid",
+              "section " + std::to_string(card->integer("secid")) + " does not exist (or is not a *SECTION_SHELL or *SECTION_SOLID)");
       if (material == material_index_.end())
         error(*block, *card, "mid", "material " + std::to_string(card->integer("mid")) + " does not exist (or is not supported)");
       else part.material = material->second;
@@ -419,6 +455,7 @@ class Builder {
       model_.sections[s].hourglass = default_hourglass_;  // QM = 0.1, viscous, unless *CONTROL_HOURGLASS says
       model_.sections[s].update_thickness = model_.thickness_update;
     }
+    for (SolidSection& s : model_.solid_sections) s.hourglass = default_hourglass_;
     link_contacts(part_index);
     // A part with its own *HOURGLASS gets its own copy of the section, so that parts sharing a
     // section keep their own coefficients.
@@ -431,6 +468,13 @@ class Builder {
         model_.section_id.push_back(model_.section_id[static_cast<std::size_t>(model_.parts[p].section)]);
         model_.parts[p].section = static_cast<int>(model_.sections.size());
         model_.sections.push_back(std::move(copy));
+      } else if (part_hourglass_[p] != 0 && model_.parts[p].solid_section >= 0) {
+        const PartHourglass& own = hourglass_[part_hourglass_[p]];
+        SolidSection copy{own.hourglass};
+        if (own.inherits_form) copy.hourglass.form = default_hourglass_.form;
+        model_.solid_section_id.push_back(model_.solid_section_id[static_cast<std::size_t>(model_.parts[p].solid_section)]);
+        model_.parts[p].solid_section = static_cast<int>(model_.solid_sections.size());
+        model_.solid_sections.push_back(copy);
       }
     const auto& shells = deck_.mesh().shells;
     for (std::size_t e = 0; e < model_.n_shells(); ++e) {
@@ -442,8 +486,25 @@ class Builder {
       }
       model_.shell_part[e] = it->second;
       const Part& part = model_.parts[static_cast<std::size_t>(it->second)];
+      if (part.solid_section >= 0)
+        diagnostics_.error(block_of(keyword::MeshTable::shells, e), "*ELEMENT_SHELL", "pid",
+                           "shell " + std::to_string(shells.id[e]) + ": part " + std::to_string(part.id) + " has a *SECTION_SOLID");
       if (model_.shell_thickness[e] == 0.0 && part.section >= 0)
         model_.shell_thickness[e] = model_.sections[static_cast<std::size_t>(part.section)].thickness;
+    }
+    const auto& solids = deck_.mesh().solids;
+    for (std::size_t e = 0; e < model_.n_solids(); ++e) {
+      auto it = part_index.find(solids.part[e]);
+      if (it == part_index.end()) {
+        diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", "pid",
+                           "solid " + std::to_string(solids.id[e]) + ": part " + std::to_string(solids.part[e]) + " does not exist");
+        continue;
+      }
+      model_.solid_part[e] = it->second;
+      const Part& part = model_.parts[static_cast<std::size_t>(it->second)];
+      if (part.section >= 0)
+        diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", "pid",
+                           "solid " + std::to_string(solids.id[e]) + ": part " + std::to_string(part.id) + " has a *SECTION_SHELL");
     }
   }
 
@@ -662,7 +723,7 @@ class Builder {
   const keyword::Deck& deck_;
   Diagnostics& diagnostics_;
   Model model_;
-  std::unordered_map<std::int64_t, int> node_index_, section_index_, material_index_, curve_index_;
+  std::unordered_map<std::int64_t, int> node_index_, section_index_, solid_section_index_, material_index_, curve_index_;
   std::unordered_map<std::int64_t, std::vector<int>> node_sets_;
   std::unordered_map<std::int64_t, std::vector<std::int64_t>> part_sets_;
   struct PartHourglass {

@@ -55,10 +55,23 @@ std::string duration(double seconds) {
   return buffer;
 }
 
+// "shell 12 (part 3)" or "solid 7 (part 2)" for an element in the numbering of
+// Domain::stable_time_step: shells first, then solids.
+std::string describe_element(const Model& model, int element) {
+  const auto e = static_cast<std::size_t>(std::max(element, 0));
+  const bool shell = e < model.n_shells();
+  const std::size_t i = shell ? e : e - model.n_shells();
+  if (!shell && i >= model.n_solids()) return "no element";
+  const Part& part = model.parts[static_cast<std::size_t>(shell ? model.shell_part[i] : model.solid_part[i])];
+  return std::string(shell ? "shell " : "solid ") + std::to_string(shell ? model.shell_id[i] : model.solid_id[i]) + " (part " +
+         std::to_string(part.id) + ")";
+}
+
 void write_summary(std::FILE* log, const Model& model, Domain& domain) {
   std::fprintf(log, "model: %s\n", model.title.c_str());
-  std::fprintf(log, "  nodes %zu, shells %zu, parts %zu, materials %zu, prescribed motions %zu\n", model.n_nodes(),
-               model.n_shells(), model.parts.size(), model.materials.size(), model.prescribed.size());
+  std::fprintf(log, "  nodes %zu, shells %zu, solids %zu, parts %zu, materials %zu, prescribed motions %zu\n",
+               model.n_nodes(), model.n_shells(), model.n_solids(), model.parts.size(), model.materials.size(),
+               model.prescribed.size());
   std::fprintf(log, "  total mass %.6g\n", domain.total_mass());
   for (std::size_t c = 0; c < model.contacts.size(); ++c)
     std::fprintf(log, "  contact %zu (automatic single surface): %zu parts, friction %.3g/%.3g\n", c + 1,
@@ -69,8 +82,8 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
   int controlling = -1;
   const double dt = domain.stable_time_step(&controlling);
   if (controlling >= 0)
-    std::fprintf(log, "  initial time step %.6g (TSSFAC %.3g applied), set by shell %lld\n", dt, model.time_step_scale,
-                 static_cast<long long>(model.shell_id[static_cast<std::size_t>(controlling)]));
+    std::fprintf(log, "  initial time step %.6g (TSSFAC %.3g applied), set by %s\n", dt, model.time_step_scale,
+                 describe_element(model, controlling).c_str());
   // The smallest element steps: where a mesh would gain most from a coarser element.
   std::vector<std::pair<double, std::size_t>> steps;
   std::vector<MaterialLaw> laws;
@@ -81,12 +94,17 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
     const Part& part = model.parts[static_cast<std::size_t>(model.shell_part[e])];
     steps.emplace_back(shell_bt_time_step(x, laws[static_cast<std::size_t>(part.material)]), e);
   }
+  for (std::size_t e = 0; e < model.n_solids(); ++e) {
+    std::array<Vec3, 8> x;
+    for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
+    const Part& part = model.parts[static_cast<std::size_t>(model.solid_part[e])];
+    steps.emplace_back(hex_time_step(x, laws[static_cast<std::size_t>(part.material)]), model.n_shells() + e);
+  }
   const std::size_t shown = std::min<std::size_t>(5, steps.size());
   std::partial_sort(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(shown), steps.end());
   for (std::size_t i = 0; i < shown; ++i)
-    std::fprintf(log, "  element step %.6g (before TSSFAC): shell %lld (part %lld)\n", steps[i].first,
-                 static_cast<long long>(model.shell_id[steps[i].second]),
-                 static_cast<long long>(model.parts[static_cast<std::size_t>(model.shell_part[steps[i].second])].id));
+    std::fprintf(log, "  element step %.6g (before TSSFAC): %s\n", steps[i].first,
+                 describe_element(model, static_cast<int>(steps[i].second)).c_str());
   std::fflush(log);
 }
 
@@ -138,12 +156,9 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     int controlling = -1;
     double dt = domain.stable_time_step(&controlling);
     if (!(dt > 1e-6 * first_dt)) {
-      const Part& part = model.parts[static_cast<std::size_t>(model.shell_part[static_cast<std::size_t>(std::max(controlling, 0))])];
       result.status = RunStatus::numerical_failure;
       result.message = "time step collapsed to " + std::to_string(dt) + " (initially " + std::to_string(first_dt) +
-                       ") at cycle " + std::to_string(domain.cycle()) + ", set by shell " +
-                       std::to_string(model.shell_id[static_cast<std::size_t>(std::max(controlling, 0))]) + " (part " +
-                       std::to_string(part.id) + ")";
+                       ") at cycle " + std::to_string(domain.cycle()) + ", set by " + describe_element(model, controlling);
       break;
     }
     if (model.end_time > 0 && t + dt > model.end_time) dt = model.end_time - t;
@@ -171,7 +186,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
       result.message = "energy balance broken at cycle " + std::to_string(domain.cycle()) + ", time " +
                        std::to_string(g.time) + ": kinetic + internal energy " + std::to_string(g.kinetic + g.internal + g.contact) +
                        " against " + std::to_string(reference) + " put in (unstable: is the time step too large?); the step "
-                       "was set by shell " + std::to_string(model.shell_id[static_cast<std::size_t>(std::max(controlling, 0))]);
+                       "was set by " + describe_element(model, controlling);
       break;
     }
     if (glstat && glstat_at.due(g.time)) {
@@ -229,7 +244,8 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   result.cycles = domain.cycle();
   result.end_time = domain.time();
   if (!options.quiet && terminal) progress << "\n";
-  const double element_cycles = static_cast<double>(model.n_shells()) * static_cast<double>(std::max<std::int64_t>(result.cycles, 1));
+  const double element_cycles =
+      static_cast<double>(model.n_shells() + model.n_solids()) * static_cast<double>(std::max<std::int64_t>(result.cycles, 1));
   std::fprintf(log.get(), "%s\n", result.status == RunStatus::normal              ? "normal termination"
                                   : result.status == RunStatus::numerical_failure ? ("numerical failure: " + result.message).c_str()
                                                                                    : ("output failure: " + result.message).c_str());

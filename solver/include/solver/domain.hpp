@@ -40,7 +40,8 @@ class Domain {
   explicit Domain(const Model& model);
 
   /// The largest stable step for the current geometry, TSSFAC included, and the element that sets
-  /// it. With mass scaling (DT2MS), adds the mass that keeps every element at its target step.
+  /// it (shells numbered first, then solids from n_shells on). With mass scaling (DT2MS), adds the
+  /// mass that keeps every shell at its target step (solids are not mass-scaled yet).
   double stable_time_step(int* controlling_element = nullptr);
   [[nodiscard]] const std::vector<ShellContact>& contacts() const { return contacts_; }
   /// True when every position, velocity, thickness and stress is finite (a frame can be written).
@@ -63,6 +64,7 @@ class Domain {
   [[nodiscard]] const std::vector<Vec3>& positions() const { return x_; }
   [[nodiscard]] const std::vector<Vec3>& velocities() const { return v_; }
   [[nodiscard]] const std::vector<ShellElementState>& element_states() const { return elements_; }
+  [[nodiscard]] const std::vector<HexState>& solid_states() const { return solid_states_; }
   [[nodiscard]] double total_mass() const;
   [[nodiscard]] double part_mass(int part) const;
   /// Reactions of the prescribed motions (in Model::prescribed order) and of the SPC nodes
@@ -90,7 +92,11 @@ class Domain {
   std::vector<std::size_t> corner_offset_, corners_;      // node -> element corners (4 e + k)
   std::vector<double> element_mass_;
   std::vector<Vec3> reaction_force_, reaction_moment_;  // per node, last step
-  BalancedBlocks element_blocks_;                       // the element loop's split over threads
+  BalancedBlocks element_blocks_, solid_blocks_;        // the element loops' split over threads
+  std::vector<HexState> solid_states_;
+  std::vector<HexForces> solid_forces_;                 // per hexahedron, last force evaluation
+  std::vector<double> solid_time_step_;                 // per hexahedron, scratch of stable_time_step()
+  std::vector<double> solid_mass_;                      // per hexahedron, rho V at the start
   std::vector<MaterialLaw> laws_;                    // one per material
   std::vector<Vec3> previous_reaction_force_, previous_reaction_moment_;
   std::vector<Reaction> reactions_;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/shell_bt.hpp"
+#include "solver/solid_hex.hpp"
 #include "solver/material.hpp"
 
 namespace solver {
@@ -25,8 +26,9 @@ struct Curve {
 struct Part {
   std::int64_t id = 0;
   std::string heading;
-  int section = -1;   ///< index into Model::sections
-  int material = -1;  ///< index into Model::materials
+  int section = -1;        ///< shell parts: index into Model::sections
+  int solid_section = -1;  ///< solid parts: index into Model::solid_sections
+  int material = -1;       ///< index into Model::materials
 };
 
 /// *BOUNDARY_PRESCRIBED_MOTION_NODE/SET on translational or rotational DOFs.
@@ -69,10 +71,16 @@ struct Model {
   std::vector<std::array<int, 4>> shell_nodes;  ///< node indices; N3 = N4 for triangles
   std::vector<int> shell_part;                  ///< part index
   std::vector<double> shell_thickness;          ///< initial thickness
+  // Solids: eight-node hexahedra (*ELEMENT_SOLID node order).
+  std::vector<std::int64_t> solid_id;
+  std::vector<std::array<int, 8>> solid_nodes;  ///< node indices
+  std::vector<int> solid_part;                  ///< part index
   // Properties.
   std::vector<Part> parts;
   std::vector<ShellSection> sections;
   std::vector<std::int64_t> section_id;
+  std::vector<SolidSection> solid_sections;
+  std::vector<std::int64_t> solid_section_id;
   std::vector<Material> materials;
   std::vector<std::int64_t> material_id;
   std::vector<Curve> curves;
@@ -91,6 +99,7 @@ struct Model {
 
   [[nodiscard]] std::size_t n_nodes() const { return node_id.size(); }
   [[nodiscard]] std::size_t n_shells() const { return shell_id.size(); }
+  [[nodiscard]] std::size_t n_solids() const { return solid_id.size(); }
 };
 
 }  // namespace solver

@@ -20,6 +20,11 @@ namespace solver {
 
 using Vec3 = Eigen::Vector3d;
 
+/// *SECTION_SOLID ELFORM = 1 with the part's hourglass control.
+struct SolidSection {
+  Hourglass hourglass;
+};
+
 /// What a hexahedron carries from cycle to cycle.
 struct HexState {
   SolidPointState point;                ///< stress, back stress, plastic strain at the centre

@@ -137,3 +137,27 @@ TEST(ModelBuilder, ControlShellAndHourglassApplyWhereTheyBelong) {
   EXPECT_FALSE(m.thickness_update);
   EXPECT_FALSE(one.update_thickness);
 }
+
+TEST(ModelBuilder, SolidsNeedASolidSectionOfElformOne) {
+  // Eight nodes of a unit cube (the fixture's four and four above), one hexahedron per part:
+  // part 1 has ELFORM 1 and builds; part 2 has ELFORM 2 (a fully integrated solid, not here);
+  // part 3 puts a solid on a shell section. Each error names its field.
+  const std::string upper = "*NODE\n       5             0.0             0.0             1.0\n"
+                            "       6             1.0             0.0             1.0\n"
+                            "       7             1.0             1.0             1.0\n"
+                            "       8             0.0             1.0             1.0\n";
+  const std::string materials = "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n";
+  const Built good = build(upper + "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n" +
+                           "*PART\nblock\n         1         1         1\n*SECTION_SOLID\n         1         1\n" + materials);
+  ASSERT_FALSE(good.diagnostics.has_errors()) << errors(good.diagnostics);
+  ASSERT_EQ(good.model.n_solids(), 1u);
+  EXPECT_EQ(good.model.parts.at(0).solid_section, 0);
+  EXPECT_EQ(good.model.solid_nodes.at(0)[6], 6);  // node 7, zero-based
+  const Built bad = build(upper + "*ELEMENT_SOLID\n       1       2       1       2       3       4       5       6       7       8\n" +
+                          "       2       3       1       2       3       4       5       6       7       8\n" +
+                          "*PART\nfull\n         2         2         1\n*SECTION_SOLID\n         2         2\n" +
+                          "*PART\nthin\n         3         3         1\n*SECTION_SHELL\n         3         2\n       1.0\n" + materials);
+  const std::string all = errors(bad.diagnostics);
+  EXPECT_NE(all.find("*SECTION_SOLID elform: ELFORM=2 is not supported"), std::string::npos) << all;
+  EXPECT_NE(all.find("solid 2: part 3 has a *SECTION_SHELL"), std::string::npos) << all;
+}
