@@ -227,22 +227,24 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     sum.internal += out.internal_power;
     sum.hourglass += out.hourglass_power;
   });
-  if (solid_powers.failed < model_.n_solids()) {
-    const std::size_t e = solid_powers.failed;
-    const HexForces& out = solid_forces_[e];
-    const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[e])];
-    failure = NumericalFailure{"solid " + std::to_string(model_.solid_id[e]) + " (part " + std::to_string(part.id) + ") " +
-                               (out.volume > 0.0 ? "produced a non-finite stress" : "inverted (volume " + std::to_string(out.volume) + ")") +
+  // The first element that failed, named with its part, the cycle and what happened.
+  auto failed = [&](const char* kind, std::int64_t id, int part, bool inverted, const char* measure, double value) {
+    failure = NumericalFailure{std::string(kind) + " " + std::to_string(id) + " (part " +
+                               std::to_string(model_.parts[static_cast<std::size_t>(part)].id) + ") " +
+                               (inverted ? std::string("inverted (") + measure + " " + std::to_string(value) + ")"
+                                         : std::string("produced a non-finite stress")) +
                                " at cycle " + std::to_string(cycle_) + ", time " + std::to_string(global_.time)};
-    return;
-  }
+  };
   if (powers.failed < model_.n_shells()) {
     const std::size_t e = powers.failed;
-    const ShellForces& out = element_forces_[e];
-    const Part& part = model_.parts[static_cast<std::size_t>(model_.shell_part[e])];
-    failure = NumericalFailure{"shell " + std::to_string(model_.shell_id[e]) + " (part " + std::to_string(part.id) + ") " +
-                               (out.area > 0.0 ? "produced a non-finite stress" : "inverted (area " + std::to_string(out.area) + ")") +
-                               " at cycle " + std::to_string(cycle_) + ", time " + std::to_string(global_.time)};
+    const double area = element_forces_[e].area;
+    failed("shell", model_.shell_id[e], model_.shell_part[e], !(area > 0.0), "area", area);
+    return;
+  }
+  if (solid_powers.failed < model_.n_solids()) {
+    const std::size_t e = solid_powers.failed;
+    const double volume = solid_forces_[e].volume;
+    failed("solid", model_.solid_id[e], model_.solid_part[e], !(volume > 0.0), "volume", volume);
     return;
   }
   const auto n_nodes = static_cast<std::ptrdiff_t>(x_.size());

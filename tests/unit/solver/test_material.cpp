@@ -15,20 +15,27 @@ namespace {
 
 constexpr double E = 210000.0, nu = 0.3, sigma0 = 200.0, Et = 2000.0;
 
-// One uniaxial-stress step: finds the lateral strain increment that keeps sigma_yy = 0 (secant),
-// then applies it. Returns nothing; `state` holds the new stress.
+// The lateral strain increment that makes `lateral_stress` vanish, by the secant method from the
+// elastic and the incompressible guesses.
+template <class Stress>
+double lateral_strain(double dxx, Stress&& lateral_stress) {
+  double a = -nu * dxx, fa = lateral_stress(a);
+  double b = -0.5 * dxx, fb = lateral_stress(b);
+  for (int i = 0; i < 60 && std::fabs(fb) > 1e-10; ++i) {
+    const double c = b - fb * (b - a) / (fb - fa);
+    a = b, fa = fb, b = c, fb = lateral_stress(b);
+  }
+  return b;
+}
+
+// One uniaxial-stress step: the lateral strain increment that keeps sigma_yy = 0, then applied;
+// `state` holds the new stress.
 void uniaxial_step(const Material& m, double dxx, ShellPointState& state) {
-  auto sigma_yy = [&](double dyy) {
+  const double b = lateral_strain(dxx, [&](double dyy) {
     ShellPointState trial = state;
     update_plane_stress(m, {dxx, dyy, 0.0}, trial);
     return trial.stress[1];
-  };
-  double a = -nu * dxx, fa = sigma_yy(a);
-  double b = -0.5 * dxx, fb = sigma_yy(b);
-  for (int i = 0; i < 60 && std::fabs(fb) > 1e-10; ++i) {
-    const double c = b - fb * (b - a) / (fb - fa);
-    a = b, fa = fb, b = c, fb = sigma_yy(b);
-  }
+  });
   update_plane_stress(m, {dxx, b, 0.0}, state);
 }
 
@@ -143,17 +150,11 @@ namespace {
 // One 3D uniaxial-stress step: the lateral strain increment (the same in y and z) that keeps
 // sigma_yy = sigma_zz = 0, found by the secant method, then applied.
 void uniaxial_solid_step(const MaterialLaw& law, double dxx, SolidPointState& state) {
-  auto sigma_yy = [&](double lateral) {
+  const double b = lateral_strain(dxx, [&](double lateral) {
     SolidPointState trial = state;
     update_solid(law, {dxx, lateral, lateral, 0.0, 0.0, 0.0}, trial);
     return trial.stress[1];
-  };
-  double a = -nu * dxx, fa = sigma_yy(a);
-  double b = -0.5 * dxx, fb = sigma_yy(b);
-  for (int i = 0; i < 60 && std::fabs(fb) > 1e-10; ++i) {
-    const double c = b - fb * (b - a) / (fb - fa);
-    a = b, fa = fb, b = c, fb = sigma_yy(b);
-  }
+  });
   update_solid(law, {dxx, b, b, 0.0, 0.0, 0.0}, state);
 }
 
