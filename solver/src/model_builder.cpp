@@ -476,35 +476,33 @@ class Builder {
         model_.parts[p].solid_section = static_cast<int>(model_.solid_sections.size());
         model_.solid_sections.push_back(copy);
       }
-    const auto& shells = deck_.mesh().shells;
+    link_elements(part_index, keyword::MeshTable::shells, model_.shell_part);
+    link_elements(part_index, keyword::MeshTable::solids, model_.solid_part);
     for (std::size_t e = 0; e < model_.n_shells(); ++e) {
-      auto it = part_index.find(shells.part[e]);
-      if (it == part_index.end()) {
-        diagnostics_.error(block_of(keyword::MeshTable::shells, e), "*ELEMENT_SHELL", "pid",
-                           "shell " + std::to_string(shells.id[e]) + ": part " + std::to_string(shells.part[e]) + " does not exist");
-        continue;
-      }
-      model_.shell_part[e] = it->second;
-      const Part& part = model_.parts[static_cast<std::size_t>(it->second)];
-      if (part.solid_section >= 0)
-        diagnostics_.error(block_of(keyword::MeshTable::shells, e), "*ELEMENT_SHELL", "pid",
-                           "shell " + std::to_string(shells.id[e]) + ": part " + std::to_string(part.id) + " has a *SECTION_SOLID");
-      if (model_.shell_thickness[e] == 0.0 && part.section >= 0)
-        model_.shell_thickness[e] = model_.sections[static_cast<std::size_t>(part.section)].thickness;
+      const int p = model_.shell_part[e];
+      if (p >= 0 && model_.shell_thickness[e] == 0.0 && model_.parts[static_cast<std::size_t>(p)].section >= 0)
+        model_.shell_thickness[e] = model_.sections[static_cast<std::size_t>(model_.parts[static_cast<std::size_t>(p)].section)].thickness;
     }
-    const auto& solids = deck_.mesh().solids;
-    for (std::size_t e = 0; e < model_.n_solids(); ++e) {
-      auto it = part_index.find(solids.part[e]);
+  }
+
+  // Each element's part, which must exist and have a section of the element's kind.
+  void link_elements(const std::unordered_map<std::int64_t, int>& part_index, keyword::MeshTable table, std::vector<int>& element_part) {
+    const bool shell = table == keyword::MeshTable::shells;
+    const auto& elements = shell ? deck_.mesh().shells : deck_.mesh().solids;
+    const std::string keyword = shell ? "*ELEMENT_SHELL" : "*ELEMENT_SOLID", kind = shell ? "shell " : "solid ";
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+      auto it = part_index.find(elements.part[e]);
       if (it == part_index.end()) {
-        diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", "pid",
-                           "solid " + std::to_string(solids.id[e]) + ": part " + std::to_string(solids.part[e]) + " does not exist");
+        diagnostics_.error(block_of(table, e), keyword, "pid",
+                           kind + std::to_string(elements.id[e]) + ": part " + std::to_string(elements.part[e]) + " does not exist");
         continue;
       }
-      model_.solid_part[e] = it->second;
+      element_part[e] = it->second;
       const Part& part = model_.parts[static_cast<std::size_t>(it->second)];
-      if (part.section >= 0)
-        diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", "pid",
-                           "solid " + std::to_string(solids.id[e]) + ": part " + std::to_string(part.id) + " has a *SECTION_SHELL");
+      if ((shell ? part.solid_section : part.section) >= 0)
+        diagnostics_.error(block_of(table, e), keyword, "pid",
+                           kind + std::to_string(elements.id[e]) + ": part " + std::to_string(part.id) + " has a " +
+                               (shell ? "*SECTION_SOLID" : "*SECTION_SHELL"));
     }
   }
 
