@@ -157,6 +157,7 @@ std::vector<KeywordSchema> builtin_schemas() {
                        optional_card("dt2msf:r dt2mslc:i imscl:i unused1:i unused2:i rmscl:r=0 emscl:r=0 ihdo:i=0"),
                        optional_card("rmavg:r igado:i=0 dtusr:r dtdynv:i")}));
   k.push_back(keyword("CONTROL_HOURGLASS", {}, {card("ihq:i=1 qh:r=0.1")}));
+  k.push_back(keyword("CONTROL_BULK_VISCOSITY", {}, {card("q1:r=1.5 q2:r=0.06 type:i=1 btype:i=0 tstype:i=0")}));
   k.push_back(keyword(
       "CONTROL_SHELL", {},
       {card("wrpang:r=20 esort:i=0 irnxx:i=-1 istupd:i=0 theory:i=2 bwc:i=2 miter:i=1 proj:i=0"),

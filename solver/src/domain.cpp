@@ -178,7 +178,9 @@ double Domain::stable_time_step(int* controlling_element) {
       std::array<Vec3, 8> corners;
       for (std::size_t k = 0; k < 8; ++k) corners[k] = x_[static_cast<std::size_t>(model_.solid_nodes[h][k])];
       const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[h])];
-      step = solid_time_step_[h] = hex_time_step(corners, laws_[static_cast<std::size_t>(part.material)]);
+      step = solid_time_step_[h] = hex_time_step(corners, laws_[static_cast<std::size_t>(part.material)],
+                                                 model_.solid_sections[static_cast<std::size_t>(part.solid_section)],
+                                                 solid_states_[h].volumetric_rate);
     }
     if (step < m.dt) m = {step, static_cast<int>(e)};
   });
@@ -222,7 +224,7 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[e])];
     HexForces& out = solid_forces_[e];
     hex_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
-               model_.solid_sections[static_cast<std::size_t>(part.solid_section)].hourglass, solid_states_[e], out);
+               model_.solid_sections[static_cast<std::size_t>(part.solid_section)], solid_states_[e], out);
     if (!(out.volume > 0.0) || !std::isfinite(out.internal_power)) sum.failed = std::min(sum.failed, e);
     sum.internal += out.internal_power;
     sum.hourglass += out.hourglass_power;

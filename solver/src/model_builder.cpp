@@ -162,7 +162,12 @@ class Builder {
     else if (base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY") material(b);
     else if (base == "HOURGLASS") hourglass(b);
     else if (base == "CONTROL_SHELL") control_shell(b);
-    else if (base == "CONTROL_HOURGLASS") {
+    else if (base == "CONTROL_BULK_VISCOSITY") {
+      const CardRecord& c = b.cards.front();
+      bulk_quadratic_ = c.real("q1"), bulk_linear_ = c.real("q2");
+      if (c.integer("type") != 1 && c.integer("type") != 0)
+        diagnostics_.warning(at(b, c), label(b), "type", "TYPE=" + std::to_string(c.integer("type")) + ": runs as the standard form (1) on solids");
+    } else if (base == "CONTROL_HOURGLASS") {
       const CardRecord& c = b.cards.front();
       default_hourglass_ = {hourglass_form(b, c, "ihq", HourglassForm::viscous), c.real("qh")};
     }
@@ -403,7 +408,7 @@ class Builder {
     else if (base == "SET_NODE_LIST" || base == "SET_PART_LIST" || base == "DEFINE_CURVE" || base == "SECTION_SHELL" ||
              base == "SECTION_SOLID" ||
              base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY" ||
-             base == "HOURGLASS" ||
+             base == "HOURGLASS" || base == "CONTROL_BULK_VISCOSITY" ||
              base == "CONTROL_SHELL" || base == "CONTROL_HOURGLASS" || base == "ELEMENT_SHELL_THICKNESS") {
       // read in the first pass
     } else if (ignorable(b.name)) {
@@ -455,7 +460,8 @@ class Builder {
       model_.sections[s].hourglass = default_hourglass_;  // QM = 0.1, viscous, unless *CONTROL_HOURGLASS says
       model_.sections[s].update_thickness = model_.thickness_update;
     }
-    for (SolidSection& s : model_.solid_sections) s.hourglass = default_hourglass_;
+    for (SolidSection& s : model_.solid_sections)
+      s.hourglass = default_hourglass_, s.bulk_quadratic = bulk_quadratic_, s.bulk_linear = bulk_linear_;
     link_contacts(part_index);
     // A part with its own *HOURGLASS gets its own copy of the section, so that parts sharing a
     // section keep their own coefficients.
@@ -470,7 +476,8 @@ class Builder {
         model_.sections.push_back(std::move(copy));
       } else if (part_hourglass_[p] != 0 && model_.parts[p].solid_section >= 0) {
         const PartHourglass& own = hourglass_[part_hourglass_[p]];
-        SolidSection copy{own.hourglass};
+        SolidSection copy = model_.solid_sections[static_cast<std::size_t>(model_.parts[p].solid_section)];
+        copy.hourglass = own.hourglass;
         if (own.inherits_form) copy.hourglass.form = default_hourglass_.form;
         model_.solid_section_id.push_back(model_.solid_section_id[static_cast<std::size_t>(model_.parts[p].solid_section)]);
         model_.parts[p].solid_section = static_cast<int>(model_.solid_sections.size());
@@ -737,6 +744,7 @@ class Builder {
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;
   Hourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1
+  double bulk_quadratic_ = 1.5, bulk_linear_ = 0.06;  // *CONTROL_BULK_VISCOSITY Q1, Q2
 };
 
 }  // namespace

@@ -108,8 +108,9 @@ std::array<std::array<double, 8>, 4> hex_hourglass_vectors(const std::array<Vec3
   return hourglass_vectors(x, b, volume / 3.0);
 }
 
-void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const Hourglass& hourglass, HexState& state,
+void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const SolidSection& section, HexState& state,
                 HexForces& out) {
+  const Hourglass& hourglass = section.hourglass;
   for (auto& f : out.force) f.setZero();
   out.internal_power = out.hourglass_power = 0.0;
   const auto b = hex_volume_gradient(nodes.x);
@@ -135,7 +136,17 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
   std::array<double, 6> mid;
   for (std::size_t k = 0; k < 6; ++k) mid[k] = 0.5 * (before[k] + p.stress[k]);
   out.internal_power = volume * contract(mid, increment);  // the spin does no work
-  const Tensor s = tensor(p.stress);
+  // Bulk viscosity: a pressure against fast compression, not part of the stored stress; its work
+  // is dissipated (counted in the internal energy, as LS-DYNA does).
+  const double rate = D.trace();
+  state.volumetric_rate = rate;
+  double q = 0.0;
+  if (rate < 0.0) {
+    const double l = std::cbrt(volume);
+    q = law.density * l * (section.bulk_quadratic * l * rate * rate - section.bulk_linear * law.dilatational_wave_speed * rate);
+    out.internal_power -= q * rate * volume * dt;
+  }
+  const Tensor s = tensor(p.stress) - q * Tensor::Identity();
   for (std::size_t i = 0; i < 8; ++i) out.force[i] = s * b[i];
 
   // Hourglass: rates of the four modes, resisted by the viscous or the stiffness form.
@@ -167,6 +178,11 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
 }
 
 double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law) {
+  return hex_time_step(x, law, SolidSection{Hourglass{}, 0.0, 0.0}, 0.0);
+}
+
+double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law, const SolidSection& section,
+                     double volumetric_rate) {
   static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   double largest = 0.0;
   for (const auto& f : faces) {
@@ -174,7 +190,9 @@ double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law) {
     const Vec3 d2 = x[static_cast<std::size_t>(f[3])] - x[static_cast<std::size_t>(f[1])];
     largest = std::max(largest, 0.5 * d1.cross(d2).norm());
   }
-  return hex_volume(x) / largest / law.dilatational_wave_speed;
+  const double l = hex_volume(x) / largest, c = law.dilatational_wave_speed;
+  const double Q = section.bulk_linear * c + (volumetric_rate < 0.0 ? section.bulk_quadratic * l * -volumetric_rate : 0.0);
+  return l / (Q + std::sqrt(Q * Q + c * c));
 }
 
 }  // namespace solver

@@ -425,19 +425,19 @@ TEST(ShellRun, ResultsDoNotDependOnTheThreadCount) {
 // uniaxial, fixed at z = 0 and pushed at z = 60 mm with 1 mm/ms from t = 0: a compression wave
 // runs down at the dilatational speed c_d = sqrt((lambda + 2 mu) / rho) = 6001 mm/ms with
 // sigma_zz = -rho c_d v behind it (47.1 MPa). At 5 microseconds the front is 30 mm in.
-TEST(SolidRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
+// `bulk_viscosity` is the *CONTROL_BULK_VISCOSITY card (empty: LS-DYNA's defaults).
+std::vector<double> column_stress_after_5us(const std::string& bulk_viscosity) {
   const double v0 = 1.0, rho_s = 7.85e-3, E_s = 210000.0, nu_s = 0.3;
   const int n = 60;
-  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n*NODE\n";
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + bulk_viscosity + "*NODE\n";
   for (int k = 0; k <= n; ++k)
     for (int c = 0; c < 4; ++c)
       d += ifield(4 * k + c + 1, 8) + field(c == 1 || c == 2 ? 1.0 : 0.0, 16) + field(c >= 2 ? 1.0 : 0.0, 16) + field(k, 16) + "\n";
   d += "*ELEMENT_SOLID\n";
-  const int order[4] = {0, 1, 2, 3};
   for (int k = 0; k < n; ++k) {
     d += ifield(k + 1, 8) + ifield(1, 8);
     for (int face = 0; face < 2; ++face)
-      for (int c : order) d += ifield(4 * (k + face) + c + 1, 8);
+      for (int c = 0; c < 4; ++c) d += ifield(4 * (k + face) + c + 1, 8);
     d += "\n";
   }
   d += "*PART\ncolumn\n" + ifield(1) + ifield(1) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
@@ -452,34 +452,49 @@ TEST(SolidRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
   d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(3) + ifield(3) + ifield(0) + ifield(1) + field(-v0) + "\n";
   d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(1.0, 20) + "\n" + field(10.0, 20) + field(1.0, 20) + "\n*END\n";
   const Model model = build(d);
-  ASSERT_EQ(model.n_solids(), 60u);
+  EXPECT_EQ(model.n_solids(), 60u);
   Domain domain(model);
-  while (domain.time() < 5e-3) {
+  while (domain.time() < 5e-3 - 1e-12) {
     const double dt = std::min(domain.stable_time_step(), 5e-3 - domain.time());
-    ASSERT_FALSE(domain.step(dt).has_value());
-    if (dt < 1e-12) break;
+    EXPECT_FALSE(domain.step(dt).has_value());
   }
+  std::vector<double> szz;
+  for (const HexState& h : domain.solid_states()) szz.push_back(h.point.stress[2]);
+  return szz;
+}
+
+TEST(SolidRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
+  const double rho_s = 7.85e-3, E_s = 210000.0, nu_s = 0.3;
   const double lambda = E_s * nu_s / ((1 + nu_s) * (1 - 2 * nu_s)), mu = E_s / (2 * (1 + nu_s));
-  const double c_d = std::sqrt((lambda + 2 * mu) / rho_s), expected = -rho_s * c_d * v0;
-  // Element k spans z = k..k+1 (k from 0); the front is at z = 60 - c_d t = 30.
-  double behind = 0.0, ahead = 0.0;
-  for (int k = 35; k < 55; ++k) behind += domain.solid_states()[static_cast<std::size_t>(k)].point.stress[2] / 20.0;
-  for (int k = 0; k < 25; ++k) ahead = std::max(ahead, std::fabs(domain.solid_states()[static_cast<std::size_t>(k)].point.stress[2]));
-  // The mean over 20 mm behind the front, past the discrete front's ringing: 3 %.
-  EXPECT_NEAR(behind / expected, 1.0, 0.03) << behind << " against " << expected;
-  // Ahead of the front (over 5 mm from it) nothing has arrived yet: the lumped-mass front has a
-  // precursor of a few elements, below 3 % of the stress 5 mm and more ahead.
-  EXPECT_LT(ahead, 0.03 * std::fabs(expected));
-  // The front: where the stress, read at the element centres and interpolated between them,
-  // first reaches half of rho c v coming up from the undisturbed end. The distance it has run,
-  // against c_d t: within 3 % (the discrete front starts about one step late).
-  double front = 0.0;
-  for (std::size_t k = 0; k + 1 < static_cast<std::size_t>(n); ++k) {
-    const double a = domain.solid_states()[k].point.stress[2], b = domain.solid_states()[k + 1].point.stress[2];
-    if (a > 0.5 * expected && b <= 0.5 * expected) {
-      front = static_cast<double>(k) + 0.5 + (0.5 * expected - a) / (b - a);
-      break;
-    }
+  const double c_d = std::sqrt((lambda + 2 * mu) / rho_s), expected = -rho_s * c_d * 1.0;
+  double overshoot[2] = {0.0, 0.0};
+  int run = 0;
+  for (const std::string& bulk : {std::string(), "*CONTROL_BULK_VISCOSITY\n" + field(0.0) + field(0.0) + "\n"}) {
+    const std::vector<double> szz = column_stress_after_5us(bulk);
+    // Element k spans z = k..k+1; the front is at z = 60 - c_d t = 30.
+    double behind = 0.0, ahead = 0.0;
+    for (std::size_t k = 35; k < 55; ++k) behind += szz[k] / 20.0;
+    for (std::size_t k = 25; k < 60; ++k) overshoot[run] = std::max(overshoot[run], szz[k] / expected);
+    for (std::size_t k = 0; k < 25; ++k) ahead = std::max(ahead, std::fabs(szz[k]));
+    // The mean over 20 mm behind the front, past the discrete front's ringing: 3 %.
+    EXPECT_NEAR(behind / expected, 1.0, 0.03) << behind << " against " << expected;
+    // Ahead of the front (5 mm and more from it) nothing has arrived yet: the lumped-mass front
+    // has a precursor of a few elements, below 3 % of the stress there.
+    EXPECT_LT(ahead, 0.03 * std::fabs(expected));
+    // The front: where the stress, read at the element centres and interpolated between them,
+    // first reaches half of rho c v coming up from the undisturbed end. The distance it has run,
+    // against c_d t: within 3 % (the discrete front starts about one step late).
+    double front = 0.0;
+    for (std::size_t k = 0; k + 1 < szz.size(); ++k)
+      if (szz[k] > 0.5 * expected && szz[k + 1] <= 0.5 * expected) {
+        front = static_cast<double>(k) + 0.5 + (0.5 * expected - szz[k]) / (szz[k + 1] - szz[k]);
+        break;
+      }
+    EXPECT_NEAR((60.0 - front) / (c_d * 5e-3), 1.0, 0.03) << "front at z = " << front;
+    ++run;
   }
-  EXPECT_NEAR((60.0 - front) / (c_d * 5e-3), 1.0, 0.03) << "front at z = " << front;
+  // The bulk viscosity damps the ringing behind the front: the peak is 0.5 % over rho c v with
+  // LS-DYNA's Q1 = 1.5, Q2 = 0.06, and 25 % over without it (Gibbs ringing of the lumped mesh).
+  EXPECT_LT(overshoot[0], 1.05);
+  EXPECT_GT(overshoot[1], 1.15);
 }

@@ -23,11 +23,15 @@ using Vec3 = Eigen::Vector3d;
 /// *SECTION_SOLID ELFORM = 1 with the part's hourglass control.
 struct SolidSection {
   Hourglass hourglass;
+  /// Bulk viscosity (*CONTROL_BULK_VISCOSITY): in compression the pressure gains
+  /// q = rho l (Q1 l e_kk^2 - Q2 c e_kk), l = V^(1/3), e_kk the volumetric strain rate.
+  double bulk_quadratic = 1.5, bulk_linear = 0.06;  ///< Q1, Q2 (LS-DYNA's defaults)
 };
 
 /// What a hexahedron carries from cycle to cycle.
 struct HexState {
   SolidPointState point;                ///< stress, back stress, plastic strain at the centre
+  double volumetric_rate = 0.0;         ///< e_kk of the last step (for the step with bulk viscosity)
   /// Stiffness form: the resultant of each of the 4 modes (Eigen vectors need explicit zeros).
   std::array<Vec3, 4> hourglass = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
 };
@@ -60,10 +64,15 @@ std::array<std::array<double, 8>, 4> hex_hourglass_vectors(const std::array<Vec3
 ///    k = QM (lambda + 2 mu) (sum_I b_I . b_I) / (8 V), IHQ 4-5.
 /// Precondition: a non-degenerate hexahedron. An inverted element (V <= 0) is reported through
 /// `forces.volume` and its state is left unchanged.
-void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const Hourglass& hourglass, HexState& state,
+void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const SolidSection& section, HexState& state,
                 HexForces& forces);
 
-/// The stable step: V / (largest face area) / c, c = sqrt((lambda + 2 mu) / rho).
+/// The stable step: l / (Q + sqrt(Q^2 + c^2)) with l = V / (largest face area), c = sqrt((lambda
+/// + 2 mu) / rho) and the bulk viscosity's Q = Q2 c + Q1 l |e_kk| in compression (LS-DYNA's form;
+/// Q1 = Q2 = 0 gives l / c).
+double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law, const SolidSection& section,
+                     double volumetric_rate);
+/// Without bulk viscosity: l / c.
 double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law);
 
 }  // namespace solver

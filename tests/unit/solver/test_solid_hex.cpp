@@ -50,6 +50,9 @@ double gauss_volume(const std::array<Vec3, 8>& x) {
 
 MaterialLaw elastic() { return material_law(ElasticMaterial{rho, E, nu}); }
 
+// QM = 0.1 in the given form and no bulk viscosity: the tests below look at one thing at a time.
+SolidSection no_bulk_viscosity(HourglassForm form) { return SolidSection{Hourglass{form, 0.1}, 0.0, 0.0}; }
+
 }  // namespace
 
 TEST(SolidHex, VolumeAndItsGradientAreExact) {
@@ -99,7 +102,7 @@ TEST(SolidHex, PatchTestLinearVelocityGivesTheExactStress) {
   const double dt = 1e-3;
   for (HourglassForm form : {HourglassForm::viscous, HourglassForm::stiffness}) {
     state = HexState{};
-    hex_forces(n, dt, law, Hourglass{form, 0.1}, state, f);
+    hex_forces(n, dt, law, no_bulk_viscosity(form), state, f);
     const Eigen::Matrix3d d = 0.5 * (G + G.transpose()) * dt;
     const double lambda = law.lambda, mu = law.shear_modulus;
     const Eigen::Matrix3d expected = lambda * d.trace() * Eigen::Matrix3d::Identity() + 2.0 * mu * d;
@@ -133,7 +136,7 @@ TEST(SolidHex, JaumannRateTurnsTheStressWithARigidRotation) {
   for (int k = 0; k < steps; ++k) {
     const Vec3 centre = 0.125 * (n.x[0] + n.x[1] + n.x[2] + n.x[3] + n.x[4] + n.x[5] + n.x[6] + n.x[7]);
     for (std::size_t i = 0; i < 8; ++i) n.v[i] = Vec3(0, 0, omega).cross(n.x[i] - centre);
-    hex_forces(n, dt, law, Hourglass{}, state, f);
+    hex_forces(n, dt, law, no_bulk_viscosity(HourglassForm::viscous), state, f);
     const Eigen::AngleAxisd turn(omega * dt, Vec3::UnitZ());  // move the nodes rigidly
     for (std::size_t i = 0; i < 8; ++i) n.x[i] = centre + turn * (n.x[i] - centre);
   }
@@ -164,7 +167,7 @@ ModeRun run_hourglass_mode(HourglassForm form, double L, double horizon, double 
   HexState state;
   HexForces f;
   for (double t = 0.0; t < horizon - 0.5 * dt; t += dt) {
-    hex_forces(n, dt, law, Hourglass{form, 0.1}, state, f);
+    hex_forces(n, dt, law, no_bulk_viscosity(form), state, f);
     run.hourglass_energy += f.hourglass_power;
     const double before = n.v[0].x();
     for (std::size_t i = 0; i < 8; ++i) n.v[i] -= dt / mass * f.force[i], n.x[i] += dt * n.v[i];
@@ -215,7 +218,7 @@ TEST(SolidHex, FreeMotionConservesEnergy) {
   HexForces f;
   double internal = 0.0, worst = 0.0;
   for (int step = 0; step < 4000; ++step) {
-    hex_forces(n, dt, law, Hourglass{HourglassForm::stiffness, 0.1}, state, f);
+    hex_forces(n, dt, law, no_bulk_viscosity(HourglassForm::stiffness), state, f);
     internal += f.internal_power;
     double kinetic = 0.0;
     for (std::size_t i = 0; i < 8; ++i) {
@@ -230,9 +233,35 @@ TEST(SolidHex, FreeMotionConservesEnergy) {
   EXPECT_LT(worst, 1e-6);
 }
 
+TEST(SolidHex, BulkViscosityResistsCompressionOnly) {
+  // A cube of side 2 squeezed uniformly, v = -r x: e_kk = -3 r. The bulk viscosity adds the
+  // pressure q = rho l (Q1 l e_kk^2 - Q2 c e_kk) with l = V^(1/3) to the forces, dissipates
+  // q |e_kk| V dt, and nothing at all in expansion.
+  const MaterialLaw law = elastic();
+  const double r = 5.0, dt = 1e-5;
+  for (double sign : {1.0, -1.0}) {
+    HexNodes n;
+    n.x = cube(2.0);
+    for (std::size_t i = 0; i < 8; ++i) n.v[i] = -sign * r * (n.x[i] - Vec3::Constant(1.0));
+    HexState with, without;
+    HexForces f_with, f_without;
+    hex_forces(n, dt, law, SolidSection{}, with, f_with);  // LS-DYNA's Q1 = 1.5, Q2 = 0.06
+    hex_forces(n, dt, law, no_bulk_viscosity(HourglassForm::viscous), without, f_without);
+    const double rate = -sign * 3.0 * r, l = 2.0, V = 8.0;
+    const double q = rate < 0.0 ? rho * l * (1.5 * l * rate * rate - 0.06 * law.dilatational_wave_speed * rate) : 0.0;
+    EXPECT_NEAR(f_with.internal_power - f_without.internal_power, -q * rate * V * dt, 1e-9 * std::fabs(q * rate * V * dt) + 1e-15);
+    const auto b = hex_volume_gradient(n.x);
+    for (std::size_t i = 0; i < 8; ++i) EXPECT_LT((f_with.force[i] - f_without.force[i] + q * b[i]).norm(), 1e-9 * (q + 1.0));
+    EXPECT_EQ(with.volumetric_rate, rate);
+  }
+}
+
 TEST(SolidHex, TimeStepOfACubeIsItsSideOverTheWaveSpeed) {
   const MaterialLaw law = elastic();
   EXPECT_NEAR(hex_time_step(cube(3.0), law), 3.0 / law.dilatational_wave_speed, 1e-15);
   // sqrt((lambda + 2 mu) / rho) for steel: 6001 m/s = 6001 mm/ms.
   EXPECT_NEAR(law.dilatational_wave_speed, 6001.0, 1.0);
+  // With bulk viscosity at rest: l / (Q + sqrt(Q^2 + c^2)), Q = 0.06 c, 5.8 % shorter.
+  const double c = law.dilatational_wave_speed;
+  EXPECT_NEAR(hex_time_step(cube(3.0), law, SolidSection{}, 0.0), 3.0 / (0.06 * c + std::sqrt(0.0036 * c * c + c * c)), 1e-15);
 }
