@@ -178,7 +178,10 @@ double Domain::stable_time_step(int* controlling_element) {
       std::array<Vec3, 8> corners;
       for (std::size_t k = 0; k < 8; ++k) corners[k] = x_[static_cast<std::size_t>(model_.solid_nodes[h][k])];
       const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[h])];
-      step = solid_time_step_[h] = hex_time_step(corners, laws_[static_cast<std::size_t>(part.material)],
+      // The volume of the last force evaluation, one step old: what the step needs to the
+      // accuracy a stability estimate has, at a fraction of the cost.
+      const double volume = cycle_ > 0 ? solid_forces_[h].volume : hex_volume(corners);
+      step = solid_time_step_[h] = hex_time_step(corners, volume, laws_[static_cast<std::size_t>(part.material)],
                                                  model_.solid_sections[static_cast<std::size_t>(part.solid_section)],
                                                  solid_states_[h].volumetric_rate);
     }

@@ -98,7 +98,7 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
     std::array<Vec3, 8> x;
     for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
     const Part& part = model.parts[static_cast<std::size_t>(model.solid_part[e])];
-    steps.emplace_back(hex_time_step(x, laws[static_cast<std::size_t>(part.material)],
+    steps.emplace_back(hex_time_step(x, hex_volume(x), laws[static_cast<std::size_t>(part.material)],
                                      model.solid_sections[static_cast<std::size_t>(part.solid_section)], 0.0),
                        model.n_shells() + e);
   }

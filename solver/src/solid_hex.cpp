@@ -18,13 +18,18 @@ constexpr double sz[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
 
 // V = sum c_IJK x_I y_J z_K with c_IJK = integral over the cube of det[grad N_I, grad N_J,
 // grad N_K]: the integrand has degree two in each coordinate, so 2 x 2 x 2 Gauss points give it
-// exactly. Computed once; about a third of the 512 coefficients are nonzero.
+// exactly. c changes sign when two indices swap, so dV/dx_I = sum_{J<K} c_IJK (x_J x x_K): the 28
+// cross products of node pairs, shared by all nodes, and a short sum per node. Computed once.
 struct VolumeTerm {
-  std::uint8_t i, j, k;
+  std::uint8_t pair;  // index of (J, K), J < K, into the 28 pairs
   double c;
 };
-const std::vector<VolumeTerm>& volume_terms() {
-  static const std::vector<VolumeTerm> terms = [] {
+struct VolumeForm {
+  std::array<std::array<std::uint8_t, 2>, 28> pairs;
+  std::array<std::vector<VolumeTerm>, 8> terms;  // per node I
+};
+const VolumeForm& volume_form() {
+  static const VolumeForm form = [] {
     const double g = 1.0 / std::sqrt(3.0);
     double c[8][8][8] = {};
     for (double xi : {-g, g})
@@ -38,15 +43,17 @@ const std::vector<VolumeTerm>& volume_terms() {
             for (int j = 0; j < 8; ++j)
               for (int k = 0; k < 8; ++k) c[i][j][k] += grad[i].dot(grad[j].cross(grad[k]));  // unit weights
         }
-    std::vector<VolumeTerm> list;
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 8; ++j)
-        for (int k = 0; k < 8; ++k)
-          if (std::fabs(c[i][j][k]) > 1e-14)
-            list.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j), static_cast<std::uint8_t>(k), c[i][j][k]});
-    return list;
+    VolumeForm f;
+    std::uint8_t p = 0;
+    for (std::uint8_t j = 0; j < 8; ++j)
+      for (std::uint8_t k = j + 1; k < 8; ++k, ++p) {
+        f.pairs[p] = {j, k};
+        for (int i = 0; i < 8; ++i)
+          if (std::fabs(c[i][j][k]) > 1e-14) f.terms[static_cast<std::size_t>(i)].push_back({p, c[i][j][k]});
+      }
+    return f;
   }();
-  return terms;
+  return form;
 }
 
 using Tensor = Eigen::Matrix3d;
@@ -66,13 +73,17 @@ double contract(const std::array<double, 6>& s, const std::array<double, 6>& d) 
 }  // namespace
 
 std::array<Vec3, 8> hex_volume_gradient(const std::array<Vec3, 8>& x) {
+  const VolumeForm& form = volume_form();
+  // Relative to node 1: b_I does not depend on the origin, and smaller numbers lose less.
+  std::array<Vec3, 8> r;
+  for (std::size_t i = 0; i < 8; ++i) r[i] = x[i] - x[0];
+  std::array<Vec3, 28> cross;
+  for (std::size_t p = 0; p < 28; ++p) cross[p] = r[form.pairs[p][0]].cross(r[form.pairs[p][1]]);
   std::array<Vec3, 8> b;
-  for (auto& v : b) v.setZero();
-  // dV/dx_I = sum c_IJK y_J z_K, and cyclically for y (z, x) and z (x, y): c is unchanged by
-  // cyclic permutations of its indices.
-  for (const VolumeTerm& t : volume_terms()) {
-    const Vec3 &xj = x[t.j], &xk = x[t.k];
-    b[t.i] += t.c * Vec3(xj.y() * xk.z(), xj.z() * xk.x(), xj.x() * xk.y());
+  for (std::size_t i = 0; i < 8; ++i) {
+    Vec3 sum = Vec3::Zero();
+    for (const VolumeTerm& t : form.terms[i]) sum += t.c * cross[t.pair];
+    b[i] = sum;
   }
   return b;
 }
@@ -178,10 +189,10 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
 }
 
 double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law) {
-  return hex_time_step(x, law, SolidSection{Hourglass{}, 0.0, 0.0}, 0.0);
+  return hex_time_step(x, hex_volume(x), law, SolidSection{Hourglass{}, 0.0, 0.0}, 0.0);
 }
 
-double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law, const SolidSection& section,
+double hex_time_step(const std::array<Vec3, 8>& x, double volume, const MaterialLaw& law, const SolidSection& section,
                      double volumetric_rate) {
   static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   double largest = 0.0;
@@ -190,7 +201,7 @@ double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law, const
     const Vec3 d2 = x[static_cast<std::size_t>(f[3])] - x[static_cast<std::size_t>(f[1])];
     largest = std::max(largest, 0.5 * d1.cross(d2).norm());
   }
-  const double l = hex_volume(x) / largest, c = law.dilatational_wave_speed;
+  const double l = volume / largest, c = law.dilatational_wave_speed;
   const double Q = section.bulk_linear * c + (volumetric_rate < 0.0 ? section.bulk_quadratic * l * -volumetric_rate : 0.0);
   return l / (Q + std::sqrt(Q * Q + c * c));
 }

@@ -3,6 +3,7 @@
 #   build/bin/bench_read_mesh            (N = 1,000,000: about 154 MB written to the temp dir)
 #   build/bin/bench_numbers              (Google Benchmark: parse_real / parse_integer)
 #   build/bin/bench_shell_crush          (52,000-shell tube crush, 1 and 2 threads, cost split)
+#   build/bin/bench_hex_block            (64,000 one-point hexahedra compressed, 1 and 2 threads)
 if(NOT TWOSCALE_BENCHMARKS)
   return()
 endif()
@@ -12,6 +13,9 @@ target_link_libraries(bench_read_mesh PRIVATE keyword)
 
 add_executable(bench_shell_crush bench_shell_crush.cpp)
 target_link_libraries(bench_shell_crush PRIVATE solver)
+
+add_executable(bench_hex_block bench_hex_block.cpp)
+target_link_libraries(bench_hex_block PRIVATE solver)
 
 add_executable(bench_numbers bench_numbers.cpp)
 target_link_libraries(bench_numbers PRIVATE keyword benchmark::benchmark)
@@ -25,3 +29,7 @@ set_tests_properties(bench_read_mesh_smoke PROPERTIES LABELS fast TIMEOUT 120)
 # The crush benchmark on a coarse mesh for a few cycles: it keeps building and running.
 add_test(NAME bench_shell_crush_smoke COMMAND bench_shell_crush --size 4 --cycles 20)
 set_tests_properties(bench_shell_crush_smoke PROPERTIES LABELS fast TIMEOUT 120)
+
+# The hexahedron benchmark on a small block: it keeps building and running.
+add_test(NAME bench_hex_block_smoke COMMAND bench_hex_block --n 6 --cycles 20)
+set_tests_properties(bench_hex_block_smoke PROPERTIES LABELS fast TIMEOUT 120)

@@ -69,8 +69,9 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
 
 /// The stable step: l / (Q + sqrt(Q^2 + c^2)) with l = V / (largest face area), c = sqrt((lambda
 /// + 2 mu) / rho) and the bulk viscosity's Q = Q2 c + Q1 l |e_kk| in compression (LS-DYNA's form;
-/// Q1 = Q2 = 0 gives l / c).
-double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law, const SolidSection& section,
+/// Q1 = Q2 = 0 gives l / c). `volume` is the element's volume (hex_volume, or the one the last
+/// force evaluation found: computing it is most of the cost).
+double hex_time_step(const std::array<Vec3, 8>& x, double volume, const MaterialLaw& law, const SolidSection& section,
                      double volumetric_rate);
 /// Without bulk viscosity: l / c.
 double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law);

@@ -263,5 +263,5 @@ TEST(SolidHex, TimeStepOfACubeIsItsSideOverTheWaveSpeed) {
   EXPECT_NEAR(law.dilatational_wave_speed, 6001.0, 1.0);
   // With bulk viscosity at rest: l / (Q + sqrt(Q^2 + c^2)), Q = 0.06 c, 5.8 % shorter.
   const double c = law.dilatational_wave_speed;
-  EXPECT_NEAR(hex_time_step(cube(3.0), law, SolidSection{}, 0.0), 3.0 / (0.06 * c + std::sqrt(0.0036 * c * c + c * c)), 1e-15);
+  EXPECT_NEAR(hex_time_step(cube(3.0), 27.0, law, SolidSection{}, 0.0), 3.0 / (0.06 * c + std::sqrt(0.0036 * c * c + c * c)), 1e-15);
 }
