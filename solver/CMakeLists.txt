@@ -3,6 +3,7 @@ add_library(solver
   src/field_output.cpp
   src/model_builder.cpp
   src/neighbour_search.cpp
+  src/rigid_body.cpp
   src/rk_shape.cpp
   src/shell_bt.cpp
   src/shell_contact.cpp
