@@ -52,6 +52,8 @@ Domain::Domain(const Model& model) : model_(model) {
   // Hexahedra: a lumped eighth of the mass at each corner, no rotary inertia.
   solid_states_.resize(model.n_solids());
   solid_forces_.resize(model.n_solids());
+  for (HexForces& f : solid_forces_)  // Eigen vectors start undefined; rigid elements keep these zeros
+    for (Vec3& v : f.force) v.setZero();
   solid_time_step_.resize(model.n_solids());
   solid_mass_.assign(model.n_solids(), 0.0);
   for (std::size_t e = 0; e < model.n_solids(); ++e) {
@@ -65,6 +67,10 @@ Domain::Domain(const Model& model) : model_(model) {
   // Which element corners meet at each node (compressed rows), for the gather of forces: shell
   // corners are numbered 4 e + k, hexahedron corners after them, 4 n_shells + 8 e + k.
   element_forces_.resize(model.n_shells());
+  for (ShellForces& f : element_forces_) {  // rigid elements keep these zeros
+    for (Vec3& v : f.force) v.setZero();
+    for (Vec3& v : f.moment) v.setZero();
+  }
   element_time_step_.resize(model.n_shells());
   element_mass_scale_.assign(model.n_shells(), 1.0);
   corner_offset_.assign(n + 1, 0);
@@ -86,6 +92,53 @@ Domain::Domain(const Model& model) : model_(model) {
   reactions_.resize(model.prescribed.size() + 1);
   for (std::size_t p = 0; p < model.prescribed.size(); ++p) reactions_[p] = {"prescribed", model.prescribed[p].set_id, Vec3::Zero(), Vec3::Zero()};
   reactions_.back() = {"spc", 0, Vec3::Zero(), Vec3::Zero()};
+  // Rigid bodies: mass and inertia of their nodes' lumped masses, velocity and angular momentum
+  // of their nodes' initial velocities; each node remembers where it sits in the body.
+  for (const RigidBodyDefinition& definition : model.rigid_bodies) {
+    std::vector<Vec3> at;
+    std::vector<double> m, j;
+    for (int node : definition.nodes) {
+      at.push_back(x_[static_cast<std::size_t>(node)]);
+      m.push_back(mass_[static_cast<std::size_t>(node)]);
+      j.push_back(inertia_[static_cast<std::size_t>(node)]);
+    }
+    RigidBody body = rigid_body_from_points(at, m, j);
+    std::vector<Vec3> offsets;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const auto node = static_cast<std::size_t>(definition.nodes[i]);
+      const Vec3 r = at[i] - body.centre;
+      offsets.push_back(r);
+      body.velocity += m[i] / body.mass * v_[node];
+      body.angular_momentum += r.cross(m[i] * v_[node]) + j[i] * w_[node];
+    }
+    bodies_.push_back(body);
+    body_offsets_.push_back(std::move(offsets));
+  }
+}
+
+// Rigid bodies take the forces and moments on their nodes, move, and carry the nodes: each node's
+// velocity becomes the one that brings it to its place in the body over the step.
+void Domain::advance_rigid_bodies(double dt_average, double dt) {
+  for (std::size_t r = 0; r < bodies_.size(); ++r) {
+    RigidBody& body = bodies_[r];
+    const RigidBodyDefinition& definition = model_.rigid_bodies[r];
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    for (int node : definition.nodes) {
+      const auto n = static_cast<std::size_t>(node);
+      force -= force_[n];  // force_ and moment_ hold internal forces: the applied ones are minus them
+      torque += (x_[n] - body.centre).cross(-force_[n]) - moment_[n];
+    }
+    for (int k = 0; k < 3; ++k)
+      if (definition.fixed & (1u << k)) force[k] = 0.0, body.velocity[k] = 0.0;
+    if ((definition.fixed & 0x38) == 0x38) torque.setZero(), body.angular_momentum.setZero();
+    advance(body, force, torque, dt_average, dt);
+    const Vec3 w = angular_velocity(body);
+    for (std::size_t i = 0; i < definition.nodes.size(); ++i) {
+      const auto n = static_cast<std::size_t>(definition.nodes[i]);
+      if (dt > 0.0) v_[n] = (point_position(body, body_offsets_[r][i]) - x_[n]) / dt;
+      w_[n] = w;
+    }
+  }
 }
 
 bool Domain::all_finite() const {
@@ -143,6 +196,7 @@ double Domain::stable_time_step(int* controlling_element) {
     // The step grows with the square root of the density: scaled mass, longer step.
     const double step = shell_bt_time_step(corners, laws_[static_cast<std::size_t>(part.material)]);
     element_time_step_[e] = element_mass_scale_[e] == 1.0 ? step : step * std::sqrt(element_mass_scale_[e]);
+    if (model_.material_rigid[static_cast<std::size_t>(part.material)]) element_time_step_[e] = std::numeric_limits<double>::infinity();
   }
   const double target = std::fabs(model_.mass_scaling_step);
   if (target > 0.0) {
@@ -181,9 +235,11 @@ double Domain::stable_time_step(int* controlling_element) {
       // The volume of the last force evaluation, one step old: what the step needs to the
       // accuracy a stability estimate has, at a fraction of the cost.
       const double volume = cycle_ > 0 ? solid_forces_[h].volume : hex_volume(corners);
-      step = solid_time_step_[h] = hex_time_step(corners, volume, laws_[static_cast<std::size_t>(part.material)],
-                                                 model_.solid_sections[static_cast<std::size_t>(part.solid_section)],
-                                                 solid_states_[h].volumetric_rate);
+      step = solid_time_step_[h] = model_.material_rigid[static_cast<std::size_t>(part.material)]
+                                       ? std::numeric_limits<double>::infinity()
+                                       : hex_time_step(corners, volume, laws_[static_cast<std::size_t>(part.material)],
+                                                       model_.solid_sections[static_cast<std::size_t>(part.solid_section)],
+                                                       solid_states_[h].volumetric_rate);
     }
     if (step < m.dt) m = {step, static_cast<int>(e)};
   });
@@ -212,6 +268,7 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     }
     const Part& part = model_.parts[static_cast<std::size_t>(model_.shell_part[e])];
     ShellForces& out = element_forces_[e];
+    if (model_.material_rigid[static_cast<std::size_t>(part.material)]) return;  // forces stay zero
     shell_bt_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
                     model_.sections[static_cast<std::size_t>(part.section)], elements_[e], out);
     if (!(out.area > 0.0) || !std::isfinite(out.internal_power)) sum.failed = std::min(sum.failed, e);
@@ -226,6 +283,7 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     }
     const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[e])];
     HexForces& out = solid_forces_[e];
+    if (model_.material_rigid[static_cast<std::size_t>(part.material)]) return;  // forces stay zero
     hex_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
                model_.solid_sections[static_cast<std::size_t>(part.solid_section)], solid_states_[e], out);
     if (!(out.volume > 0.0) || !std::isfinite(out.internal_power)) sum.failed = std::min(sum.failed, e);
@@ -362,6 +420,7 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     if (inertia_[n] > 0.0) w_[n] -= (dt_average / inertia_[n]) * moment_[n];
   }
   apply_constraints(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
+  if (!bodies_.empty()) advance_rigid_bodies(dt_average, dt);
 
   // External work of the reactions over the last step (trapezoid), kinetic energy at t^n.
   const double half_previous = cycle_ == 0 || dt_average <= 0.0 ? 0.0 : 0.5 * dt_previous_ / dt_average;

@@ -40,6 +40,7 @@ class Builder {
     solids();
     for (const KeywordBlock& b : deck_.blocks()) second_pass(b);  // parts, loads, controls, output
     link_parts();
+    link_rigid_bodies();
     if (model_.end_time <= 0.0 && model_.end_cycle <= 0)
       diagnostics_.error({deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0}, "*CONTROL_TERMINATION", "endtim",
                          "the deck has no termination time (ENDTIM) or cycle count (ENDCYC)");
@@ -159,7 +160,9 @@ class Builder {
     else if (base == "DEFINE_CURVE") curve(b);
     else if (base == "SECTION_SHELL") section(b);
     else if (base == "SECTION_SOLID") solid_section(b);
-    else if (base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY") material(b);
+    else if (base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY" ||
+             base == "MAT_RIGID")
+      material(b);
     else if (base == "HOURGLASS") hourglass(b);
     else if (base == "CONTROL_SHELL") control_shell(b);
     else if (base == "CONTROL_BULK_VISCOSITY") {
@@ -300,6 +303,26 @@ class Builder {
       error(b, c, "mid", "material " + std::to_string(c.integer("mid")) + " is defined twice");
     model_.material_id.push_back(c.integer("mid"));
     model_.materials.push_back(m);
+    model_.material_rigid.push_back(b.resolved.schema->name == "MAT_RIGID");
+    rigid_fixed_.push_back(b.resolved.schema->name == "MAT_RIGID" ? rigid_constraints(b) : 0);
+  }
+
+  // *MAT_RIGID card 2: CMO = 1 fixes global directions, CON1 the translations (1 x, 2 y, 3 z,
+  // 4 x and y, 5 y and z, 6 z and x, 7 all), CON2 the rotations (7: all; others not yet).
+  std::uint8_t rigid_constraints(const KeywordBlock& b) {
+    if (b.cards.size() < 2) return 0;
+    const CardRecord& c = b.cards[1];
+    const double cmo = c.real("cmo");
+    if (cmo == 0.0) return 0;
+    if (cmo != 1.0) {
+      error(b, c, "cmo", "CMO=" + std::to_string(static_cast<int>(cmo)) + ": only global constraints (CMO=1) are supported");
+      return 0;
+    }
+    static const std::uint8_t translations[8] = {0, 1, 2, 4, 3, 6, 5, 7};
+    const auto con1 = static_cast<int>(c.real("con1")), con2 = static_cast<int>(c.real("con2"));
+    if (con1 < 0 || con1 > 7) error(b, c, "con1", "CON1 must be 0..7");
+    if (con2 != 0 && con2 != 7) error(b, c, "con2", "CON2=" + std::to_string(con2) + ": only no (0) or all (7) rotations fixed are supported");
+    return static_cast<std::uint8_t>((con1 >= 0 && con1 <= 7 ? translations[con1] : 0) | (con2 == 7 ? 0x38 : 0));
   }
 
   // *MAT_PIECEWISE_LINEAR_PLASTICITY: the yield curve from LCSS (resolved once all curves are
@@ -405,9 +428,13 @@ class Builder {
     else if (base == "DATABASE_BNDOUT") model_.output.bndout = b.cards.front().real("dt");
     else if (base == "DATABASE_BINARY_D3PLOT") model_.output.d3plot = b.cards.front().real("dt");
     else if (base == "DATABASE_HISTORY_NODE" || base == "DATABASE_HISTORY_NODE_SET") history(b, base.ends_with("_SET"));
+    else if (base == "CONSTRAINED_EXTRA_NODES_SET" || base == "CONSTRAINED_EXTRA_NODES_NODE" ||
+             base == "CONSTRAINED_NODAL_RIGID_BODY")
+      pending_rigid_.push_back(&b);  // once the parts are known
     else if (base == "SET_NODE_LIST" || base == "SET_PART_LIST" || base == "DEFINE_CURVE" || base == "SECTION_SHELL" ||
              base == "SECTION_SOLID" ||
              base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY" ||
+             base == "MAT_RIGID" ||
              base == "HOURGLASS" || base == "CONTROL_BULK_VISCOSITY" ||
              base == "CONTROL_SHELL" || base == "CONTROL_HOURGLASS" || base == "ELEMENT_SHELL_THICKNESS") {
       // read in the first pass
@@ -489,6 +516,65 @@ class Builder {
       const int p = model_.shell_part[e];
       if (p >= 0 && model_.shell_thickness[e] == 0.0 && model_.parts[static_cast<std::size_t>(p)].section >= 0)
         model_.shell_thickness[e] = model_.sections[static_cast<std::size_t>(model_.parts[static_cast<std::size_t>(p)].section)].thickness;
+    }
+  }
+
+  // Rigid bodies: one per *MAT_RIGID part (its elements' nodes), plus extra nodes, plus nodal
+  // rigid bodies. A node may belong to one body only.
+  void link_rigid_bodies() {
+    std::unordered_map<std::int64_t, int> body_of_part;
+    std::vector<std::vector<int>> nodes;
+    for (std::size_t p = 0; p < model_.parts.size(); ++p) {
+      const int m = model_.parts[p].material;
+      if (m < 0 || !model_.material_rigid[static_cast<std::size_t>(m)]) continue;
+      body_of_part[model_.parts[p].id] = static_cast<int>(model_.rigid_bodies.size());
+      model_.rigid_bodies.push_back({model_.parts[p].id, {}, rigid_fixed_[static_cast<std::size_t>(m)]});
+      nodes.emplace_back();
+      for (std::size_t e = 0; e < model_.n_shells(); ++e)
+        if (model_.shell_part[e] == static_cast<int>(p)) nodes.back().insert(nodes.back().end(), model_.shell_nodes[e].begin(), model_.shell_nodes[e].end());
+      for (std::size_t e = 0; e < model_.n_solids(); ++e)
+        if (model_.solid_part[e] == static_cast<int>(p)) nodes.back().insert(nodes.back().end(), model_.solid_nodes[e].begin(), model_.solid_nodes[e].end());
+    }
+    for (const KeywordBlock* b : pending_rigid_) {
+      const std::string& base = b->resolved.schema->name;
+      for (const CardRecord& c : b->cards) {
+        if (c.schema().field_index("pid") < 0) continue;  // a title card
+        std::vector<int> add;
+        if (base == "CONSTRAINED_EXTRA_NODES_NODE") {
+          const int n = node_of(*b, c, "nid");
+          if (n >= 0) add.push_back(n);
+        } else if (const std::vector<int>* set = nodes_of_set(*b, c, "nsid")) {
+          add = *set;
+        }
+        if (base == "CONSTRAINED_NODAL_RIGID_BODY") {
+          if (c.integer("cid") != 0) error(*b, c, "cid", "a local system for the nodal rigid body is not supported");
+          model_.rigid_bodies.push_back({c.integer("pid"), {}, 0});
+          nodes.push_back(add);
+          continue;
+        }
+        auto it = body_of_part.find(c.integer("pid"));
+        if (it == body_of_part.end()) {
+          error(*b, c, "pid", "part " + std::to_string(c.integer("pid")) + " is not a *MAT_RIGID part");
+          continue;
+        }
+        auto& list = nodes[static_cast<std::size_t>(it->second)];
+        list.insert(list.end(), add.begin(), add.end());
+      }
+    }
+    std::vector<int> owner(model_.n_nodes(), -1);
+    for (std::size_t r = 0; r < nodes.size(); ++r) {
+      auto& list = nodes[r];
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      for (int n : list) {
+        if (owner[static_cast<std::size_t>(n)] >= 0)
+          diagnostics_.error({deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0}, "*MAT_RIGID", "",
+                             "node " + std::to_string(model_.node_id[static_cast<std::size_t>(n)]) + " belongs to two rigid bodies (" +
+                                 std::to_string(model_.rigid_bodies[static_cast<std::size_t>(owner[static_cast<std::size_t>(n)])].id) +
+                                 " and " + std::to_string(model_.rigid_bodies[r].id) + ")");
+        owner[static_cast<std::size_t>(n)] = static_cast<int>(r);
+      }
+      model_.rigid_bodies[r].nodes = std::move(list);
     }
   }
 
@@ -744,6 +830,8 @@ class Builder {
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;
   Hourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1
+  std::vector<std::uint8_t> rigid_fixed_;         // per material: *MAT_RIGID constraint bits
+  std::vector<const KeywordBlock*> pending_rigid_;  // extra nodes and nodal rigid bodies
   double bulk_quadratic_ = 1.5, bulk_linear_ = 0.06;  // *CONTROL_BULK_VISCOSITY Q1, Q2
 };
 

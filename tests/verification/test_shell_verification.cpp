@@ -498,3 +498,41 @@ TEST(SolidRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
   EXPECT_LT(overshoot[0], 1.05);
   EXPECT_GT(overshoot[1], 1.15);
 }
+
+// A *MAT_RIGID hexahedron (2 x 1 x 0.5 mm, steel) with an extra node attached by
+// *CONSTRAINED_EXTRA_NODES_SET, spinning free of torque about an axis near its major one: its
+// kinetic energy and angular momentum stay what they were (to the (w dt)^2 of the midpoint turn
+// and of reading node velocities as secants), and the extra node keeps its distance to the block.
+TEST(RigidRun, TorqueFreeRigidBlockKeepsEnergyMomentumAndItsAttachedNode) {
+  const double corners[8][3] = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}, {0, 0, 0.5}, {2, 0, 0.5}, {2, 1, 0.5}, {0, 1, 0.5}};
+  const Vec3 centre(1.0, 0.5, 0.25), omega(0.2, 0.1, 5.0), extra(3.0, 2.0, 1.0);  // rad/ms
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n*NODE\n";
+  for (int i = 0; i < 8; ++i) d += ifield(i + 1, 8) + field(corners[i][0], 16) + field(corners[i][1], 16) + field(corners[i][2], 16) + "\n";
+  d += ifield(9, 8) + field(extra.x(), 16) + field(extra.y(), 16) + field(extra.z(), 16) + "\n";
+  d += "*ELEMENT_SOLID\n" + ifield(1, 8) + ifield(1, 8);
+  for (int i = 1; i <= 8; ++i) d += ifield(i, 8);
+  d += "\n*PART\nbolt\n" + ifield(1) + ifield(1) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
+  d += "*MAT_RIGID\n" + ifield(1) + field(7.85e-3) + field(210000.0) + field(0.3) + "\n";
+  d += "*SET_NODE_LIST\n" + ifield(5) + "\n" + ifield(9) + "\n*CONSTRAINED_EXTRA_NODES_SET\n" + ifield(1) + ifield(5) + "\n";
+  d += "*INITIAL_VELOCITY_NODE\n";
+  for (int i = 0; i < 9; ++i) {
+    const Vec3 x = i < 8 ? Vec3(corners[i][0], corners[i][1], corners[i][2]) : extra;
+    const Vec3 v = omega.cross(x - centre);
+    d += ifield(i + 1) + efield(v.x()) + efield(v.y()) + efield(v.z()) + efield(omega.x()) + efield(omega.y()) + efield(omega.z()) + "\n";
+  }
+  d += "*END\n";
+  const Model model = build(d);
+  ASSERT_EQ(model.rigid_bodies.size(), 1u);
+  ASSERT_EQ(model.rigid_bodies[0].nodes.size(), 9u);
+  Domain domain(model);
+  const double dt = 1e-4;
+  ASSERT_FALSE(domain.step(dt).has_value());
+  const double energy = domain.global().kinetic;
+  const Vec3 momentum = domain.global().angular_momentum;
+  const double reach = (domain.positions()[8] - domain.positions()[0]).norm();
+  for (int step = 0; step < 20000; ++step) ASSERT_FALSE(domain.step(dt).has_value());  // 2 ms, 1.6 turns
+  EXPECT_NEAR(domain.global().kinetic / energy, 1.0, 1e-5);
+  EXPECT_LT((domain.global().angular_momentum - momentum).norm(), 1e-5 * momentum.norm());
+  EXPECT_NEAR((domain.positions()[8] - domain.positions()[0]).norm(), reach, 1e-9);
+  EXPECT_EQ(domain.global().internal, 0.0);  // a rigid element does no work
+}

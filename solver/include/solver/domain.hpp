@@ -10,6 +10,7 @@
 
 #include "solver/model.hpp"
 #include "solver/parallel.hpp"
+#include "solver/rigid_body.hpp"
 #include "solver/shell_contact.hpp"
 
 namespace solver {
@@ -74,6 +75,7 @@ class Domain {
  private:
   void compute_forces(double dt_previous, std::optional<NumericalFailure>& failure);
   void apply_constraints(double t_half, double t_next, double dt_average, double dt);
+  void advance_rigid_bodies(double dt_average, double dt);
 
   const Model& model_;
   std::vector<Vec3> x_, v_, w_, force_, moment_;
@@ -97,7 +99,9 @@ class Domain {
   std::vector<HexForces> solid_forces_;                 // per hexahedron, last force evaluation
   std::vector<double> solid_time_step_;                 // per hexahedron, scratch of stable_time_step()
   std::vector<double> solid_mass_;                      // per hexahedron, rho V at the start
-  std::vector<MaterialLaw> laws_;                    // one per material
+  std::vector<MaterialLaw> laws_;
+  std::vector<RigidBody> bodies_;                       // one per Model::rigid_bodies entry
+  std::vector<std::vector<Vec3>> body_offsets_;         // per body, its nodes relative to the centre (body frame)                    // one per material
   std::vector<Vec3> previous_reaction_force_, previous_reaction_moment_;
   std::vector<Reaction> reactions_;
   GlobalState global_;

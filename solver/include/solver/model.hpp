@@ -54,6 +54,15 @@ struct ContactDefinition {
   double birth = 0.0, death = 1e20;
 };
 
+/// A rigid body: the nodes of *MAT_RIGID parts' elements and their *CONSTRAINED_EXTRA_NODES, or
+/// the node set of a *CONSTRAINED_NODAL_RIGID_BODY. Its elements compute no forces; its mass and
+/// inertia are those of its nodes.
+struct RigidBodyDefinition {
+  std::int64_t id = 0;     ///< the part id (PID of a nodal rigid body)
+  std::vector<int> nodes;  ///< sorted node indices
+  std::uint8_t fixed = 0;  ///< *MAT_RIGID CMO = 1: bits 0..2 translations, 3..5 rotations (global)
+};
+
 struct OutputRequests {
   double glstat = 0.0, nodout = 0.0, bndout = 0.0, d3plot = 0.0;  ///< intervals; 0 = not asked
   std::vector<int> history_nodes;                                 ///< node indices for nodout.csv
@@ -84,6 +93,8 @@ struct Model {
   std::vector<Material> materials;
   std::vector<std::int64_t> material_id;
   std::vector<Curve> curves;
+  std::vector<std::uint8_t> material_rigid;     ///< per material: 1 for *MAT_RIGID
+  std::vector<RigidBodyDefinition> rigid_bodies;
   std::vector<PrescribedMotion> prescribed;
   std::vector<ContactDefinition> contacts;
   // Controls.
