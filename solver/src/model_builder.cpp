@@ -576,6 +576,16 @@ class Builder {
       }
       model_.rigid_bodies[r].nodes = std::move(list);
     }
+    // A node that moves with a body cannot also carry its own constraint: it would be overruled.
+    std::vector<std::uint8_t> prescribed(model_.n_nodes(), 0);
+    for (const PrescribedMotion& p : model_.prescribed)
+      for (int n : p.nodes) prescribed[static_cast<std::size_t>(n)] = 1;
+    for (std::size_t n = 0; n < owner.size(); ++n)
+      if (owner[n] >= 0 && (model_.fixed[n] || prescribed[n]))
+        diagnostics_.error({deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0}, "*MAT_RIGID", "",
+                           "node " + std::to_string(model_.node_id[n]) + " of rigid body " +
+                               std::to_string(model_.rigid_bodies[static_cast<std::size_t>(owner[n])].id) +
+                               " has an SPC or a prescribed motion: constrain the body (*MAT_RIGID CMO, CON1, CON2) instead");
   }
 
   // Each element's part, which must exist and have a section of the element's kind.

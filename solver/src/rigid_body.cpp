@@ -9,6 +9,12 @@ namespace solver {
 RigidBody rigid_body_from_points(std::span<const Vec3> x, std::span<const double> mass, std::span<const double> inertia) {
   RigidBody body;
   for (std::size_t i = 0; i < x.size(); ++i) body.mass += mass[i], body.centre += mass[i] * x[i];
+  if (!(body.mass > 0.0)) {  // massless points: a body that nothing moves (advance() leaves it)
+    body.mass = 0.0;
+    body.centre.setZero();
+    for (const Vec3& p : x) body.centre += p / static_cast<double>(x.size());
+    return body;
+  }
   body.centre /= body.mass;
   body.inertia_body.setZero();
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -41,6 +47,7 @@ double kinetic_energy(const RigidBody& body) {
 }
 
 void advance(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average, double dt) {
+  if (!(body.mass > 0.0)) return;
   body.velocity += dt_average / body.mass * force;
   body.angular_momentum += dt_average * torque;
   body.centre += dt * body.velocity;

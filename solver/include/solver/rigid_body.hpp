@@ -27,7 +27,8 @@ struct RigidBody {
 };
 
 /// Mass, centre and inertia of point masses `mass[i]` at `x[i]` (plus rotary inertia `inertia[i]`
-/// about each point's own centre, isotropic; may be empty). Precondition: total mass > 0.
+/// about each point's own centre, isotropic; may be empty). Points without mass give a body of
+/// mass 0 centred at their mean, which advance() leaves where it is.
 RigidBody rigid_body_from_points(std::span<const Vec3> x, std::span<const double> mass, std::span<const double> inertia = {});
 
 /// The angular velocity (global frame) the body's momentum gives at its orientation.
@@ -36,6 +37,7 @@ double kinetic_energy(const RigidBody& body);
 
 /// One step: force and torque (about the centre, global) at t^n change the velocity and the
 /// angular momentum over `dt_average`; then the centre and the orientation move over `dt`.
+/// A body of mass 0 does not move.
 void advance(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average, double dt);
 
 /// Where a point of the body goes and how fast: `offset` is its position relative to the centre

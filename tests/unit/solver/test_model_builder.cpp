@@ -161,3 +161,21 @@ TEST(ModelBuilder, SolidsNeedASolidSectionOfElformOne) {
   EXPECT_NE(all.find("*SECTION_SOLID elform: ELFORM=2 is not supported"), std::string::npos) << all;
   EXPECT_NE(all.find("solid 2: part 3 has a *SECTION_SHELL"), std::string::npos) << all;
 }
+
+TEST(ModelBuilder, RigidPartsAndTheirConstraints) {
+  // A *MAT_RIGID shell part with CMO = 1, CON1 = 7, CON2 = 7: one body of its four nodes, all six
+  // motions fixed. CON2 = 3 (a single rotation) is not supported; an SPC on a body's node would be
+  // overruled by the body, so it is an error too.
+  const std::string part = "*ELEMENT_SHELL\n       1       1       1       2       3       4\n"
+                           "*PART\nplate\n         1         1         1\n*SECTION_SHELL\n         1         2\n       1.0\n";
+  const Built good = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0       7.0       7.0\n");
+  ASSERT_FALSE(good.diagnostics.has_errors()) << errors(good.diagnostics);
+  ASSERT_EQ(good.model.rigid_bodies.size(), 1u);
+  EXPECT_EQ(good.model.rigid_bodies[0].nodes, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(good.model.rigid_bodies[0].fixed, 0x3F);
+  const Built bad = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0       0.0       3.0\n" +
+                          "*BOUNDARY_SPC_NODE\n         2         0         1\n");
+  const std::string all = errors(bad.diagnostics);
+  EXPECT_NE(all.find("CON2=3"), std::string::npos) << all;
+  EXPECT_NE(all.find("node 2 of rigid body 1 has an SPC"), std::string::npos) << all;
+}
