@@ -42,7 +42,7 @@ class Builder {
     link_parts();
     link_rigid_bodies();
     if (model_.end_time <= 0.0 && model_.end_cycle <= 0)
-      diagnostics_.error({deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0}, "*CONTROL_TERMINATION", "endtim",
+      diagnostics_.error({deck_.files().empty() ? std::string() : deck_.files()[0].path, 0, 0}, "*CONTROL_TERMINATION", "endtim",
                          "the deck has no termination time (ENDTIM) or cycle count (ENDCYC)");
     return std::move(model_);
   }
@@ -86,7 +86,7 @@ class Builder {
   keyword::SourceLocation block_of(keyword::MeshTable table, std::size_t row) const {
     for (const KeywordBlock& b : deck_.blocks())
       if (b.table == table && row >= b.table_first && row < b.table_first + b.table_count) return at(b);
-    return {deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0};
+    return {deck_.files().empty() ? std::string() : deck_.files()[0].path, 0, 0};
   }
 
   void solids() {
@@ -568,7 +568,7 @@ class Builder {
       list.erase(std::unique(list.begin(), list.end()), list.end());
       for (int n : list) {
         if (owner[static_cast<std::size_t>(n)] >= 0)
-          diagnostics_.error({deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0}, "*MAT_RIGID", "",
+          diagnostics_.error({deck_.files().empty() ? std::string() : deck_.files()[0].path, 0, 0}, "*MAT_RIGID", "",
                              "node " + std::to_string(model_.node_id[static_cast<std::size_t>(n)]) + " belongs to two rigid bodies (" +
                                  std::to_string(model_.rigid_bodies[static_cast<std::size_t>(owner[static_cast<std::size_t>(n)])].id) +
                                  " and " + std::to_string(model_.rigid_bodies[r].id) + ")");
@@ -577,15 +577,16 @@ class Builder {
       model_.rigid_bodies[r].nodes = std::move(list);
     }
     // A node that moves with a body cannot also carry its own constraint: it would be overruled.
-    std::vector<std::uint8_t> prescribed(model_.n_nodes(), 0);
+    std::vector<std::uint8_t> constrained = model_.fixed;
     for (const PrescribedMotion& p : model_.prescribed)
-      for (int n : p.nodes) prescribed[static_cast<std::size_t>(n)] = 1;
-    for (std::size_t n = 0; n < owner.size(); ++n)
-      if (owner[n] >= 0 && (model_.fixed[n] || prescribed[n]))
-        diagnostics_.error({deck_.files().empty() ? "" : deck_.files()[0].path, 0, 0}, "*MAT_RIGID", "",
-                           "node " + std::to_string(model_.node_id[n]) + " of rigid body " +
-                               std::to_string(model_.rigid_bodies[static_cast<std::size_t>(owner[n])].id) +
-                               " has an SPC or a prescribed motion: constrain the body (*MAT_RIGID CMO, CON1, CON2) instead");
+      for (int n : p.nodes) constrained[static_cast<std::size_t>(n)] = 1;
+    for (std::size_t n = 0; n < owner.size(); ++n) {
+      if (owner[n] < 0 || constrained[n] == 0) continue;
+      const RigidBodyDefinition& body = model_.rigid_bodies[static_cast<std::size_t>(owner[n])];
+      diagnostics_.error({deck_.files().empty() ? std::string() : deck_.files()[0].path, 0, 0}, "*MAT_RIGID", "",
+                         "node " + std::to_string(model_.node_id[n]) + " of rigid body " + std::to_string(body.id) +
+                             " has an SPC or a prescribed motion: constrain the body (*MAT_RIGID CMO, CON1, CON2) instead");
+    }
   }
 
   // Each element's part, which must exist and have a section of the element's kind.
