@@ -118,7 +118,38 @@ Domain::Domain(const Model& model) : model_(model) {
 
 // Rigid bodies take the forces and moments on their nodes, move, and carry the nodes: each node's
 // velocity becomes the one that brings it to its place in the body over the step.
-void Domain::advance_rigid_bodies(double dt_average, double dt) {
+// *BOUNDARY_PRESCRIBED_MOTION_RIGID: the body's velocity component replaced after the kick, and
+// the impulse that took recorded as the motion's reaction (force, or moment about the centre).
+void Domain::prescribe_rigid_motion(std::size_t r, double t_half, double t_next, double dt_average, double dt) {
+  RigidBody& body = bodies_[r];
+  const double t = global_.time;
+  for (std::size_t p = 0; p < model_.prescribed.size(); ++p) {
+    const PrescribedMotion& motion = model_.prescribed[p];
+    if (motion.rigid_body != static_cast<int>(r) || t < motion.birth || t > motion.death) continue;
+    const Curve& curve = model_.curves[static_cast<std::size_t>(motion.curve)];
+    const int c = motion.component % 3;
+    const bool rotation = motion.component >= 3;
+    const double current = rotation ? angular_velocity(body)[c] : body.velocity[c];
+    double value = current;
+    switch (motion.quantity) {
+      case PrescribedMotion::Quantity::velocity: value = motion.scale * curve.value(t_half); break;
+      case PrescribedMotion::Quantity::displacement:
+        if (dt > 0.0) value = motion.scale * (curve.value(t_next) - curve.value(t)) / dt;
+        break;
+      case PrescribedMotion::Quantity::acceleration: value = current + dt_average * motion.scale * curve.value(t); break;
+    }
+    if (rotation) {
+      const Vec3 before = body.angular_momentum;
+      set_angular_velocity(body, c, value);
+      if (dt_average > 0.0) reactions_[p].moment += (body.angular_momentum - before) / dt_average;
+    } else {
+      if (dt_average > 0.0) reactions_[p].force[c] += body.mass * (value - current) / dt_average;
+      body.velocity[c] = value;
+    }
+  }
+}
+
+void Domain::advance_rigid_bodies(double t_half, double t_next, double dt_average, double dt) {
   for (std::size_t r = 0; r < bodies_.size(); ++r) {
     RigidBody& body = bodies_[r];
     const RigidBodyDefinition& definition = model_.rigid_bodies[r];
@@ -131,7 +162,9 @@ void Domain::advance_rigid_bodies(double dt_average, double dt) {
     for (int k = 0; k < 3; ++k)
       if (definition.fixed & (1u << k)) force[k] = 0.0, body.velocity[k] = 0.0;
     if ((definition.fixed & 0x38) == 0x38) torque.setZero(), body.angular_momentum.setZero();
-    advance(body, force, torque, dt_average, dt);
+    kick(body, force, torque, dt_average);
+    prescribe_rigid_motion(r, t_half, t_next, dt_average, dt);
+    drift(body, dt);
     const Vec3 w = angular_velocity(body);
     for (std::size_t i = 0; i < definition.nodes.size(); ++i) {
       const auto n = static_cast<std::size_t>(definition.nodes[i]);
@@ -420,7 +453,7 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     if (inertia_[n] > 0.0) w_[n] -= (dt_average / inertia_[n]) * moment_[n];
   }
   apply_constraints(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
-  if (!bodies_.empty()) advance_rigid_bodies(dt_average, dt);
+  if (!bodies_.empty()) advance_rigid_bodies(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
 
   // External work of the reactions over the last step (trapezoid), kinetic energy at t^n.
   const double half_previous = cycle_ == 0 || dt_average <= 0.0 ? 0.0 : 0.5 * dt_previous_ / dt_average;

@@ -417,7 +417,9 @@ class Builder {
     const std::string base = b.resolved.schema ? b.resolved.schema->name : std::string();
     if (base == "PART") parts(b);
     else if (base == "BOUNDARY_SPC_NODE" || base == "BOUNDARY_SPC_SET") spc(b);
-    else if (base == "BOUNDARY_PRESCRIBED_MOTION_NODE" || base == "BOUNDARY_PRESCRIBED_MOTION_SET") prescribed(b);
+    else if (base == "BOUNDARY_PRESCRIBED_MOTION_NODE" || base == "BOUNDARY_PRESCRIBED_MOTION_SET" ||
+             base == "BOUNDARY_PRESCRIBED_MOTION_RIGID")
+      prescribed(b);
     else if (base == "INITIAL_VELOCITY") initial_velocity(b);
     else if (base == "INITIAL_VELOCITY_NODE") initial_velocity_node(b);
     else if (base == "CONTROL_TERMINATION") termination(b);
@@ -561,6 +563,12 @@ class Builder {
         list.insert(list.end(), add.begin(), add.end());
       }
     }
+    for (const PendingRigidMotion& m : pending_rigid_motions_) {
+      auto it = body_of_part.find(m.card->integer("pid"));
+      if (it == body_of_part.end())
+        error(*m.block, *m.card, "pid", "part " + std::to_string(m.card->integer("pid")) + " is not a *MAT_RIGID part");
+      else model_.prescribed[m.motion].rigid_body = it->second;
+    }
     std::vector<int> owner(model_.n_nodes(), -1);
     for (std::size_t r = 0; r < nodes.size(); ++r) {
       auto& list = nodes[r];
@@ -668,7 +676,10 @@ class Builder {
       p.birth = c.real("birth");
       p.death = c.real("death") == 0.0 ? 1e28 : c.real("death");
       p.from_set = set;
-      if (set) {
+      if (b.resolved.schema->name.ends_with("_RIGID")) {
+        p.set_id = c.integer("pid");  // the body is found once the rigid parts are known
+        pending_rigid_motions_.push_back({model_.prescribed.size(), &b, &c});
+      } else if (set) {
         p.set_id = c.integer("nsid");
         if (const auto* n = nodes_of_set(b, c, "nsid")) p.nodes = *n;
       } else {
@@ -843,6 +854,12 @@ class Builder {
   Hourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1
   std::vector<std::uint8_t> rigid_fixed_;         // per material: *MAT_RIGID constraint bits
   std::vector<const KeywordBlock*> pending_rigid_;  // extra nodes and nodal rigid bodies
+  struct PendingRigidMotion {
+    std::size_t motion;  // index into model_.prescribed
+    const KeywordBlock* block;
+    const CardRecord* card;
+  };
+  std::vector<PendingRigidMotion> pending_rigid_motions_;
   double bulk_quadratic_ = 1.5, bulk_linear_ = 0.06;  // *CONTROL_BULK_VISCOSITY Q1, Q2
 };
 

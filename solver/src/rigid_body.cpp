@@ -46,10 +46,20 @@ double kinetic_energy(const RigidBody& body) {
   return 0.5 * body.mass * body.velocity.squaredNorm() + 0.5 * body.angular_momentum.dot(angular_velocity(body));
 }
 
-void advance(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average, double dt) {
+void kick(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average) {
   if (!(body.mass > 0.0)) return;
   body.velocity += dt_average / body.mass * force;
   body.angular_momentum += dt_average * torque;
+}
+
+void set_angular_velocity(RigidBody& body, int axis, double value) {
+  Vec3 w = angular_velocity(body);
+  w[axis] = value;
+  body.angular_momentum = body.rotation * (body.inertia_body * (body.rotation.transpose() * w));
+}
+
+void drift(RigidBody& body, double dt) {
+  if (!(body.mass > 0.0)) return;
   body.centre += dt * body.velocity;
   // Implicit midpoint: w is the angular velocity at the orientation half-way through the turn it
   // produces, by fixed-point passes (each shrinks the error by about w dt, tiny at explicit steps).

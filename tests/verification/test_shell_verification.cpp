@@ -536,3 +536,33 @@ TEST(RigidRun, TorqueFreeRigidBlockKeepsEnergyMomentumAndItsAttachedNode) {
   EXPECT_NEAR((domain.positions()[8] - domain.positions()[0]).norm(), reach, 1e-9);
   EXPECT_EQ(domain.global().internal, 0.0);  // a rigid element does no work
 }
+
+// *BOUNDARY_PRESCRIBED_MOTION_RIGID: a rigid cube driven at 2 mm/ms along x and spun at
+// 0.5 rad/ms about z. After 1 ms its centre has moved 2 mm and a corner has turned 0.5 rad
+// about it: to round-off for the translation, to the (w dt)^2 of the midpoint turn for the angle.
+TEST(RigidRun, PrescribedRigidMotionMovesAndTurnsTheBody) {
+  const double corners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n*NODE\n";
+  for (int i = 0; i < 8; ++i) d += ifield(i + 1, 8) + field(corners[i][0], 16) + field(corners[i][1], 16) + field(corners[i][2], 16) + "\n";
+  d += "*ELEMENT_SOLID\n" + ifield(1, 8) + ifield(1, 8);
+  for (int i = 1; i <= 8; ++i) d += ifield(i, 8);
+  d += "\n*PART\nbolt\n" + ifield(1) + ifield(1) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
+  d += "*MAT_RIGID\n" + ifield(1) + field(7.85e-3) + field(210000.0) + field(0.3) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n" + ifield(1) + ifield(1) + ifield(0) + ifield(1) + field(2.0) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n" + ifield(1) + ifield(7) + ifield(0) + ifield(1) + field(0.5) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(1.0, 20) + "\n" + field(10.0, 20) + field(1.0, 20) + "\n*END\n";
+  const Model model = build(d);
+  ASSERT_EQ(model.prescribed.size(), 2u);
+  EXPECT_EQ(model.prescribed[0].rigid_body, 0);
+  Domain domain(model);
+  const double dt = 1e-3;
+  for (int step = 0; step < 1000; ++step) ASSERT_FALSE(domain.step(dt).has_value());
+  const auto& x = domain.positions();
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : x) centre += p / 8.0;
+  EXPECT_NEAR(centre.x(), 0.5 + 2.0, 1e-9);
+  EXPECT_NEAR(centre.y(), 0.5, 1e-9);
+  const Vec3 arm = x[0] - centre;  // corner 1 started at (-0.5, -0.5) from the centre
+  const double angle = std::atan2(arm.y(), arm.x()) - std::atan2(-0.5, -0.5);
+  EXPECT_NEAR(angle, 0.5, 1e-6);
+}

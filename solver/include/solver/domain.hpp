@@ -75,7 +75,8 @@ class Domain {
  private:
   void compute_forces(double dt_previous, std::optional<NumericalFailure>& failure);
   void apply_constraints(double t_half, double t_next, double dt_average, double dt);
-  void advance_rigid_bodies(double dt_average, double dt);
+  void advance_rigid_bodies(double t_half, double t_next, double dt_average, double dt);
+  void prescribe_rigid_motion(std::size_t body, double t_half, double t_next, double dt_average, double dt);
 
   const Model& model_;
   std::vector<Vec3> x_, v_, w_, force_, moment_;

@@ -40,8 +40,9 @@ struct PrescribedMotion {
   int curve = -1;              ///< index into Model::curves
   double scale = 1.0;
   double birth = 0.0, death = 1e28;
-  std::int64_t set_id = 0;     ///< node set id (node id for the _NODE form), for bndout.csv
+  std::int64_t set_id = 0;     ///< node set id (node id for the _NODE form, part id for _RIGID), for bndout.csv
   bool from_set = false;
+  int rigid_body = -1;         ///< _RIGID: index into Model::rigid_bodies (and `nodes` is empty)
 };
 
 /// *CONTACT_AUTOMATIC_SINGLE_SURFACE between the shells of a set of parts.

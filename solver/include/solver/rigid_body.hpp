@@ -36,9 +36,18 @@ Vec3 angular_velocity(const RigidBody& body);
 double kinetic_energy(const RigidBody& body);
 
 /// One step: force and torque (about the centre, global) at t^n change the velocity and the
-/// angular momentum over `dt_average`; then the centre and the orientation move over `dt`.
-/// A body of mass 0 does not move.
-void advance(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average, double dt);
+/// angular momentum over `dt_average` (kick); then the centre and the orientation move over `dt`
+/// (drift). Between the two a caller may prescribe velocities. A body of mass 0 does not move.
+void kick(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average);
+void drift(RigidBody& body, double dt);
+inline void advance(RigidBody& body, const Vec3& force, const Vec3& torque, double dt_average, double dt) {
+  kick(body, force, torque, dt_average);
+  drift(body, dt);
+}
+
+/// Sets one component (global axes) of the angular velocity, keeping the others: the angular
+/// momentum becomes R I R^T w.
+void set_angular_velocity(RigidBody& body, int axis, double value);
 
 /// Where a point of the body goes and how fast: `offset` is its position relative to the centre
 /// in the body frame (the global offset at the start).
