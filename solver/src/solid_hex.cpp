@@ -166,22 +166,22 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
   if (hourglass.form == HourglassForm::viscous) {
     const double a = 0.25 * hourglass.qm * law.density * law.dilatational_wave_speed * std::cbrt(volume * volume);
     for (std::size_t m = 0; m < 4; ++m) {
-      Vec3 rate = Vec3::Zero();
-      for (std::size_t i = 0; i < 8; ++i) rate += gamma[m][i] * nodes.v[i];
-      for (std::size_t i = 0; i < 8; ++i) out.force[i] += a * gamma[m][i] * rate;
-      power += a * rate.squaredNorm() * dt;  // dissipated
+      Vec3 mode_rate = Vec3::Zero();
+      for (std::size_t i = 0; i < 8; ++i) mode_rate += gamma[m][i] * nodes.v[i];
+      for (std::size_t i = 0; i < 8; ++i) out.force[i] += a * gamma[m][i] * mode_rate;
+      power += a * mode_rate.squaredNorm() * dt;  // dissipated
     }
   } else {
     double bb = 0.0;
     for (const Vec3& bi : b) bb += bi.squaredNorm();
     const double k = hourglass.qm * (law.lambda + 2.0 * law.shear_modulus) * bb / (8.0 * volume);
     for (std::size_t m = 0; m < 4; ++m) {
-      Vec3 rate = Vec3::Zero();
-      for (std::size_t i = 0; i < 8; ++i) rate += gamma[m][i] * nodes.v[i];
+      Vec3 mode_rate = Vec3::Zero();
+      for (std::size_t i = 0; i < 8; ++i) mode_rate += gamma[m][i] * nodes.v[i];
       const Vec3 previous = state.hourglass[m];
-      state.hourglass[m] += k * dt * rate;
+      state.hourglass[m] += k * dt * mode_rate;
       for (std::size_t i = 0; i < 8; ++i) out.force[i] += gamma[m][i] * state.hourglass[m];
-      power += 0.5 * (previous + state.hourglass[m]).dot(rate) * dt;  // stored
+      power += 0.5 * (previous + state.hourglass[m]).dot(mode_rate) * dt;  // stored
     }
   }
   out.hourglass_power = power;
