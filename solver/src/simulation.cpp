@@ -1,6 +1,7 @@
 #include "solver/simulation.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -101,6 +102,20 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
     steps.emplace_back(hex_time_step(x, hex_volume(x), laws[static_cast<std::size_t>(part.material)],
                                      model.solid_sections[static_cast<std::size_t>(part.solid_section)], 0.0),
                        model.n_shells() + e);
+  }
+  // Per part: its smallest element step (rigid parts have none: their elements set no step).
+  std::vector<std::pair<double, std::size_t>> per_part(model.parts.size(), {std::numeric_limits<double>::infinity(), 0});
+  for (const auto& [step, e] : steps) {
+    const int part = e < model.n_shells() ? model.shell_part[e] : model.solid_part[e - model.n_shells()];
+    auto& smallest = per_part[static_cast<std::size_t>(part)];
+    if (step < smallest.first) smallest = {step, e};
+  }
+  for (std::size_t p = 0; p < model.parts.size(); ++p) {
+    if (per_part[p].first == std::numeric_limits<double>::infinity()) continue;
+    const bool rigid = model.material_rigid[static_cast<std::size_t>(model.parts[p].material)];
+    std::fprintf(log, "  part %lld: smallest element step %.6g (before TSSFAC), %s%s\n", static_cast<long long>(model.parts[p].id),
+                 per_part[p].first, describe_element(model, static_cast<int>(per_part[p].second)).c_str(),
+                 rigid ? "; rigid, does not limit the step" : "");
   }
   const std::size_t shown = std::min<std::size_t>(5, steps.size());
   std::partial_sort(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(shown), steps.end());
