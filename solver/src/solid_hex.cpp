@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <vector>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -25,8 +25,10 @@ struct VolumeTerm {
   double c;
 };
 struct VolumeForm {
+  static constexpr std::size_t most_terms = 12;  // 9 per node for the trilinear hexahedron
   std::array<std::array<std::uint8_t, 2>, 28> pairs;
-  std::array<std::vector<VolumeTerm>, 8> terms;  // per node I
+  std::array<std::array<VolumeTerm, most_terms>, 8> terms;  // per node I, in fixed storage
+  std::array<std::size_t, 8> n_terms{};
 };
 const VolumeForm& volume_form() {
   static const VolumeForm form = [] {
@@ -49,7 +51,11 @@ const VolumeForm& volume_form() {
       for (std::uint8_t k = j + 1; k < 8; ++k, ++p) {
         f.pairs[p] = {j, k};
         for (int i = 0; i < 8; ++i)
-          if (std::fabs(c[i][j][k]) > 1e-14) f.terms[static_cast<std::size_t>(i)].push_back({p, c[i][j][k]});
+          if (std::fabs(c[i][j][k]) > 1e-14) {
+            const auto node = static_cast<std::size_t>(i);
+            if (f.n_terms[node] == VolumeForm::most_terms) throw std::logic_error("hexahedron volume form: too many terms");
+            f.terms[node][f.n_terms[node]++] = {p, c[i][j][k]};
+          }
       }
     return f;
   }();
@@ -82,7 +88,7 @@ std::array<Vec3, 8> hex_volume_gradient(const std::array<Vec3, 8>& x) {
   std::array<Vec3, 8> b;
   for (std::size_t i = 0; i < 8; ++i) {
     Vec3 sum = Vec3::Zero();
-    for (const VolumeTerm& t : form.terms[i]) sum += t.c * cross[t.pair];
+    for (std::size_t t = 0; t < form.n_terms[i]; ++t) sum += form.terms[i][t].c * cross[form.terms[i][t].pair];
     b[i] = sum;
   }
   return b;
@@ -195,12 +201,13 @@ double hex_time_step(const std::array<Vec3, 8>& x, const MaterialLaw& law) {
 double hex_time_step(const std::array<Vec3, 8>& x, double volume, const MaterialLaw& law, const SolidSection& section,
                      double volumetric_rate) {
   static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  double largest = 0.0;
+  double largest_squared = 0.0;  // (2 x face area)^2: one square root for all six faces
   for (const auto& f : faces) {
     const Vec3 d1 = x[static_cast<std::size_t>(f[2])] - x[static_cast<std::size_t>(f[0])];
     const Vec3 d2 = x[static_cast<std::size_t>(f[3])] - x[static_cast<std::size_t>(f[1])];
-    largest = std::max(largest, 0.5 * d1.cross(d2).norm());
+    largest_squared = std::max(largest_squared, d1.cross(d2).squaredNorm());
   }
+  const double largest = 0.5 * std::sqrt(largest_squared);
   const double l = volume / largest, c = law.dilatational_wave_speed;
   const double Q = section.bulk_linear * c + (volumetric_rate < 0.0 ? section.bulk_quadratic * l * -volumetric_rate : 0.0);
   return l / (Q + std::sqrt(Q * Q + c * c));
