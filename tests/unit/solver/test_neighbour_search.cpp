@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/neighbour_search.hpp"
+#include "../../support/fixed_random.hpp"
 
 using namespace solver;
 
@@ -26,11 +27,8 @@ std::vector<int> brute_force(const std::vector<Vec3>& x, const std::vector<Vec3>
 }  // namespace
 
 TEST(NeighbourSearch, MatchesBruteForceOnARandomCloud) {
-  unsigned state = 7u;
-  auto next = [&] {  // in [0, 1)
-    state = 1664525u * state + 1013904223u;
-    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24);
-  };
+  test_support::FixedRandom random(7u);
+  auto next = [&] { return random.uniform(); };
   std::vector<Vec3> x, a;
   for (int i = 0; i < 2000; ++i) {
     x.emplace_back(10.0 * next(), 6.0 * next(), 3.0 * next());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/rk_shape.hpp"
+#include "../../support/fixed_random.hpp"
 
 using namespace solver;
 
@@ -23,11 +24,8 @@ struct Cloud {
 };
 Cloud perturbed_cloud(double dilation) {
   Cloud c;
-  unsigned state = 12345u;
-  auto next = [&] {  // linear congruential, in [-1, 1]
-    state = 1664525u * state + 1013904223u;
-    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24) * 2.0 - 1.0;
-  };
+  test_support::FixedRandom random(12345u);
+  auto next = [&] { return random.symmetric(); };
   for (int i = 0; i < 7; ++i)
     for (int j = 0; j < 7; ++j)
       for (int k = 0; k < 7; ++k) {

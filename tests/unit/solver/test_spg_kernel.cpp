@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "solver/spg_kernel.hpp"
+#include "../../support/fixed_random.hpp"
 
 using namespace solver;
 
@@ -23,11 +24,8 @@ struct Block {
 
 Block perturbed_block() {
   Block b;
-  unsigned state = 99u;
-  auto next = [&] {  // in [-1, 1]
-    state = 1664525u * state + 1013904223u;
-    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24) * 2.0 - 1.0;
-  };
+  test_support::FixedRandom random(99u);
+  auto next = [&] { return random.symmetric(); };
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
       for (int k = 0; k < 6; ++k) {
@@ -66,11 +64,8 @@ TEST(SpgKernel, ForcesConserveMomentumAndAreThePowerConjugateOfTheGradient) {
   const Block b = perturbed_block();
   SpgKernel kernel;
   kernel.build(b.x, b.support, b.volume, KernelShape::spherical);
-  unsigned state = 5u;
-  auto next = [&] {
-    state = 1664525u * state + 1013904223u;
-    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24) * 2.0 - 1.0;
-  };
+  test_support::FixedRandom random(5u);
+  auto next = [&] { return random.symmetric(); };
   std::vector<Mat3> stress(b.x.size());
   std::vector<Vec3> v(b.x.size());
   for (std::size_t i = 0; i < b.x.size(); ++i) {
