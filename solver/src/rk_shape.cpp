@@ -59,13 +59,16 @@ RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::
   scale = n > 0 ? scale / (3.0 * static_cast<double>(n)) : 1.0;
   const double inv_scale = 1.0 / scale;
   Mat4 M = Mat4::Zero(), dM[3] = {Mat4::Zero(), Mat4::Zero(), Mat4::Zero()};
+  // The weighted kernel and its gradient are kept in psi and gradient until the second pass
+  // turns them into the shape functions: each kernel is evaluated once.
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 d = x - positions[i];
     Vec3 dphi;
     const double phi = kernel(d, support[i], shape, dphi) * weight[i];
+    dphi *= weight[i];
+    psi[i] = phi, gradient[i] = dphi;
     if (phi == 0.0 && dphi.isZero()) continue;
     ++point.in_support;
-    dphi *= weight[i];
     const Vec4 H(1.0, d.x() * inv_scale, d.y() * inv_scale, d.z() * inv_scale);
     const Mat4 HHt = H * H.transpose();
     M += phi * HHt;
@@ -91,9 +94,8 @@ RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::
   for (int k = 0; k < 3; ++k) db[k] = -ldlt.solve(dM[k] * b);  // d(M^-1) = -M^-1 dM M^-1
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 d = x - positions[i];
-    Vec3 dphi;
-    const double phi = kernel(d, support[i], shape, dphi) * weight[i];
-    dphi *= weight[i];
+    const double phi = psi[i];
+    const Vec3 dphi = gradient[i];
     const Vec4 H(1.0, d.x() * inv_scale, d.y() * inv_scale, d.z() * inv_scale);
     const double bH = b.dot(H);
     psi[i] = bH * phi;
