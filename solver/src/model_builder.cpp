@@ -172,7 +172,7 @@ class Builder {
         diagnostics_.warning(at(b, c), label(b), "type", "TYPE=" + std::to_string(c.integer("type")) + ": runs as the standard form (1) on solids");
     } else if (base == "CONTROL_HOURGLASS") {
       const CardRecord& c = b.cards.front();
-      default_hourglass_ = {hourglass_form(b, c, "ihq", HourglassForm::viscous), c.real("qh")};
+      default_hourglass_ = {hourglass_form(b, c, "ihq"), c.real("qh")};
     }
   }
 
@@ -393,7 +393,7 @@ class Builder {
   void hourglass(const KeywordBlock& b) {
     const CardRecord& c = *main_card(b);
     const bool inherits = c.integer("ihq") == 0;
-    const PartHourglass entry{{hourglass_form(b, c, "ihq", HourglassForm::viscous), c.real("qm")}, inherits};
+    const PartHourglass entry{{hourglass_form(b, c, "ihq"), c.real("qm")}, inherits};
     if (!hourglass_.emplace(c.integer("hgid"), entry).second)
       error(b, c, "hgid", "hourglass " + std::to_string(c.integer("hgid")) + " is defined twice");
   }
@@ -401,10 +401,10 @@ class Builder {
   // Shells know LS-DYNA's two Belytschko-Tsay forms: IHQ 1-3 viscous, IHQ 4-5 stiffness. Other
   // types (solid-element forms, type 8 for fully integrated shells) are named and run as the
   // stiffness form, so that nobody believes they are running them.
-  HourglassForm hourglass_form(const KeywordBlock& b, const CardRecord& c, const char* field, HourglassForm if_zero) {
+  // IHQ = 0 reads as LS-DYNA's default type 1 (a *HOURGLASS then inherits the control's type).
+  HourglassForm hourglass_form(const KeywordBlock& b, const CardRecord& c, const char* field) {
     const std::int64_t ihq = c.integer(field);
-    if (ihq == 0) return if_zero;
-    if (ihq >= 1 && ihq <= 3) return HourglassForm::viscous;
+    if (ihq >= 0 && ihq <= 3) return HourglassForm::viscous;
     if (ihq != 4 && ihq != 5)
       diagnostics_.warning(at(b, c), label(b), field,
                            "IHQ=" + std::to_string(ihq) + ": not a shell hourglass type; runs as the stiffness form (IHQ 4)");
