@@ -5,13 +5,11 @@
 //
 //   bench_hex_block [--n N] [--cycles C] [--threads T]   (default N = 40: 64,000 hexahedra; C = 200)
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
-#include <omp.h>
-
+#include "domain_timing.hpp"
 #include "keyword/reader.hpp"
 #include "solver/domain.hpp"
 #include "solver/model_builder.hpp"
@@ -80,23 +78,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("bench_hex_block: %zu hexahedra, %zu nodes, %ld cycles per run\n", model.n_solids(), model.n_nodes(), cycles);
-  std::printf("%8s %12s %12s %12s %10s\n", "threads", "whole us", "elements us", "rest us", "speed-up");
-  double single = 0.0;
-  for (int threads : {1, 2}) {
-    if (only_threads > 0 && threads != only_threads) continue;
-    omp_set_num_threads(threads);
-    solver::Domain domain(model);
-    const auto start = std::chrono::steady_clock::now();
-    for (long c = 0; c < cycles; ++c)
-      if (domain.step(domain.stable_time_step())) return 3;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double per = 1e6 / (static_cast<double>(model.n_solids()) * static_cast<double>(cycles));
-    if (threads == 1) single = seconds;
-    std::printf("%8d %12.3f %12.3f %12.3f ", threads, seconds * per, domain.element_seconds() * per,
-                (seconds - domain.element_seconds()) * per);
-    if (single > 0.0) std::printf("%10.2f\n", single / seconds);
-    else std::printf("%10s\n", "-");
-  }
+  if (const int failed = bench::print_thread_table(model, cycles, only_threads, model.n_solids(), false)) return failed;
   // What the domain keeps per element: the element state and force buffer, and the nodes' share.
   const double per_element = static_cast<double>(sizeof(solver::HexState) + sizeof(solver::HexForces) + 2 * sizeof(double)) +
                              static_cast<double>(model.n_nodes()) / static_cast<double>(model.n_solids()) * (14 * sizeof(solver::Vec3) + 4 * sizeof(double));

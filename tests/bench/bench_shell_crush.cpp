@@ -6,14 +6,12 @@
 //   bench_shell_crush [--size H] [--cycles N] [--threads T]
 //     (default H = 0.68 mm: 52,156 shells; N = 400; T: 1 and 2, or only T)
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
-#include <omp.h>
-
+#include "domain_timing.hpp"
 #include "keyword/reader.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/domain.hpp"
@@ -90,22 +88,6 @@ int main(int argc, char** argv) {
   }
   std::printf("bench_shell_crush: %zu shells, %zu nodes, NIP 5, contact on, %ld cycles per run\n", model.n_shells(),
               model.n_nodes(), cycles);
-  std::printf("%8s %12s %12s %12s %12s %10s\n", "threads", "whole us", "elements us", "contact us", "rest us", "speed-up");
-  double single = 0.0;
-  for (int threads : {1, 2}) {
-    if (only_threads > 0 && threads != only_threads) continue;
-    omp_set_num_threads(threads);
-    solver::Domain domain(model);
-    const auto start = std::chrono::steady_clock::now();
-    for (long c = 0; c < cycles; ++c)
-      if (domain.step(domain.stable_time_step())) return 3;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double per = 1e6 / (static_cast<double>(model.n_shells()) * static_cast<double>(cycles));
-    if (threads == 1) single = seconds;
-    std::printf("%8d %12.3f %12.3f %12.3f %12.3f ", threads, seconds * per, domain.element_seconds() * per,
-                domain.contact_seconds() * per, (seconds - domain.element_seconds() - domain.contact_seconds()) * per);
-    if (single > 0.0) std::printf("%10.2f\n", single / seconds);
-    else std::printf("%10s\n", "-");  // no one-thread run to compare with
-  }
+  if (const int failed = bench::print_thread_table(model, cycles, only_threads, model.n_shells(), true)) return failed;
   return 0;
 }
