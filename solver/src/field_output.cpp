@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include <hdf5.h>
@@ -124,31 +126,29 @@ FieldOutput::FieldOutput(const std::string& folder, const Model& model) : impl_(
   if (impl_->file < 0) throw std::runtime_error("cannot create " + path);
   const hid_t mesh = H5Gcreate2(impl_->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const hid_t frames = H5Gcreate2(impl_->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const std::size_t n = model.n_nodes(), e = model.n_shells();
+  const std::size_t n = model.n_nodes();
   std::vector<double> xyz(3 * n);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) xyz[3 * i + static_cast<std::size_t>(k)] = model.position[i][k];
   write_dataset(mesh, "coordinates", xyz.data(), n, 3);
-  std::vector<std::int64_t> connectivity(4 * e), part(e);
-  for (std::size_t i = 0; i < e; ++i) {
-    for (std::size_t k = 0; k < 4; ++k) connectivity[4 * i + k] = model.shell_nodes[i][k];
-    part[i] = model.parts[static_cast<std::size_t>(model.shell_part[i])].id;
-  }
-  write_dataset(mesh, "connectivity", connectivity.data(), e, 4);
   write_dataset(mesh, "node_id", model.node_id.data(), n, 1);
-  write_dataset(mesh, "shell_id", model.shell_id.data(), e, 1);
-  write_dataset(mesh, "part_id", part.data(), e, 1);
-  const std::size_t es = model.n_solids();
-  if (es > 0) {
-    std::vector<std::int64_t> solid_connectivity(8 * es), solid_part(es);
-    for (std::size_t i = 0; i < es; ++i) {
-      for (std::size_t k = 0; k < 8; ++k) solid_connectivity[8 * i + k] = model.solid_nodes[i][k];
-      solid_part[i] = model.parts[static_cast<std::size_t>(model.solid_part[i])].id;
+  // One element family's connectivity (zero-based node rows), ids and part ids.
+  auto write_family = [&](const std::string& prefix, const auto& corners, const std::vector<std::int64_t>& ids,
+                          const std::vector<int>& parts, const char* id_name) {
+    constexpr std::size_t per = std::tuple_size_v<typename std::decay_t<decltype(corners)>::value_type>;
+    const std::size_t count = ids.size();
+    if (count == 0 && prefix == "solid_") return;  // a shell-less deck still gets its (empty) shell datasets
+    std::vector<std::int64_t> connectivity(per * count), part(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t k = 0; k < per; ++k) connectivity[per * i + k] = corners[i][k];
+      part[i] = model.parts[static_cast<std::size_t>(parts[i])].id;
     }
-    write_dataset(mesh, "solid_connectivity", solid_connectivity.data(), es, 8);
-    write_dataset(mesh, "solid_id", model.solid_id.data(), es, 1);
-    write_dataset(mesh, "solid_part_id", solid_part.data(), es, 1);
-  }
+    write_dataset(mesh, prefix + "connectivity", connectivity.data(), count, per);
+    write_dataset(mesh, id_name, ids.data(), count, 1);
+    write_dataset(mesh, prefix + "part_id", part.data(), count, 1);
+  };
+  write_family("", model.shell_nodes, model.shell_id, model.shell_part, "shell_id");
+  write_family("solid_", model.solid_nodes, model.solid_id, model.solid_part, "solid_id");
   H5Gclose(mesh);
   H5Gclose(frames);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush");
