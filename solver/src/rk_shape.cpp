@@ -46,6 +46,11 @@ double kernel(const Vec3& d, const Vec3& a, KernelShape shape, Vec3& gradient) {
 
 }  // namespace
 
+double kernel_value(const Vec3& d, const Vec3& a, KernelShape shape) {
+  Vec3 unused;
+  return kernel(d, a, shape, unused);
+}
+
 RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::span<const Vec3> support,
                            std::span<const double> weight, KernelShape shape, std::span<double> psi,
                            std::span<Vec3> gradient) {
@@ -100,6 +105,43 @@ RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::
     const double bH = b.dot(H);
     psi[i] = bH * phi;
     for (int k = 0; k < 3; ++k) gradient[i][k] = db[k].dot(H) * phi + b[k + 1] * inv_scale * phi + bH * dphi[k];
+  }
+  return point;
+}
+
+RkPoint rk_shape_functions_from_weights(const Vec3& x, std::span<const Vec3> positions, std::span<const double> weight,
+                                        double scale, std::span<double> psi, std::span<Vec3> gradient) {
+  using Vec4 = Eigen::Vector4d;
+  using Mat4 = Eigen::Matrix4d;
+  const std::size_t n = positions.size();
+  const double inv_scale = 1.0 / scale;
+  RkPoint point;
+  Mat4 M = Mat4::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (weight[i] == 0.0) continue;
+    ++point.in_support;
+    const Vec3 d = (x - positions[i]) * inv_scale;
+    const Vec4 H(1.0, d.x(), d.y(), d.z());
+    M.selfadjointView<Eigen::Lower>().rankUpdate(H, weight[i]);
+  }
+  M.triangularView<Eigen::StrictlyUpper>() = M.transpose();
+  const Eigen::LDLT<Mat4> ldlt(M);
+  point.reciprocal_condition = point.in_support >= 4 ? ldlt.rcond() : 0.0;
+  point.regular = ldlt.info() == Eigen::Success && point.reciprocal_condition > 1e-12;
+  if (!point.regular) {
+    std::fill(psi.begin(), psi.end(), 0.0);
+    std::fill(gradient.begin(), gradient.end(), Vec3::Zero());
+    point.reciprocal_condition = 0.0;
+    return point;
+  }
+  // Columns of M^-1 (symmetric): the first gives Psi, the other three the gradient.
+  const Mat4 inverse = ldlt.solve(Mat4::Identity());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = (x - positions[i]) * inv_scale;
+    const Vec4 H(1.0, d.x(), d.y(), d.z());
+    const Vec4 c = inverse * H * weight[i];
+    psi[i] = c[0];
+    gradient[i] = -inv_scale * c.tail<3>();
   }
   return point;
 }

@@ -6,48 +6,120 @@
 
 namespace solver {
 
-void SpgKernel::build(std::span<const Vec3> x, std::span<const Vec3> support, std::span<const double> volume, KernelShape shape) {
-  lists_ = find_neighbours(x, support, shape);
+void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates, std::span<const double> weight,
+                      std::span<const double> scale) {
   const std::size_t n = x.size();
+  // Keep the pairs with a weight: the operators' sparsity.
+  lists_.offset.assign(n + 1, 0);
+  lists_.index.clear();
+  std::vector<double> kept_weight;
+  kept_weight.reserve(candidates.index.size());
+  lists_.index.reserve(candidates.index.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k)
+      if (weight[k] > 0.0) lists_.index.push_back(candidates.index[k]), kept_weight.push_back(weight[k]);
+    lists_.offset[i + 1] = lists_.index.size();
+  }
   s_.assign(lists_.index.size(), 0.0);
   g_.assign(lists_.index.size(), Vec3::Zero());
-  struct Count {
-    std::size_t singular = 0;
-    Count& operator+=(const Count& o) {
-      singular += o.singular;
-      return *this;
-    }
-  };
-  const Count count = block_reduce<Count>(n, [&](std::size_t i, Count& c) {
+  regular_.assign(n, 1);
+  const std::size_t singular = block_reduce<std::size_t>(n, [&](std::size_t i, std::size_t& count) {
     const std::size_t first = lists_.offset[i], m = lists_.offset[i + 1] - first;
-    std::vector<Vec3> at(m), a(m);
-    std::vector<double> w(m);
-    for (std::size_t k = 0; k < m; ++k) {
-      const auto j = static_cast<std::size_t>(lists_.index[first + k]);
-      at[k] = x[j], a[k] = support[j], w[k] = volume[j];
-    }
-    const RkPoint point = rk_shape_functions(x[i], at, a, w, shape, std::span(s_).subspan(first, m),
-                                             std::span(g_).subspan(first, m));
+    thread_local std::vector<Vec3> at;
+    at.resize(m);
+    for (std::size_t k = 0; k < m; ++k) at[k] = x[static_cast<std::size_t>(lists_.index[first + k])];
+    const RkPoint point = rk_shape_functions_from_weights(x[i], at, std::span(kept_weight).subspan(first, m), scale[i],
+                                                          std::span(s_).subspan(first, m), std::span(g_).subspan(first, m));
     if (!point.regular) {  // itself alone, no gradient (see the header)
-      ++c.singular;
+      ++count;
+      regular_[i] = 0;
       for (std::size_t k = 0; k < m; ++k) s_[first + k] = lists_.index[first + k] == static_cast<int>(i) ? 1.0 : 0.0;
     }
   });
-  n_singular_ = count.singular;
+  n_singular_ = singular;
+  // The columns, by a counting sort of the entries over their particle.
+  column_offset_.assign(n + 1, 0);
+  for (int j : lists_.index) ++column_offset_[static_cast<std::size_t>(j) + 1];
+  for (std::size_t j = 0; j < n; ++j) column_offset_[j + 1] += column_offset_[j];
+  column_entry_.resize(lists_.index.size());
+  column_row_.resize(lists_.index.size());
+  std::vector<std::size_t> fill(column_offset_.begin(), column_offset_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) {
+      const std::size_t at = fill[static_cast<std::size_t>(lists_.index[k])]++;
+      column_entry_[at] = k, column_row_[at] = static_cast<int>(i);
+    }
 }
 
-void SpgKernel::smooth(std::span<const Vec3> v, std::span<Vec3> smoothed) const {
+void SpgKernel::build(std::span<const Vec3> x, std::span<const Vec3> support, std::span<const double> volume, KernelShape shape) {
+  const NeighbourLists candidates = find_neighbours(x, support, shape);
+  std::vector<double> weight(candidates.index.size()), scale(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(candidates.index[k]);
+      weight[k] = kernel_value(x[i] - x[j], support[j], shape) * volume[j];
+      sum += support[j].sum() / 3.0;
+    }
+    scale[i] = sum / static_cast<double>(candidates.count(i));
+  }
+  build(x, candidates, weight, scale);
+}
+
+// Each operator is a gather over rows or over columns: every particle writes only its own entry,
+// so the loops run in parallel and give the same sums for any number of threads.
+void SpgKernel::smoothed_mass(std::span<const double> mass, std::span<double> smoothed) const {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    double sum = 0.0;
+    for (std::size_t c = column_offset_[i]; c < column_offset_[i + 1]; ++c)
+      sum += mass[static_cast<std::size_t>(column_row_[c])] * s_[column_entry_[c]];
+    smoothed[i] = sum;
+  }
+}
+
+void SpgKernel::smooth(std::span<const Vec3> v, std::span<const double> mass, std::span<const double> smoothed_mass,
+                       std::span<Vec3> smoothed) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto i = static_cast<std::size_t>(p);
     Vec3 sum = Vec3::Zero();
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) sum += s_[k] * v[static_cast<std::size_t>(lists_.index[k])];
-    smoothed[i] = sum;
+    for (std::size_t c = column_offset_[i]; c < column_offset_[i + 1]; ++c) {
+      const auto j = static_cast<std::size_t>(column_row_[c]);
+      sum += (mass[j] * s_[column_entry_[c]]) * v[j];
+    }
+    smoothed[i] = sum / smoothed_mass[i];
   }
 }
 
-void SpgKernel::velocity_gradient(std::span<const Vec3> smoothed, std::span<Mat3> gradient) const {
+void SpgKernel::spread(std::span<const Vec3> acceleration, std::span<Vec3> increment) const {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+      sum += s_[k] * acceleration[static_cast<std::size_t>(lists_.index[k])];
+    increment[i] = sum;
+  }
+}
+
+void SpgKernel::deformation_gradient(std::span<const Vec3> displacement, std::span<Mat3> f) const {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    Mat3 sum = Mat3::Identity();
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+      sum += (displacement[static_cast<std::size_t>(lists_.index[k])] - displacement[i]) * g_[k].transpose();
+    f[i] = sum;
+  }
+}
+
+void SpgKernel::velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
@@ -55,22 +127,20 @@ void SpgKernel::velocity_gradient(std::span<const Vec3> smoothed, std::span<Mat3
     Mat3 L = Mat3::Zero();
     for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
       L += (smoothed[static_cast<std::size_t>(lists_.index[k])] - smoothed[i]) * g_[k].transpose();
-    gradient[i] = L;
+    gradient[i] = L * f_inverse[i];
   }
 }
 
-void SpgKernel::internal_forces(std::span<const Mat3> stress, std::span<const double> volume, std::span<Vec3> force) const {
-  const std::size_t n = size();
-  // Both scatters go from the pairs (I, J) to J, then from (J, K) to K. Done serially in pair
-  // order, they are the same for any number of threads (a parallel scatter would race).
-  std::vector<Vec3> f_bar(n, Vec3::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    const Mat3 weighted = volume[i] * stress[i];
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) f_bar[static_cast<std::size_t>(lists_.index[k])] += weighted * g_[k];
+void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span<Vec3> force) const {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto j = static_cast<std::size_t>(p);
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
+      sum += weighted_stress[static_cast<std::size_t>(column_row_[c])] * g_[column_entry_[c]];
+    force[j] = sum;
   }
-  std::fill(force.begin(), force.end(), Vec3::Zero());
-  for (std::size_t j = 0; j < n; ++j)
-    for (std::size_t k = lists_.offset[j]; k < lists_.offset[j + 1]; ++k) force[static_cast<std::size_t>(lists_.index[k])] += s_[k] * f_bar[j];
 }
 
 }  // namespace solver

@@ -28,6 +28,9 @@ double cubic_spline_slope(double z);  ///< d phi / d z
 /// (radius a_x).
 enum class KernelShape { cubical, spherical };
 
+/// The kernel phi of a particle with support `a` at offset d = x - x_I (a ball uses a.x()).
+double kernel_value(const Vec3& d, const Vec3& a, KernelShape shape);
+
 struct RkPoint {
   bool regular = false;  ///< false: the moment matrix is singular (too few or coplanar neighbours)
   double reciprocal_condition = 0.0;  ///< estimate of 1 / cond(M), 0 when singular
@@ -41,5 +44,15 @@ struct RkPoint {
 RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::span<const Vec3> support,
                            std::span<const double> weight, KernelShape shape, std::span<double> psi,
                            std::span<Vec3> gradient);
+
+/// The same construction from kernel weights the caller has already evaluated (`weight[I]` =
+/// phi_I w_I, zero for particles out of reach) with the synchronized ("implicit") gradient
+///   grad Psi_I(x) = -(M^-1 e_k)^T H_I phi_I w_I / s,  k = 1..3,
+/// which needs no kernel derivative and reproduces the gradients of constants and linear fields
+/// exactly, as the exact gradient does. This is what a Lagrangian kernel needs: its weights are
+/// functions of the initial configuration, not of x. `scale` is the basis scale s (about the
+/// support). Preconditions: spans of one length, scale > 0.
+RkPoint rk_shape_functions_from_weights(const Vec3& x, std::span<const Vec3> positions, std::span<const double> weight,
+                                        double scale, std::span<double> psi, std::span<Vec3> gradient);
 
 }  // namespace solver

@@ -1,19 +1,25 @@
 #pragma once
 // The operators of momentum-consistent smoothed particle Galerkin (MC-SPG) on one particle cloud
-// at one kernel state, as the paper's Eqs. (2)-(11) and method notes section 1.4 give them:
-//   S_IJ = Psi_J(x_I), G_IJ = grad Psi_J(x_I)  (first-order RK, weights the particle volumes),
-//   smoothing         v_bar_I = sum_J S_IJ v_J,
-//   velocity gradient L_I = sum_J (v_bar_J - v_bar_I) (x) G_IJ,
-//   internal force    f_bar_J = sum_I V_I sigma_I G_IJ, then f_K = sum_J S_JK f_bar_J,
-// the force being the exact power conjugate of the gradient (sum_I V_I sigma_I : L_I =
-// sum_K v_K . f_K). With the RK reproduction properties the forces conserve linear and angular
-// momentum for any symmetric stresses.
+// at one kernel state, in the notation of the paper (Wu et al.), with S_IJ = Psi_J(X_I) and
+// G_IJ = grad Psi_J(X_I) the first-order RK functions and their gradients at the particles of
+// the reference configuration X (the configuration of the last kernel update):
+//   smoothed mass     m_I = sum_J m^_J Psi_I(X_J)                          (Eq. 5)
+//   smoothing         v_I = sum_J m^_J Psi_I(X_J) v^_J / m_I               (Eqs. 2-4, gather)
+//   increment         dv^_I = sum_J Psi_J(X_I) a_J,  a_J = f_J / m_J       (Eqs. 10-11, scatter)
+//   deformation       f_I = I + sum_J (u_J - u_I) (x) G_IJ, u = x - X      (Eq. 14)
+//   velocity gradient L_I = [sum_J (v_J - v_I) (x) G_IJ] f_I^-1            (gradient at x)
+//   internal force    f_J = sum_I P_I G_IJ,  P_I = V_I sigma_I f_I^-T      (direct nodal integration)
+// The force is the power conjugate of the gradient (sum_I V_I sigma_I : L_I = sum_J v_J . f_J);
+// it sums to zero (partition of unity) and has no moment for symmetric stresses (gradient
+// reproduction). The smoothing and the increment are each other's transpose under the masses:
+// the unsmoothed momentum sum m^ v^ equals the smoothed one sum m v, and changes by exactly
+// dt sum f; the unsmoothed kinetic energy changes by the power of f on the smoothed velocities.
 //
 // A particle whose moment matrix is singular (too few neighbours off one plane) keeps itself as
-// its only smoothing neighbour and has no gradient: it moves as a free mass point and carries no
-// stress force (counted by n_singular(); momentum stays conserved).
+// its only neighbour and has no gradient: it moves as a free mass point and carries no stress
+// force (counted by n_singular(); momentum stays conserved).
 //
-// Units: those of the positions, stresses and volumes given. The kernel owns its operators.
+// Units: those of the positions, masses and stresses given. The kernel owns its operators.
 
 #include <cstddef>
 #include <span>
@@ -30,25 +36,39 @@ using Mat3 = Eigen::Matrix3d;
 
 class SpgKernel {
  public:
-  /// Neighbour lists and operators for particles at `x` with kernel supports `support` and
-  /// volumes `volume`. Precondition: the three spans have the same length, supports positive.
+  /// Operators at reference positions `x` from candidate neighbour lists and their kernel
+  /// weights (phi times the neighbour's volume, one per candidate entry; zero drops the pair).
+  /// `scale[I]` is the RK basis scale at I (about its support). Preconditions: every list holds
+  /// its own particle with a positive weight; spans sized to match.
+  void build(std::span<const Vec3> x, const NeighbourLists& candidates, std::span<const double> weight,
+             std::span<const double> scale);
+  /// The common case: candidates found by a cell search, weights phi(|X_I - X_J| / a_J) V_J.
   void build(std::span<const Vec3> x, std::span<const Vec3> support, std::span<const double> volume, KernelShape shape);
 
   [[nodiscard]] std::size_t size() const { return lists_.offset.empty() ? 0 : lists_.offset.size() - 1; }
   [[nodiscard]] std::size_t n_singular() const { return n_singular_; }
+  [[nodiscard]] bool regular(std::size_t i) const { return regular_[i] != 0; }
+  /// Neighbours with a nonzero weight, sorted; each list holds its own particle.
   [[nodiscard]] const NeighbourLists& neighbours() const { return lists_; }
 
-  /// v_bar = S v. Precondition: spans of size().
-  void smooth(std::span<const Vec3> v, std::span<Vec3> smoothed) const;
-  /// L_I = sum_J (v_bar_J - v_bar_I) (x) G_IJ from smoothed velocities.
-  void velocity_gradient(std::span<const Vec3> smoothed, std::span<Mat3> gradient) const;
-  /// f_K = sum_J S_JK sum_I V_I sigma_I G_IJ (internal forces: M a = f_ext - f_int).
-  void internal_forces(std::span<const Mat3> stress, std::span<const double> volume, std::span<Vec3> force) const;
+  /// Precondition for all: spans of size().
+  void smoothed_mass(std::span<const double> mass, std::span<double> smoothed) const;
+  void smooth(std::span<const Vec3> v, std::span<const double> mass, std::span<const double> smoothed_mass,
+              std::span<Vec3> smoothed) const;
+  void spread(std::span<const Vec3> acceleration, std::span<Vec3> increment) const;
+  void deformation_gradient(std::span<const Vec3> displacement, std::span<Mat3> f) const;
+  void velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const;
+  /// f_J = sum_I P_I G_IJ with P_I = V_I sigma_I f_I^-T given (internal forces: M a = f_ext - f).
+  void internal_forces(std::span<const Mat3> weighted_stress, std::span<Vec3> force) const;
 
  private:
   NeighbourLists lists_;
   std::vector<double> s_;  // S_IJ in the order of lists_.index
   std::vector<Vec3> g_;    // G_IJ likewise
+  // Columns: for particle J, the entries k (into s_, g_) with lists_.index[k] == J, and their rows.
+  std::vector<std::size_t> column_offset_, column_entry_;
+  std::vector<int> column_row_;
+  std::vector<unsigned char> regular_;
   std::size_t n_singular_ = 0;
 };
 

@@ -111,6 +111,36 @@ TEST_P(RkReproduction, GradientIsTheDerivativeOfTheFunctions) {
   EXPECT_LT(worst, 1e-8);
 }
 
+TEST_P(RkReproduction, SynchronizedGradientFromWeightsReproducesTooAndSharesTheFunctions) {
+  // The weighted form (what a Lagrangian kernel uses): the same Psi as the direct construction,
+  // and its synchronized gradient reproduces constant and linear gradients to 1e-12 as well.
+  const KernelShape shape = GetParam();
+  const Cloud cloud = perturbed_cloud(shape == KernelShape::cubical ? 1.5 : 1.8);
+  const std::size_t interior = (3 * 7 + 3) * 7 + 3, face = (0 * 7 + 3) * 7 + 3, corner = 0;
+  for (std::size_t at : {interior, face, corner}) {
+    const Shape direct = evaluate(cloud, cloud.x[at], shape);
+    std::vector<double> weight(cloud.x.size()), psi(cloud.x.size());
+    std::vector<Vec3> gradient(cloud.x.size());
+    for (std::size_t i = 0; i < cloud.x.size(); ++i)
+      weight[i] = kernel_value(cloud.x[at] - cloud.x[i], cloud.support[i], shape) * cloud.weight[i];
+    const RkPoint point = rk_shape_functions_from_weights(cloud.x[at], cloud.x, weight, 1.5, psi, gradient);
+    ASSERT_TRUE(point.regular) << at;
+    double worst_psi = 0.0, sum = 0.0;
+    Vec3 sum_gradient = Vec3::Zero();
+    Eigen::Matrix3d xg = Eigen::Matrix3d::Zero();
+    for (std::size_t i = 0; i < cloud.x.size(); ++i) {
+      worst_psi = std::max(worst_psi, std::fabs(psi[i] - direct.psi[i]));
+      sum += psi[i];
+      sum_gradient += gradient[i];
+      xg += cloud.x[i] * gradient[i].transpose();
+    }
+    EXPECT_LT(worst_psi, 1e-12) << at;
+    EXPECT_NEAR(sum, 1.0, 1e-12) << at;
+    EXPECT_LT(sum_gradient.norm(), 1e-12) << at;
+    EXPECT_LT((xg - Eigen::Matrix3d::Identity()).norm(), 1e-12) << at;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Kernels, RkReproduction, ::testing::Values(KernelShape::cubical, KernelShape::spherical),
                          [](const auto& info) { return info.param == KernelShape::cubical ? "box" : "ball"; });
 

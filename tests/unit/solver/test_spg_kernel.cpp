@@ -1,14 +1,19 @@
-// The MC-SPG operators on a perturbed 6 x 6 x 6 particle block with volumes that differ: a linear
-// velocity field is smoothed into itself and its gradient is exact at every particle, surface
-// ones included; for arbitrary symmetric stresses the internal forces sum to zero and have no
-// moment (linear and angular momentum conserved); and the forces are the power conjugate of the
-// gradient (sum V sigma : L = sum v . f). Each to round-off.
+// The MC-SPG operators on a perturbed 6 x 6 x 6 particle block with masses and volumes that
+// differ. Each property is exact algebra of the operators, so each holds to round-off:
+// - a linear displacement gives the exact deformation gradient and a linear velocity the exact
+//   velocity gradient at every particle, surface ones included;
+// - for arbitrary symmetric stresses the internal forces sum to zero and have no moment, also
+//   in a deformed configuration (f != I);
+// - the forces are the power conjugate of the gradient (sum V sigma : L = sum v . f);
+// - smoothing keeps the momentum (sum m v = sum m^ v^), the increment adds exactly dt sum f,
+//   and the two are transposes: sum m^ v^ . dv^ = sum m a . v (the energy identity).
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "solver/spg_kernel.hpp"
 #include "../../support/fixed_random.hpp"
@@ -19,7 +24,7 @@ namespace {
 
 struct Block {
   std::vector<Vec3> x, support;
-  std::vector<double> volume;
+  std::vector<double> volume, mass;
 };
 
 Block perturbed_block() {
@@ -32,31 +37,43 @@ Block perturbed_block() {
         b.x.emplace_back(i + 0.15 * next(), j + 0.15 * next(), k + 0.15 * next());
         b.support.push_back(Vec3::Constant(1.6));  // DX = 1.6 times the spacing
         b.volume.push_back(1.0 + 0.1 * next());
+        b.mass.push_back(7.85 * b.volume.back() * (1.0 + 0.2 * next()));
       }
   return b;
 }
 
+Mat3 some_matrix() {
+  Mat3 G;
+  G << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1, 0.02, 0.4, -0.3;
+  return G;
+}
+
 }  // namespace
 
-TEST(SpgKernel, LinearVelocityIsSmoothedIntoItselfWithItsExactGradient) {
+TEST(SpgKernel, LinearFieldsHaveTheirExactGradients) {
   const Block b = perturbed_block();
   SpgKernel kernel;
   kernel.build(b.x, b.support, b.volume, KernelShape::cubical);
   ASSERT_EQ(kernel.n_singular(), 0u);
-  Mat3 G;
-  G << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1, 0.02, 0.4, -0.3;
-  const Vec3 v0(1.0, -2.0, 0.5);
-  std::vector<Vec3> v, smoothed(b.x.size());
-  for (const Vec3& p : b.x) v.push_back(v0 + G * p);
-  kernel.smooth(v, smoothed);
-  std::vector<Mat3> L(b.x.size());
-  kernel.velocity_gradient(smoothed, L);
-  double worst_v = 0.0, worst_L = 0.0;
-  for (std::size_t i = 0; i < b.x.size(); ++i) {
-    worst_v = std::max(worst_v, (smoothed[i] - v[i]).norm());
+  const Mat3 A = some_matrix(), G = some_matrix().transpose();
+  const std::size_t n = b.x.size();
+  std::vector<Vec3> u(n), v(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = A * b.x[i] + Vec3(0.3, 0.1, -0.2), v[i] = Vec3(1.0, -2.0, 0.5) + G * b.x[i];
+  std::vector<Mat3> f(n), f_inverse(n, Mat3::Identity()), L(n);
+  kernel.deformation_gradient(u, f);
+  kernel.velocity_gradient(v, f_inverse, L);
+  double worst_f = 0.0, worst_L = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    worst_f = std::max(worst_f, (f[i] - Mat3::Identity() - A).norm());
     worst_L = std::max(worst_L, (L[i] - G).norm());
   }
-  EXPECT_LT(worst_v, 1e-12 * 10.0);  // relative to velocities of order 10
+  EXPECT_LT(worst_f, 1e-12);
+  EXPECT_LT(worst_L, 1e-12);
+  // In the deformed configuration x = X + u the gradient with respect to x is G (I + A)^-1.
+  for (std::size_t i = 0; i < n; ++i) f_inverse[i] = f[i].inverse();
+  kernel.velocity_gradient(v, f_inverse, L);
+  const Mat3 expected = G * (Mat3::Identity() + A).inverse();
+  for (std::size_t i = 0; i < n; ++i) worst_L = std::max(worst_L, (L[i] - expected).norm());
   EXPECT_LT(worst_L, 1e-12);
 }
 
@@ -64,30 +81,36 @@ TEST(SpgKernel, ForcesConserveMomentumAndAreThePowerConjugateOfTheGradient) {
   const Block b = perturbed_block();
   SpgKernel kernel;
   kernel.build(b.x, b.support, b.volume, KernelShape::spherical);
+  const std::size_t n = b.x.size();
+  // A deformed configuration (linear map plus noise), so that f differs from particle to particle.
   test_support::FixedRandom random(5u);
   auto next = [&] { return random.symmetric(); };
-  std::vector<Mat3> stress(b.x.size());
-  std::vector<Vec3> v(b.x.size());
-  for (std::size_t i = 0; i < b.x.size(); ++i) {
+  std::vector<Vec3> u(n), x(n), v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = 0.1 * (some_matrix() * b.x[i]) + Vec3(0.02 * next(), 0.02 * next(), 0.02 * next());
+    x[i] = b.x[i] + u[i];
+    v[i] = Vec3(next(), next(), next());
+  }
+  std::vector<Mat3> f(n), f_inverse(n), stress(n), P(n), L(n);
+  kernel.deformation_gradient(u, f);
+  for (std::size_t i = 0; i < n; ++i) {
     Mat3 s;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) s(r, c) = 100.0 * next();
     stress[i] = 0.5 * (s + s.transpose());  // symmetric, random, ~100 MPa
-    v[i] = Vec3(next(), next(), next());
+    f_inverse[i] = f[i].inverse();
+    P[i] = b.volume[i] * stress[i] * f_inverse[i].transpose();
   }
-  std::vector<Vec3> force(b.x.size());
-  kernel.internal_forces(stress, b.volume, force);
+  std::vector<Vec3> force(n);
+  kernel.internal_forces(P, force);
   Vec3 total = Vec3::Zero(), moment = Vec3::Zero();
   double scale = 0.0;
-  for (std::size_t i = 0; i < b.x.size(); ++i) total += force[i], moment += b.x[i].cross(force[i]), scale += force[i].norm();
+  for (std::size_t i = 0; i < n; ++i) total += force[i], moment += x[i].cross(force[i]), scale += force[i].norm();
   EXPECT_LT(total.norm(), 1e-12 * scale);
   EXPECT_LT(moment.norm(), 1e-12 * scale * 6.0);  // lever arms up to the block's size
-  std::vector<Vec3> smoothed(b.x.size());
-  std::vector<Mat3> L(b.x.size());
-  kernel.smooth(v, smoothed);
-  kernel.velocity_gradient(smoothed, L);
+  kernel.velocity_gradient(v, f_inverse, L);
   double stress_power = 0.0, force_power = 0.0, magnitude = 0.0;
-  for (std::size_t i = 0; i < b.x.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     stress_power += b.volume[i] * (stress[i].cwiseProduct(L[i])).sum();
     force_power += v[i].dot(force[i]);
     magnitude += std::fabs(v[i].dot(force[i]));
@@ -95,19 +118,58 @@ TEST(SpgKernel, ForcesConserveMomentumAndAreThePowerConjugateOfTheGradient) {
   EXPECT_NEAR(stress_power, force_power, 1e-12 * magnitude);
 }
 
+TEST(SpgKernel, SmoothingAndIncrementKeepMomentumAndAreTransposes) {
+  const Block b = perturbed_block();
+  SpgKernel kernel;
+  kernel.build(b.x, b.support, b.volume, KernelShape::cubical);
+  const std::size_t n = b.x.size();
+  std::vector<double> m(n);
+  kernel.smoothed_mass(b.mass, m);
+  double total_mass = 0.0, total_smoothed = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total_mass += b.mass[i], total_smoothed += m[i];
+    EXPECT_GT(m[i], 0.0);
+  }
+  EXPECT_NEAR(total_smoothed, total_mass, 1e-12 * total_mass);  // partition of unity
+  test_support::FixedRandom random(7u);
+  auto next = [&] { return random.symmetric(); };
+  std::vector<Vec3> v(n), a(n), smoothed(n), increment(n), uniform(n, Vec3(1.0, -2.0, 3.0));
+  for (std::size_t i = 0; i < n; ++i) v[i] = Vec3(next(), next(), next()), a[i] = Vec3(next(), next(), next());
+  kernel.smooth(v, b.mass, m, smoothed);
+  kernel.spread(a, increment);
+  Vec3 p_hat = Vec3::Zero(), p = Vec3::Zero(), added = Vec3::Zero(), impulse = Vec3::Zero();
+  double work_hat = 0.0, work = 0.0, magnitude = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_hat += b.mass[i] * v[i], p += m[i] * smoothed[i];
+    added += b.mass[i] * increment[i], impulse += m[i] * a[i];
+    work_hat += b.mass[i] * v[i].dot(increment[i]), work += m[i] * a[i].dot(smoothed[i]);
+    magnitude += std::fabs(m[i] * a[i].dot(smoothed[i]));
+  }
+  EXPECT_LT((p - p_hat).norm(), 1e-12 * total_mass);
+  EXPECT_LT((added - impulse).norm(), 1e-12 * total_mass);
+  EXPECT_NEAR(work_hat, work, 1e-12 * magnitude);
+  kernel.smooth(uniform, b.mass, m, smoothed);  // a uniform velocity is its own smoothing
+  for (std::size_t i = 0; i < n; ++i) EXPECT_LT((smoothed[i] - uniform[i]).norm(), 1e-12 * 4.0);
+}
+
 TEST(SpgKernel, AParticleWithTooFewNeighboursIsAFreeMassPoint) {
   // The block and one particle far away: the far one has only itself in reach.
   Block b = perturbed_block();
-  b.x.emplace_back(50.0, 50.0, 50.0), b.support.push_back(Vec3::Constant(1.6)), b.volume.push_back(1.0);
+  b.x.emplace_back(50.0, 50.0, 50.0), b.support.push_back(Vec3::Constant(1.6)), b.volume.push_back(1.0), b.mass.push_back(8.0);
   SpgKernel kernel;
   kernel.build(b.x, b.support, b.volume, KernelShape::cubical);
   EXPECT_EQ(kernel.n_singular(), 1u);
-  std::vector<Vec3> v(b.x.size(), Vec3::Zero()), smoothed(b.x.size());
+  EXPECT_FALSE(kernel.regular(b.x.size() - 1));
+  const std::size_t n = b.x.size();
+  std::vector<double> m(n);
+  kernel.smoothed_mass(b.mass, m);
+  EXPECT_DOUBLE_EQ(m.back(), 8.0);
+  std::vector<Vec3> v(n, Vec3::Zero()), smoothed(n);
   v.back() = Vec3(3.0, 0.0, 0.0);
-  kernel.smooth(v, smoothed);
+  kernel.smooth(v, b.mass, m, smoothed);
   EXPECT_EQ(smoothed.back(), v.back());  // keeps its own velocity
-  std::vector<Mat3> stress(b.x.size(), Mat3::Identity() * 50.0);
-  std::vector<Vec3> force(b.x.size());
-  kernel.internal_forces(stress, b.volume, force);
+  std::vector<Mat3> P(n, Mat3::Identity() * 50.0);
+  std::vector<Vec3> force(n);
+  kernel.internal_forces(P, force);
   EXPECT_TRUE(force.back().isZero());  // and carries no stress force
 }
