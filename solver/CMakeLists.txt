@@ -12,6 +12,7 @@ add_library(solver
   src/simulation.cpp
   src/solid_hex.cpp
   src/spg_kernel.cpp
+  src/spg_particles.cpp
 )
 target_include_directories(solver PUBLIC include)
 target_link_libraries(solver PUBLIC keyword Eigen3::Eigen OpenMP::OpenMP_CXX)

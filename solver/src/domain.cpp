@@ -92,6 +92,7 @@ Domain::Domain(const Model& model) : model_(model) {
   reactions_.resize(model.prescribed.size() + 1);
   for (std::size_t p = 0; p < model.prescribed.size(); ++p) reactions_[p] = {"prescribed", model.prescribed[p].set_id, Vec3::Zero(), Vec3::Zero()};
   reactions_.back() = {"spc", 0, Vec3::Zero(), Vec3::Zero()};
+  particles_.emplace(model, mass_, laws_);
   // Rigid bodies: mass and inertia of their nodes' lumped masses, velocity and angular momentum
   // of their nodes' initial velocities; each node remembers where it sits in the body.
   for (const RigidBodyDefinition& definition : model.rigid_bodies) {
@@ -179,6 +180,9 @@ bool Domain::all_finite() const {
     if (!x_[n].allFinite() || !v_[n].allFinite()) return false;
   for (const HexState& e : solid_states_)
     for (double s : e.point.stress)
+      if (!std::isfinite(s)) return false;
+  for (std::size_t p = 0; p < particles_->size(); ++p)
+    for (double s : particles_->point(p).stress)
       if (!std::isfinite(s)) return false;
   for (const ShellElementState& e : elements_) {
     if (!std::isfinite(e.thickness)) return false;
@@ -268,7 +272,7 @@ double Domain::stable_time_step(int* controlling_element) {
       // The volume of the last force evaluation, one step old: what the step needs to the
       // accuracy a stability estimate has, at a fraction of the cost.
       const double volume = cycle_ > 0 ? solid_forces_[h].volume : hex_volume(corners);
-      step = solid_time_step_[h] = model_.material_rigid[static_cast<std::size_t>(part.material)]
+      step = solid_time_step_[h] = model_.material_rigid[static_cast<std::size_t>(part.material)] || part.spg_section >= 0
                                        ? std::numeric_limits<double>::infinity()
                                        : hex_time_step(corners, volume, laws_[static_cast<std::size_t>(part.material)],
                                                        model_.solid_sections[static_cast<std::size_t>(part.solid_section)],
@@ -276,8 +280,14 @@ double Domain::stable_time_step(int* controlling_element) {
     }
     if (step < m.dt) m = {step, static_cast<int>(e)};
   });
-  if (controlling_element) *controlling_element = smallest.element;
-  stable_step_ = model_.time_step_scale * smallest.dt;
+  Smallest overall = smallest;
+  if (!particles_->empty()) {
+    int particle = -1;
+    const double step = particles_->stable_time_step(&particle);
+    if (step < overall.dt) overall = {step, static_cast<int>(shell_count + model_.n_solids()) + particle};
+  }
+  if (controlling_element) *controlling_element = overall.element;
+  stable_step_ = model_.time_step_scale * overall.dt;
   return stable_step_;
 }
 
@@ -316,7 +326,8 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     }
     const Part& part = model_.parts[static_cast<std::size_t>(model_.solid_part[e])];
     HexForces& out = solid_forces_[e];
-    if (model_.material_rigid[static_cast<std::size_t>(part.material)]) return;  // forces stay zero
+    // Rigid elements and the elements of SPG parts (their nodes are particles) keep zero forces.
+    if (model_.material_rigid[static_cast<std::size_t>(part.material)] || part.spg_section >= 0) return;
     hex_forces(nodes, dt_previous, laws_[static_cast<std::size_t>(part.material)],
                model_.solid_sections[static_cast<std::size_t>(part.solid_section)], solid_states_[e], out);
     if (!(out.volume > 0.0) || !std::isfinite(out.internal_power)) sum.failed = std::min(sum.failed, e);
@@ -365,6 +376,16 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
   }
   global_.internal += powers.internal + solid_powers.internal;
   global_.hourglass += powers.hourglass + solid_powers.hourglass;
+  if (particles_->empty()) return;
+  const SpgParticles::Update update = particles_->update(x_, v_, dt_previous, force_);
+  if (update.failed >= 0) {
+    const auto p = static_cast<std::size_t>(update.failed);
+    failure = NumericalFailure{"particle " + std::to_string(model_.node_id[static_cast<std::size_t>(particles_->nodes()[p])]) +
+                               " (part " + std::to_string(model_.parts[static_cast<std::size_t>(particles_->part(p))].id) + ") " +
+                               update.reason + " at cycle " + std::to_string(cycle_) + ", time " + std::to_string(global_.time)};
+    return;
+  }
+  global_.internal += update.internal_energy;
 }
 
 void Domain::apply_constraints(double t_half, double t_next, double dt_average, double dt) {
@@ -452,8 +473,13 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     if (mass_[n] > 0.0) v_[n] -= (dt_average / mass_[n]) * force_[n];
     if (inertia_[n] > 0.0) w_[n] -= (dt_average / inertia_[n]) * moment_[n];
   }
+  // Particles: the unsmoothed velocities from the scattered accelerations, constrained like any
+  // node, then smoothed into the velocities they move with.
+  const bool particles = !particles_->empty();
+  if (particles) particles_->kick(force_, dt_average, v_);
   apply_constraints(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
   if (!bodies_.empty()) advance_rigid_bodies(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
+  if (particles) particles_->smooth(v_);
 
   // External work of the reactions over the last step (trapezoid), kinetic energy at t^n.
   const double half_previous = cycle_ == 0 || dt_average <= 0.0 ? 0.0 : 0.5 * dt_previous_ / dt_average;
@@ -472,8 +498,12 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     sum.work += 0.5 * (previous_reaction_force_[n] + reaction_force_[n]).dot(moved);
     sum.work += 0.5 * (previous_reaction_moment_[n] + reaction_moment_[n]).dot(rotation_increment_[n]);
     if (contact) sum.contact_work += 0.5 * (previous_contact_force_[n] + contact_force_[n]).dot(moved);
-    // v^n = v^{n-1/2} + (dt_prev / 2) a^n, with a^n = (v^{n+1/2} - v^{n-1/2}) / dt_average.
-    const Vec3 v_now = v_old[n] + half_previous * (v_[n] - v_old[n]);
+    // v^n = v^{n-1/2} + (dt_prev / 2) a^n, with a^n = (v^{n+1/2} - v^{n-1/2}) / dt_average; a
+    // particle's kinetic energy and momentum are those of its unsmoothed velocity.
+    const int p = particles ? particles_->particle_of(n) : -1;
+    const Vec3& v_before = p < 0 ? v_old[n] : particles_->previous_momentum_velocity(static_cast<std::size_t>(p));
+    const Vec3& v_after = p < 0 ? v_[n] : particles_->momentum_velocity(static_cast<std::size_t>(p));
+    const Vec3 v_now = v_before + half_previous * (v_after - v_before);
     const Vec3 w_now = w_old[n] + half_previous * (w_[n] - w_old[n]);
     sum.kinetic += 0.5 * (mass_[n] * v_now.squaredNorm() + inertia_[n] * w_now.squaredNorm());
     sum.momentum += mass_[n] * v_now;

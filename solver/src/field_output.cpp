@@ -37,11 +37,32 @@ double von_mises(const std::array<double, 3>& s) {
   return std::sqrt(s[0] * s[0] - s[0] * s[1] + s[1] * s[1] + 3.0 * s[2] * s[2]);
 }
 
+// Plastic strain, von Mises stress and the stress in XDMF's Tensor6 order (xx, xy, xz, yy, yz,
+// zz) of solid points, written as `prefix`plastic_strain, `prefix`von_mises and `prefix`stress.
+template <class PointOf>
+void write_solid_points(hid_t group, const std::string& prefix, std::size_t count, PointOf&& point_of) {
+  std::vector<double> eps(count), vm(count), stress(6 * count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const SolidPointState& p = point_of(i);
+    eps[i] = p.plastic_strain;
+    const auto& sg = p.stress;
+    const double mean = (sg[0] + sg[1] + sg[2]) / 3.0;
+    vm[i] = std::sqrt(1.5 * ((sg[0] - mean) * (sg[0] - mean) + (sg[1] - mean) * (sg[1] - mean) + (sg[2] - mean) * (sg[2] - mean) +
+                             2.0 * (sg[3] * sg[3] + sg[4] * sg[4] + sg[5] * sg[5])));
+    const double tensor6[6] = {sg[0], sg[3], sg[5], sg[1], sg[4], sg[2]};
+    for (std::size_t k = 0; k < 6; ++k) stress[6 * i + k] = tensor6[k];
+  }
+  write_dataset(group, prefix + "plastic_strain", eps.data(), count, 1);
+  write_dataset(group, prefix + "von_mises", vm.data(), count, 1);
+  write_dataset(group, prefix + "stress", stress.data(), count, 6);
+}
+
 }  // namespace
 
 struct FieldOutput::Impl {
   std::filesystem::path folder;
   const Model* model = nullptr;
+  std::size_t n_particles = 0;
   hid_t file = -1;
   std::vector<double> times;
 
@@ -67,8 +88,9 @@ struct FieldOutput::Impl {
         std::snprintf(time, sizeof time, "%.9g", times[k]);
         x += "   <Grid Name=\"frame " + std::to_string(k) + "\" GridType=\"Uniform\">\n";
         x += "    <Time Value=\"" + std::string(time) + "\"/>\n";
-        x += std::string("    <Topology TopologyType=\"") + topology + "\" NumberOfElements=\"" + std::to_string(e) + "\">" +
-             item(connectivity, e, corners, "Int") + "</Topology>\n";
+        const std::string per_element = corners == 1 ? " NodesPerElement=\"1\"" : "";
+        x += std::string("    <Topology TopologyType=\"") + topology + "\" NumberOfElements=\"" + std::to_string(e) + "\"" +
+             per_element + ">" + item(connectivity, e, corners, "Int") + "</Topology>\n";
         x += "    <Geometry GeometryType=\"XYZ\">" + item(frame + "/position", n, 3) + "</Geometry>\n";
         // Stress components are no vector: "Matrix" (or "Tensor6") keeps ParaView from offering a magnitude.
         auto attribute = [&](const std::string& name, const char* center, const std::string& path, std::size_t rows,
@@ -106,6 +128,15 @@ struct FieldOutput::Impl {
                  attribute("von Mises", "Cell", frame + "/solid_von_mises", e, 1);
                  attribute("stress", "Cell", frame + "/solid_stress", e, 6);
                });
+    collection("particles", "Polyvertex", "/mesh/particle_node", n_particles, 1,
+               [](auto& attribute, const std::string& frame, std::size_t e) {
+                 attribute("part id", "Cell", "/mesh/particle_part_id", e, 1, "Int");
+                 attribute("plastic strain", "Cell", frame + "/particle_plastic_strain", e, 1);
+                 attribute("von Mises", "Cell", frame + "/particle_von_mises", e, 1);
+                 attribute("stress", "Cell", frame + "/particle_stress", e, 6);
+                 attribute("intact bonds", "Cell", frame + "/particle_intact_bonds", e, 1, "Int");
+                 attribute("failed", "Cell", frame + "/particle_failed", e, 1, "Int");
+               });
     x += " </Domain>\n</Xdmf>\n";
     const auto target = folder / "fields.xdmf", temporary = folder / ".fields.xdmf.tmp";
     {
@@ -117,9 +148,11 @@ struct FieldOutput::Impl {
   }
 };
 
-FieldOutput::FieldOutput(const std::string& folder, const Model& model) : impl_(std::make_unique<Impl>()) {
+FieldOutput::FieldOutput(const std::string& folder, const Model& model, const SpgParticles& particles)
+    : impl_(std::make_unique<Impl>()) {
   impl_->folder = folder;
   impl_->model = &model;
+  impl_->n_particles = particles.size();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are reported by exceptions, not printed
   const auto path = (std::filesystem::path(folder) / "fields.h5").string();
   impl_->file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -149,6 +182,13 @@ FieldOutput::FieldOutput(const std::string& folder, const Model& model) : impl_(
   };
   write_family("", model.shell_nodes, model.shell_id, model.shell_part, "shell_id");
   write_family("solid_", model.solid_nodes, model.solid_id, model.solid_part, "solid_id");
+  if (!particles.empty()) {  // each particle a vertex at its node
+    std::vector<std::int64_t> node(particles.size()), part(particles.size());
+    for (std::size_t p = 0; p < particles.size(); ++p)
+      node[p] = particles.nodes()[p], part[p] = model.parts[static_cast<std::size_t>(particles.part(p))].id;
+    write_dataset(mesh, "particle_node", node.data(), particles.size(), 1);
+    write_dataset(mesh, "particle_part_id", part.data(), particles.size(), 1);
+  }
   H5Gclose(mesh);
   H5Gclose(frames);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush");
@@ -206,23 +246,15 @@ void FieldOutput::write_frame(double time, const Domain& domain) {
     write_dataset(group, "von_mises_" + at, vm.data(), e, 1);
     write_dataset(group, "stress_" + at, stress.data(), e, 3);
   }
-  const std::size_t es = model.n_solids();
-  if (es > 0) {
-    std::vector<double> solid_eps(es), solid_vm(es), solid_stress(6 * es);
-    for (std::size_t i = 0; i < es; ++i) {
-      const SolidPointState& p = domain.solid_states()[i].point;
-      solid_eps[i] = p.plastic_strain;
-      const auto& sg = p.stress;
-      const double mean = (sg[0] + sg[1] + sg[2]) / 3.0;
-      solid_vm[i] = std::sqrt(1.5 * ((sg[0] - mean) * (sg[0] - mean) + (sg[1] - mean) * (sg[1] - mean) + (sg[2] - mean) * (sg[2] - mean) +
-                                     2.0 * (sg[3] * sg[3] + sg[4] * sg[4] + sg[5] * sg[5])));
-      // XDMF's Tensor6 order: xx, xy, xz, yy, yz, zz.
-      const double tensor6[6] = {sg[0], sg[3], sg[5], sg[1], sg[4], sg[2]};
-      for (std::size_t k = 0; k < 6; ++k) solid_stress[6 * i + k] = tensor6[k];
-    }
-    write_dataset(group, "solid_plastic_strain", solid_eps.data(), es, 1);
-    write_dataset(group, "solid_von_mises", solid_vm.data(), es, 1);
-    write_dataset(group, "solid_stress", solid_stress.data(), es, 6);
+  if (model.n_solids() > 0)
+    write_solid_points(group, "solid_", model.n_solids(), [&](std::size_t i) -> const SolidPointState& { return domain.solid_states()[i].point; });
+  const SpgParticles& particles = domain.particles();
+  if (!particles.empty()) {
+    write_solid_points(group, "particle_", particles.size(), [&](std::size_t p) -> const SolidPointState& { return particles.point(p); });
+    std::vector<std::int64_t> bonds(particles.size()), failed(particles.size());
+    for (std::size_t p = 0; p < particles.size(); ++p) bonds[p] = particles.intact_bonds(p), failed[p] = particles.failed(p) ? 1 : 0;
+    write_dataset(group, "particle_intact_bonds", bonds.data(), particles.size(), 1);
+    write_dataset(group, "particle_failed", failed.data(), particles.size(), 1);
   }
   H5Gclose(group);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "flush");

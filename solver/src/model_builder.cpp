@@ -159,7 +159,7 @@ class Builder {
     else if (base == "SET_PART_LIST") part_set(b);
     else if (base == "DEFINE_CURVE") curve(b);
     else if (base == "SECTION_SHELL") section(b);
-    else if (base == "SECTION_SOLID") solid_section(b);
+    else if (base == "SECTION_SOLID" || base == "SECTION_SOLID_SPG") solid_section(b);
     else if (base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY" ||
              base == "MAT_RIGID")
       material(b);
@@ -269,13 +269,57 @@ class Builder {
   void solid_section(const KeywordBlock& b) {
     const CardRecord& c = *main_card(b);
     const std::int64_t elform = c.integer("elform");
-    if (elform != 1)
-      error(b, c, "elform", "ELFORM=" + std::to_string(elform) + " is not supported: the solver has the one-point hexahedron (ELFORM=1)");
+    const bool spg = b.resolved.schema->name == "SECTION_SOLID_SPG";
+    if (spg && elform != 47) error(b, c, "elform", "*SECTION_SOLID_SPG needs ELFORM=47 (SPG particles)");
+    else if (!spg && elform == 47) error(b, c, "elform", "ELFORM=47 needs the SPG cards of *SECTION_SOLID_SPG");
+    else if (!spg && elform != 1)
+      error(b, c, "elform", "ELFORM=" + std::to_string(elform) + " is not supported: the solver has the one-point hexahedron (ELFORM=1) and SPG particles (ELFORM=47)");
     model_.solid_section_id.push_back(c.integer("secid"));
     if (section_index_.count(c.integer("secid")) ||
         !solid_section_index_.emplace(c.integer("secid"), static_cast<int>(model_.solid_sections.size())).second)
       error(b, c, "secid", "section " + std::to_string(c.integer("secid")) + " is defined twice");
     model_.solid_sections.emplace_back();
+    solid_section_spg_.push_back(spg && b.cards.size() >= index_of(b, c) + 3 ? spg_section(b, b.cards[index_of(b, c) + 1], b.cards[index_of(b, c) + 2]) : -1);
+    if (spg && solid_section_spg_.back() < 0) error(b, c, "elform", "*SECTION_SOLID_SPG needs its two SPG cards");
+  }
+
+  // The two SPG cards; what the solver does not do stops the run, what does not change the
+  // mechanics is warned about.
+  int spg_section(const KeywordBlock& b, const CardRecord& kernel, const CardRecord& failure) {
+    SpgSection s;
+    const char* names[3] = {"dx", "dy", "dz"};
+    for (int k = 0; k < 3; ++k) {
+      const double d = kernel.real(names[k]);
+      s.dilation[k] = d == 0.0 ? 1.5 : d;
+      if (s.dilation[k] < 1.0) error(b, kernel, names[k], "a dilation below 1.0 leaves particles without neighbours (LS-DYNA asks for 1.4-1.8)");
+    }
+    const std::int64_t spline = kernel.integer("ispline");
+    if (spline == 2) s.shape = KernelShape::spherical;
+    else if (spline != 0) error(b, kernel, "ispline", "ISPLINE=" + std::to_string(spline) + " is not supported: the cubic spline with a box (0) or ball (2) support is");
+    const std::int64_t type = kernel.integer("kernel");
+    if (type < 0 || type > 2) error(b, kernel, "kernel", "KERNEL must be 0 (updated Lagrangian), 1 (Eulerian) or 2 (pseudo-Lagrangian)");
+    s.eulerian = type == 1;
+    const std::int64_t smstep = kernel.integer("smstep");
+    s.update_interval = smstep > 0 ? static_cast<int>(smstep) : (type == 1 ? 5 : type == 2 ? 30 : 15);
+    if (kernel.real("msc") != 0.0) diagnostics_.warning(at(b, kernel), label(b), "msc", "MSC is not used: the regular smoothing runs");
+    const std::int64_t idam = failure.integer("idam");
+    if (idam != 0 && idam != 1)
+      error(b, failure, "idam", "IDAM=" + std::to_string(idam) + " is not supported: bonds fail on the effective plastic strain (IDAM=1)");
+    s.failure_strain = failure.real("fs");
+    if (!(s.failure_strain > 0.0)) error(b, failure, "fs", "FS must be positive");
+    s.stretch = failure.has("stretch") && failure.real("stretch") > 0.0 ? failure.real("stretch") : 1e10;
+    if (!(s.stretch > 1.0)) error(b, failure, "stretch", "STRETCH must be above 1 (a ratio of lengths)");
+    const std::int64_t itb = failure.integer("itb");
+    if (itb == 1 || itb == 2) error(b, failure, "itb", "ITB=" + std::to_string(itb) + " is not supported: the solver has momentum-consistent SPG (ITB=3)");
+    else if (itb != 3) diagnostics_.warning(at(b, failure), label(b), "itb", "ITB=" + std::to_string(itb) + ": runs as momentum-consistent SPG (ITB=3)");
+    if (failure.integer("boxid") != 0) error(b, failure, "boxid", "an active SPG box (BOXID) is not supported: the whole part is SPG");
+    if (failure.real("isc") != 0.0) diagnostics_.warning(at(b, failure), label(b), "isc", "self-contact of failed particles (ISC) is not applied");
+    if (failure.real("msfac") != 0.0 && failure.real("msfac") != 1.0)
+      diagnostics_.warning(at(b, failure), label(b), "msfac", "MSFAC is not applied: surface particles keep their full quadrature weight");
+    if (failure.real("pdamp") != -0.001 && failure.real("pdamp") != 0.0)
+      diagnostics_.warning(at(b, failure), label(b), "pdamp", "PDAMP is not applied (the smoothing alone stabilises)");
+    model_.spg_sections.push_back(s);
+    return static_cast<int>(model_.spg_sections.size()) - 1;
   }
 
   void material(const KeywordBlock& b) {
@@ -434,7 +478,7 @@ class Builder {
              base == "CONSTRAINED_NODAL_RIGID_BODY")
       pending_rigid_.push_back(&b);  // once the parts are known
     else if (base == "SET_NODE_LIST" || base == "SET_PART_LIST" || base == "DEFINE_CURVE" || base == "SECTION_SHELL" ||
-             base == "SECTION_SOLID" ||
+             base == "SECTION_SOLID" || base == "SECTION_SOLID_SPG" ||
              base == "MAT_ELASTIC" || base == "MAT_PLASTIC_KINEMATIC" || base == "MAT_PIECEWISE_LINEAR_PLASTICITY" ||
              base == "MAT_RIGID" ||
              base == "HOURGLASS" || base == "CONTROL_BULK_VISCOSITY" ||
@@ -464,7 +508,10 @@ class Builder {
       auto solid_section = solid_section_index_.find(card->integer("secid"));
       auto material = material_index_.find(card->integer("mid"));
       if (section != section_index_.end()) part.section = section->second;
-      else if (solid_section != solid_section_index_.end()) part.solid_section = solid_section->second;
+      else if (solid_section != solid_section_index_.end()) {
+        part.solid_section = solid_section->second;
+        part.spg_section = solid_section_spg_[static_cast<std::size_t>(solid_section->second)];
+      }
       else
         error(*block, *card, "secid",
               "section " + std::to_string(card->integer("secid")) + " does not exist (or is not a *SECTION_SHELL or *SECTION_SOLID)");
@@ -837,6 +884,7 @@ class Builder {
   Diagnostics& diagnostics_;
   Model model_;
   std::unordered_map<std::int64_t, int> node_index_, section_index_, solid_section_index_, material_index_, curve_index_;
+  std::vector<int> solid_section_spg_;  // per solid section: index into Model::spg_sections, -1 for hexahedra
   std::unordered_map<std::int64_t, std::vector<int>> node_sets_;
   std::unordered_map<std::int64_t, std::vector<std::int64_t>> part_sets_;
   struct PartHourglass {

@@ -127,7 +127,9 @@ RkPoint rk_shape_functions_from_weights(const Vec3& x, std::span<const Vec3> pos
   M.triangularView<Eigen::StrictlyUpper>() = M.transpose();
   const Eigen::LDLT<Mat4> ldlt(M);
   point.reciprocal_condition = point.in_support >= 4 ? ldlt.rcond() : 0.0;
-  point.regular = ldlt.info() == Eigen::Success && point.reciprocal_condition > 1e-12;
+  // Stricter than the direct form: nearly singular neighbourhoods, which broken bonds leave,
+  // give gradients large enough to need a far shorter step; below 1e-4 the point is singular.
+  point.regular = ldlt.info() == Eigen::Success && point.reciprocal_condition > 1e-4;
   if (!point.regular) {
     std::fill(psi.begin(), psi.end(), 0.0);
     std::fill(gradient.begin(), gradient.end(), Vec3::Zero());

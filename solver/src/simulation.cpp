@@ -56,13 +56,19 @@ std::string duration(double seconds) {
   return buffer;
 }
 
-// "shell 12 (part 3)" or "solid 7 (part 2)" for an element in the numbering of
-// Domain::stable_time_step: shells first, then solids.
-std::string describe_element(const Model& model, int element) {
+// "shell 12 (part 3)", "solid 7 (part 2)" or "particle at node 40 (part 5)" for an element in
+// the numbering of Domain::stable_time_step: shells first, then solids, then particles.
+std::string describe_element(const Model& model, const SpgParticles& particles, int element) {
   const auto e = static_cast<std::size_t>(std::max(element, 0));
+  const std::size_t elements = model.n_shells() + model.n_solids();
+  if (e >= elements) {
+    const std::size_t p = e - elements;
+    if (p >= particles.size()) return "no element";
+    return "particle at node " + std::to_string(model.node_id[static_cast<std::size_t>(particles.nodes()[p])]) + " (part " +
+           std::to_string(model.parts[static_cast<std::size_t>(particles.part(p))].id) + ")";
+  }
   const bool shell = e < model.n_shells();
   const std::size_t i = shell ? e : e - model.n_shells();
-  if (!shell && i >= model.n_solids()) return "no element";
   const Part& part = model.parts[static_cast<std::size_t>(shell ? model.shell_part[i] : model.solid_part[i])];
   return std::string(shell ? "shell " : "solid ") + std::to_string(shell ? model.shell_id[i] : model.solid_id[i]) + " (part " +
          std::to_string(part.id) + ")";
@@ -84,7 +90,7 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
   const double dt = domain.stable_time_step(&controlling);
   if (controlling >= 0)
     std::fprintf(log, "  initial time step %.6g (TSSFAC %.3g applied), set by %s\n", dt, model.time_step_scale,
-                 describe_element(model, controlling).c_str());
+                 describe_element(model, domain.particles(), controlling).c_str());
   // The smallest element steps: where a mesh would gain most from a coarser element.
   std::vector<std::pair<double, std::size_t>> steps;
   std::vector<MaterialLaw> laws;
@@ -99,6 +105,7 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
     std::array<Vec3, 8> x;
     for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
     const Part& part = model.parts[static_cast<std::size_t>(model.solid_part[e])];
+    if (part.spg_section >= 0) continue;  // its nodes are particles: reported below
     steps.emplace_back(hex_time_step(x, hex_volume(x), laws[static_cast<std::size_t>(part.material)],
                                      model.solid_sections[static_cast<std::size_t>(part.solid_section)], 0.0),
                        model.n_shells() + e);
@@ -114,14 +121,23 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
     if (per_part[p].first == std::numeric_limits<double>::infinity()) continue;
     const bool rigid = model.material_rigid[static_cast<std::size_t>(model.parts[p].material)];
     std::fprintf(log, "  part %lld: smallest element step %.6g (before TSSFAC), %s%s\n", static_cast<long long>(model.parts[p].id),
-                 per_part[p].first, describe_element(model, static_cast<int>(per_part[p].second)).c_str(),
+                 per_part[p].first, describe_element(model, domain.particles(), static_cast<int>(per_part[p].second)).c_str(),
                  rigid ? "; rigid, does not limit the step" : "");
+  }
+  const SpgParticles& particles = domain.particles();
+  if (!particles.empty()) {
+    int particle = -1;
+    const double step = particles.stable_time_step(&particle);
+    std::fprintf(log, "  SPG particles %zu (MC-SPG), %.1f neighbours on average, %zu without a regular moment matrix;"
+                 " smallest particle step %.6g (before TSSFAC), %s\n",
+                 particles.size(), particles.mean_neighbours(), particles.n_failed(), step,
+                 describe_element(model, particles, static_cast<int>(model.n_shells() + model.n_solids()) + particle).c_str());
   }
   const std::size_t shown = std::min<std::size_t>(5, steps.size());
   std::partial_sort(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(shown), steps.end());
   for (std::size_t i = 0; i < shown; ++i)
     std::fprintf(log, "  element step %.6g (before TSSFAC): %s\n", steps[i].first,
-                 describe_element(model, static_cast<int>(steps[i].second)).c_str());
+                 describe_element(model, domain.particles(), static_cast<int>(steps[i].second)).c_str());
   std::fflush(log);
 }
 
@@ -144,7 +160,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   if (model.output.glstat > 0)
     glstat = open_csv(folder, "glstat.csv",
                       "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio,added_mass,"
-                      "momentum_x,momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z");
+                      "momentum_x,momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,broken_bonds");
   if (model.output.nodout > 0 && !model.output.history_nodes.empty())
     nodout = open_csv(folder, "nodout.csv", "time,node,x,y,z,dx,dy,dz,vx,vy,vz");
   if (model.output.bndout > 0) bndout = open_csv(folder, "bndout.csv", "time,kind,set,fx,fy,fz,mx,my,mz");
@@ -153,7 +169,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   std::unique_ptr<FieldOutput> fields;
   try {
     if (model.output.d3plot > 0) {
-      fields = std::make_unique<FieldOutput>(folder, model);
+      fields = std::make_unique<FieldOutput>(folder, model, domain.particles());
       fields->write_frame(0.0, domain);
       fields_at.due(0.0);
     }
@@ -175,7 +191,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     if (!(dt > 1e-6 * first_dt)) {
       result.status = RunStatus::numerical_failure;
       result.message = "time step collapsed to " + std::to_string(dt) + " (initially " + std::to_string(first_dt) +
-                       ") at cycle " + std::to_string(domain.cycle()) + ", set by " + describe_element(model, controlling);
+                       ") at cycle " + std::to_string(domain.cycle()) + ", set by " + describe_element(model, domain.particles(), controlling);
       break;
     }
     if (model.end_time > 0 && t + dt > model.end_time) dt = model.end_time - t;
@@ -203,15 +219,16 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
       result.message = "energy balance broken at cycle " + std::to_string(domain.cycle()) + ", time " +
                        std::to_string(g.time) + ": kinetic + internal energy " + std::to_string(g.kinetic + g.internal + g.contact) +
                        " against " + std::to_string(reference) + " put in (unstable: is the time step too large?); the step "
-                       "was set by " + describe_element(model, controlling);
+                       "was set by " + describe_element(model, domain.particles(), controlling);
       break;
     }
     if (glstat && glstat_at.due(g.time)) {
       const double total = g.kinetic + g.internal + g.contact;
       const double ratio = reference != 0.0 ? total / reference : 1.0;
-      std::fprintf(glstat.get(), "%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", g.time,
+      std::fprintf(glstat.get(), "%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu\n", g.time,
                    g.dt, g.kinetic, g.internal, g.hourglass, g.contact, g.external_work, total, ratio, domain.added_mass(), g.momentum.x(),
-                   g.momentum.y(), g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(), g.angular_momentum.z());
+                   g.momentum.y(), g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(), g.angular_momentum.z(),
+                   domain.particles().broken_bonds());
       std::fflush(glstat.get());
     }
     if (bndout && bndout_at.due(g.time)) {
@@ -272,6 +289,10 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
                  "contact thickness reduced to half their shortest edge\n",
                  c + 1, static_cast<long long>(domain.contacts()[c].n_searches()), domain.contacts()[c].n_candidates(),
                  domain.contacts()[c].n_active(), domain.contacts()[c].n_thinned());
+  if (!domain.particles().empty())
+    std::fprintf(log.get(), "  SPG: %lld kernel updates, %zu bonds broken, %zu particles failed (free mass points), %.1f neighbours on average\n",
+                 static_cast<long long>(domain.particles().kernel_updates()), domain.particles().broken_bonds(),
+                 domain.particles().n_failed(), domain.particles().mean_neighbours());
   if (model.mass_scaling_step != 0.0)
     std::fprintf(log.get(), "  mass scaling (DT2MS %.6g): added mass %.6g, %.3g %% of the physical mass %.6g\n",
                  model.mass_scaling_step, domain.added_mass(), 100.0 * domain.added_mass() / (domain.total_mass() - domain.added_mass()),

@@ -143,4 +143,20 @@ void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span
   }
 }
 
+void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double> bound) const {
+  const std::size_t n = size();
+  std::vector<double> row(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) sum += g_[k].norm();
+    row[i] = volume[i] * sum;
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    double sum = 0.0;
+    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
+      sum += row[static_cast<std::size_t>(column_row_[c])] * g_[column_entry_[c]].norm();
+    bound[j] = sum;
+  }
+}
+
 }  // namespace solver

@@ -34,3 +34,7 @@ add_test(NAME twoscale_field_output_thickness
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/field_output -DFRAMES=11 -DTHICKNESS=0.990372 -DTOLERANCE_MICRO=10
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fields.cmake)
 set_tests_properties(twoscale_field_output_thickness PROPERTIES LABELS fast)
+
+add_executable(spg_verification_tests test_spg_verification.cpp)
+target_link_libraries(spg_verification_tests PRIVATE solver GTest::gtest_main)
+gtest_discover_tests(spg_verification_tests PROPERTIES LABELS sanitize)

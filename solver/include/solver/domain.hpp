@@ -12,6 +12,7 @@
 #include "solver/parallel.hpp"
 #include "solver/rigid_body.hpp"
 #include "solver/shell_contact.hpp"
+#include "solver/spg_particles.hpp"
 
 namespace solver {
 
@@ -41,7 +42,8 @@ class Domain {
   explicit Domain(const Model& model);
 
   /// The largest stable step for the current geometry, TSSFAC included, and the element that sets
-  /// it (shells numbered first, then solids from n_shells on). With mass scaling (DT2MS), adds the
+  /// it (shells numbered first, then solids from n_shells on, then SPG particles from n_shells +
+  /// n_solids on). With mass scaling (DT2MS), adds the
   /// mass that keeps every shell at its target step (solids are not mass-scaled yet).
   double stable_time_step(int* controlling_element = nullptr);
   [[nodiscard]] const std::vector<ShellContact>& contacts() const { return contacts_; }
@@ -66,6 +68,9 @@ class Domain {
   [[nodiscard]] const std::vector<Vec3>& velocities() const { return v_; }
   [[nodiscard]] const std::vector<ShellElementState>& element_states() const { return elements_; }
   [[nodiscard]] const std::vector<HexState>& solid_states() const { return solid_states_; }
+  /// The MC-SPG particles (empty for a model without SPG parts).
+  [[nodiscard]] const SpgParticles& particles() const { return *particles_; }
+  [[nodiscard]] const std::vector<double>& masses() const { return mass_; }  ///< lumped, per node
   [[nodiscard]] double total_mass() const;
   [[nodiscard]] double part_mass(int part) const;
   /// Reactions of the prescribed motions (in Model::prescribed order) and of the SPC nodes
@@ -101,6 +106,7 @@ class Domain {
   std::vector<double> solid_time_step_;                 // per hexahedron, scratch of stable_time_step()
   std::vector<double> solid_mass_;                      // per hexahedron, rho V at the start
   std::vector<MaterialLaw> laws_;
+  std::optional<SpgParticles> particles_;               // set once the nodal masses are known
   std::vector<RigidBody> bodies_;                       // one per Model::rigid_bodies entry
   std::vector<std::vector<Vec3>> body_offsets_;         // per body, its nodes relative to the centre (body frame)                    // one per material
   std::vector<Vec3> previous_reaction_force_, previous_reaction_moment_;

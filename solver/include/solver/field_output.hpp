@@ -18,16 +18,17 @@ namespace solver {
 
 class FieldOutput {
  public:
-  /// Creates `folder`/fields.h5 and writes the mesh (initial coordinates, connectivity, ids, parts).
-  /// Throws std::runtime_error when the file cannot be created.
-  FieldOutput(const std::string& folder, const Model& model);
+  /// Creates `folder`/fields.h5 and writes the mesh (initial coordinates, connectivity, ids, parts;
+  /// the particles' nodes). Throws std::runtime_error when the file cannot be created.
+  FieldOutput(const std::string& folder, const Model& model, const SpgParticles& particles);
   ~FieldOutput();
   FieldOutput(const FieldOutput&) = delete;
   FieldOutput& operator=(const FieldOutput&) = delete;
 
   /// Appends a frame: positions, displacement and velocity per node; thickness, effective plastic
   /// strain and in-plane stress (co-rotational xx, yy, xy) at the mid-surface and the outer
-  /// (top) integration point, and von Mises stress, per shell.
+  /// (top) integration point, and von Mises stress, per shell; plastic strain, von Mises and
+  /// stress per solid and per particle, and per particle its intact bonds and a failed flag.
   void write_frame(double time, const Domain& domain);
 
   [[nodiscard]] int n_frames() const;

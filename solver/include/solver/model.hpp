@@ -12,6 +12,7 @@
 #include "solver/shell_bt.hpp"
 #include "solver/solid_hex.hpp"
 #include "solver/material.hpp"
+#include "solver/spg_section.hpp"
 
 namespace solver {
 
@@ -29,6 +30,7 @@ struct Part {
   int section = -1;        ///< shell parts: index into Model::sections
   int solid_section = -1;  ///< solid parts: index into Model::solid_sections
   int material = -1;       ///< index into Model::materials
+  int spg_section = -1;    ///< ELFORM 47: index into Model::spg_sections (its nodes are particles)
 };
 
 /// *BOUNDARY_PRESCRIBED_MOTION_NODE/SET on translational or rotational DOFs.
@@ -91,6 +93,7 @@ struct Model {
   std::vector<std::int64_t> section_id;
   std::vector<SolidSection> solid_sections;
   std::vector<std::int64_t> solid_section_id;
+  std::vector<SpgSection> spg_sections;
   std::vector<Material> materials;
   std::vector<std::int64_t> material_id;
   std::vector<Curve> curves;

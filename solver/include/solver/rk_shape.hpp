@@ -51,7 +51,8 @@ RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::
 /// which needs no kernel derivative and reproduces the gradients of constants and linear fields
 /// exactly, as the exact gradient does. This is what a Lagrangian kernel needs: its weights are
 /// functions of the initial configuration, not of x. `scale` is the basis scale s (about the
-/// support). Preconditions: spans of one length, scale > 0.
+/// support). A moment matrix with 1 / cond below 1e-4 counts as singular here (see the source).
+/// Preconditions: spans of one length, scale > 0.
 RkPoint rk_shape_functions_from_weights(const Vec3& x, std::span<const Vec3> positions, std::span<const double> weight,
                                         double scale, std::span<double> psi, std::span<Vec3> gradient);
 

@@ -60,6 +60,10 @@ class SpgKernel {
   void velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const;
   /// f_J = sum_I P_I G_IJ with P_I = V_I sigma_I f_I^-T given (internal forces: M a = f_ext - f).
   void internal_forces(std::span<const Mat3> weighted_stress, std::span<Vec3> force) const;
+  /// Gershgorin row sums of the direct-nodal-integration stiffness per unit modulus,
+  /// k_J = sum_I V_I |G_IJ| sum_K |G_IK|: (lambda + 2 mu) k_J / m_J bounds the squared highest
+  /// frequency a particle can take part in (the smoothing only lowers it).
+  void stiffness_bound(std::span<const double> volume, std::span<double> bound) const;
 
  private:
   NeighbourLists lists_;

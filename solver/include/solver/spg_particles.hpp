@@ -1,0 +1,109 @@
+#pragma once
+// The MC-SPG particles of a model: every node of an ELFORM = 47 part is a particle, with the
+// volume of its share of the part's elements (V_I = sum_e V_e / 8) and its node's whole mass
+// (a node shared with FE solids carries both). One explicit cycle, as the paper's Section 2:
+//  - at t^n: the incremental deformation gradient since the last kernel update (Eq. 14), the
+//    velocity gradient of the smoothed velocities, the Jaumann stress update with the 3D J2
+//    return of the part's material, the continuity density and volume (Eqs. 8-9); bonds fail;
+//    the kernel is updated when due; the internal force by direct nodal integration;
+//  - kick(): the unsmoothed velocities take the scattered smoothed accelerations (Eqs. 10-11);
+//  - smooth(): the velocities the particles move with, by the mass-weighted gather (Eqs. 2-6).
+//
+// Kernel: Lagrangian (KERNEL 0, 2) keeps the neighbours of the start with kernel weights of the
+// initial distances (the support deforms and turns with the material); Eulerian (KERNEL 1)
+// searches again at every update. Updates come every SMSTEP steps, when a bond breaks, and when
+// the deformation since the last update exceeds |f - I| = 0.2 at a particle.
+//
+// Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
+// stretched (|x_J - x_I| > |X_J - X_I|), or when the stretch passes STRETCH; no kernel update
+// makes it again. A particle left without a regular moment matrix moves as a free mass point
+// (it keeps its stress, carries no stress force) and is flagged failed in the output.
+//
+// Constraints, component by component: a particle's component held by an SPC, a prescribed
+// motion or a rigid body takes its own force directly and no share of its neighbours'; its
+// velocity is then what the constraint sets, and its free components are smoothed as usual.
+//
+// Units: the model's. Ownership: owns the particle state; borrows the Model (must outlive it).
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "solver/model.hpp"
+#include "solver/spg_kernel.hpp"
+
+namespace solver {
+
+class SpgParticles {
+ public:
+  /// Precondition: the model is valid; `node_mass` holds every node's lumped mass, `laws` one
+  /// MaterialLaw per model material. An empty set when the model has no SPG part.
+  SpgParticles(const Model& model, std::span<const double> node_mass, std::span<const MaterialLaw> laws);
+
+  [[nodiscard]] bool empty() const { return node_.empty(); }
+  [[nodiscard]] std::size_t size() const { return node_.size(); }
+  [[nodiscard]] std::span<const int> nodes() const { return node_; }  ///< particle -> node index
+  /// -1 for a node that is no particle.
+  [[nodiscard]] int particle_of(std::size_t node) const { return particle_of_node_[node]; }
+
+  struct Update {
+    double internal_energy = 0.0;  ///< work of the stresses over the step
+    int failed = -1;               ///< the first particle that inverted or lost finite values
+    std::string reason;
+  };
+  /// The cycle at t^n (see the header): positions x^n and the smoothed velocities of the last
+  /// half step are the nodes'; `dt` the last step. Adds the internal forces to `node_force`.
+  Update update(std::span<const Vec3> x, std::span<const Vec3> v, double dt, std::span<Vec3> node_force);
+  /// Unsmoothed velocities to t^{n+1/2} from the nodes' internal-convention forces (M a = -f),
+  /// written into `v` at the particles' nodes for the constraints to act on.
+  void kick(std::span<const Vec3> node_force, double dt, std::span<Vec3> v);
+  /// Takes the constrained velocities back, then writes the smoothed ones into `v`.
+  void smooth(std::span<Vec3> v);
+
+  /// The largest stable step without TSSFAC, 2 / omega_max with omega_max^2 bounded per particle
+  /// by Gershgorin's row sums of the DNI stiffness, (lambda + 2 mu) k_J / m_J (see SpgKernel::
+  /// stiffness_bound): about 0.6 of spacing / c on a regular lattice, shorter where broken bonds
+  /// leave one-sided neighbourhoods (spacing / c there is not stable). The particle setting it.
+  double stable_time_step(int* controlling = nullptr) const;
+
+  /// The unsmoothed velocity at t^{n+1/2} and at t^{n-1/2} (the kinetic energy's velocity).
+  [[nodiscard]] const Vec3& momentum_velocity(std::size_t p) const { return v_hat_[p]; }
+  [[nodiscard]] const Vec3& previous_momentum_velocity(std::size_t p) const { return v_hat_old_[p]; }
+
+  // Results.
+  [[nodiscard]] const SolidPointState& point(std::size_t p) const { return state_[p]; }
+  [[nodiscard]] int intact_bonds(std::size_t p) const;
+  [[nodiscard]] bool failed(std::size_t p) const { return !kernel_.regular(p); }
+  [[nodiscard]] std::size_t broken_bonds() const { return broken_.size(); }
+  [[nodiscard]] std::size_t n_failed() const { return kernel_.n_singular(); }
+  [[nodiscard]] std::int64_t kernel_updates() const { return kernel_updates_; }
+  [[nodiscard]] int part(std::size_t p) const { return part_[p]; }
+  [[nodiscard]] double mean_neighbours() const;
+
+ private:
+  void build_kernel(std::span<const Vec3> x);
+  [[nodiscard]] NeighbourLists neighbours_within_parts(std::span<const Vec3> x) const;
+  bool break_bonds(std::span<const Vec3> x);
+
+  const Model& model_;
+  std::vector<int> node_, particle_of_node_, part_, law_;
+  std::vector<const SpgSection*> section_;
+  std::vector<MaterialLaw> laws_;
+  std::vector<Vec3> initial_, reference_, support_;  // X (start), X^r (last update), kernel support
+  std::vector<double> mass_, smoothed_mass_, own_mass_, density_, volume_;  // m^, m, rho V at start, rho, V
+  std::vector<unsigned char> constrained_;  // bits 0-2: translations held by a constraint
+  std::vector<SolidPointState> state_;
+  std::vector<Vec3> v_hat_, v_hat_old_;
+  NeighbourLists bonds_;             // Lagrangian: the neighbours of the start
+  std::vector<std::uint64_t> broken_;  // broken pairs (min << 32 | max), sorted
+  SpgKernel kernel_;
+  std::int64_t steps_since_update_ = 0, kernel_updates_ = 0;
+  // Scratch, one entry per particle.
+  std::vector<Vec3> scratch_x_, scratch_v_, scratch_force_;
+  std::vector<Mat3> f_, f_inverse_, gradient_, weighted_stress_;
+  mutable std::vector<double> scratch_bound_;  // stable_time_step()
+};
+
+}  // namespace solver

@@ -1,0 +1,26 @@
+#pragma once
+// *SECTION_SOLID_SPG (ELFORM = 47) as the solver reads it: a part whose solid mesh is turned into
+// momentum-consistent SPG particles (ITB = 3), one per node.
+//
+// Units: dilations are multiples of the particle spacing; strains dimensionless.
+
+#include <Eigen/Core>
+
+#include "solver/rk_shape.hpp"
+
+namespace solver {
+
+struct SpgSection {
+  /// DX, DY, DZ: the kernel support in each direction, in multiples of the local particle
+  /// spacing (the longest edge of the elements at the particle). LS-DYNA asks for 1.4-1.8.
+  Eigen::Vector3d dilation = Eigen::Vector3d::Constant(1.5);
+  KernelShape shape = KernelShape::cubical;  ///< ISPLINE 0 (box) or 2 (ball)
+  /// KERNEL 0 and 2: Lagrangian (neighbours fixed at the start, the support deforms with the
+  /// material); 1: Eulerian (neighbours searched again at every kernel update).
+  bool eulerian = false;
+  int update_interval = 15;        ///< SMSTEP: steps between kernel updates
+  double failure_strain = 1e10;    ///< FS with IDAM = 1: mean effective plastic strain that breaks a bond
+  double stretch = 1e10;           ///< STRETCH: bond stretch ratio that breaks a bond in tension
+};
+
+}  // namespace solver

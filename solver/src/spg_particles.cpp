@@ -1,0 +1,310 @@
+#include "solver/spg_particles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/LU>
+
+#include "solver/parallel.hpp"
+#include "solver/solid_hex.hpp"
+
+namespace solver {
+namespace {
+
+// Largest change of the deformation gradient since the last kernel update before the kernel is
+// updated anyway: beyond it the reference shape functions stop describing the neighbourhood well.
+constexpr double largest_deformation_between_updates = 0.2;
+
+std::uint64_t pair_key(std::size_t i, std::size_t j) {
+  const auto a = static_cast<std::uint64_t>(std::min(i, j)), b = static_cast<std::uint64_t>(std::max(i, j));
+  return a << 32 | b;
+}
+
+Mat3 tensor(const std::array<double, 6>& v) {
+  Mat3 t;
+  t << v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2];
+  return t;
+}
+
+std::array<double, 6> voigt(const Mat3& t) { return {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(0, 2)}; }
+
+}  // namespace
+
+SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass, std::span<const MaterialLaw> laws)
+    : model_(model), laws_(laws.begin(), laws.end()) {
+  const std::size_t n_nodes = model.n_nodes();
+  particle_of_node_.assign(n_nodes, -1);
+  std::vector<int> node_part(n_nodes, -1);
+  for (std::size_t e = 0; e < model.n_solids(); ++e) {
+    const int part = model.solid_part[e];
+    if (model.parts[static_cast<std::size_t>(part)].spg_section < 0) continue;
+    for (int node : model.solid_nodes[e])
+      if (node_part[static_cast<std::size_t>(node)] < 0) node_part[static_cast<std::size_t>(node)] = part;
+  }
+  for (std::size_t i = 0; i < n_nodes; ++i)  // particles in node order: the same numbering every run
+    if (node_part[i] >= 0) {
+      particle_of_node_[i] = static_cast<int>(node_.size());
+      node_.push_back(static_cast<int>(i));
+      const Part& part = model.parts[static_cast<std::size_t>(node_part[i])];
+      part_.push_back(node_part[i]);
+      law_.push_back(part.material);
+      section_.push_back(&model.spg_sections[static_cast<std::size_t>(part.spg_section)]);
+    }
+  const std::size_t n = node_.size();
+  if (n == 0) return;
+  // Volume and spacing from the part's elements: an eighth of each element's volume, the
+  // longest edge of the elements at the particle.
+  volume_.assign(n, 0.0);
+  std::vector<double> spacing(n, 0.0);
+  static constexpr int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  for (std::size_t e = 0; e < model.n_solids(); ++e) {
+    if (model.parts[static_cast<std::size_t>(model.solid_part[e])].spg_section < 0) continue;
+    std::array<Vec3, 8> x;
+    for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
+    double longest = 0.0;
+    for (const auto& edge : edges) longest = std::max(longest, (x[static_cast<std::size_t>(edge[0])] - x[static_cast<std::size_t>(edge[1])]).norm());
+    const double share = hex_volume(x) / 8.0;
+    for (int node : model.solid_nodes[e]) {
+      const auto p = static_cast<std::size_t>(particle_of_node_[static_cast<std::size_t>(node)]);
+      if (part_[p] != model.solid_part[e]) continue;  // a node shared by two SPG parts belongs to the first
+      volume_[p] += share;
+      spacing[p] = std::max(spacing[p], longest);
+    }
+  }
+  initial_.resize(n), support_.resize(n), mass_.resize(n), own_mass_.resize(n), density_.resize(n);
+  v_hat_.resize(n), constrained_.assign(n, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto node = static_cast<std::size_t>(node_[p]);
+    initial_[p] = model.position[node];
+    support_[p] = section_[p]->dilation * spacing[p];
+    mass_[p] = node_mass[node];
+    density_[p] = laws_[static_cast<std::size_t>(law_[p])].density;
+    own_mass_[p] = density_[p] * volume_[p];
+    v_hat_[p] = model.initial_velocity[node];
+    constrained_[p] = model.fixed[node] & 7u;
+  }
+  auto constrain = [&](int node, unsigned bits) {
+    const int p = particle_of_node_[static_cast<std::size_t>(node)];
+    if (p >= 0) constrained_[static_cast<std::size_t>(p)] |= static_cast<unsigned char>(bits);
+  };
+  for (const PrescribedMotion& motion : model.prescribed)
+    if (motion.component < 3)
+      for (int node : motion.nodes) constrain(node, 1u << motion.component);
+  for (const RigidBodyDefinition& body : model.rigid_bodies)
+    for (int node : body.nodes) constrain(node, 7u);
+  v_hat_old_ = v_hat_;
+  state_.resize(n);
+  f_.assign(n, Mat3::Identity()), f_inverse_ = f_, gradient_.assign(n, Mat3::Zero()), weighted_stress_ = gradient_;
+  scratch_x_ = initial_, scratch_v_.resize(n), scratch_force_.resize(n);
+  smoothed_mass_.resize(n);
+  bonds_ = neighbours_within_parts(initial_);
+  build_kernel(initial_);
+}
+
+NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) const {
+  const std::size_t n = size();
+  NeighbourLists lists;
+  lists.offset.assign(n + 1, 0);
+  if (n == 0) return lists;
+  std::vector<std::vector<int>> rows(n);
+  for (std::size_t q = 0; q < model_.parts.size(); ++q) {  // particles of two parts never bond
+    std::vector<int> members;
+    for (std::size_t p = 0; p < n; ++p)
+      if (part_[p] == static_cast<int>(q)) members.push_back(static_cast<int>(p));
+    if (members.empty()) continue;
+    std::vector<Vec3> at, support;
+    for (int p : members) at.push_back(x[static_cast<std::size_t>(p)]), support.push_back(support_[static_cast<std::size_t>(p)]);
+    const NeighbourLists local = find_neighbours(at, support, section_[static_cast<std::size_t>(members.front())]->shape);
+    for (std::size_t i = 0; i < members.size(); ++i)
+      for (std::size_t k = local.offset[i]; k < local.offset[i + 1]; ++k)
+        rows[static_cast<std::size_t>(members[i])].push_back(members[static_cast<std::size_t>(local.index[k])]);
+  }
+  for (std::size_t p = 0; p < n; ++p) {  // sorted: members are in particle order
+    lists.index.insert(lists.index.end(), rows[p].begin(), rows[p].end());
+    lists.offset[p + 1] = lists.index.size();
+  }
+  return lists;
+}
+
+void SpgParticles::build_kernel(std::span<const Vec3> x) {
+  const std::size_t n = size();
+  // Eulerian: the neighbours in the current configuration; Lagrangian: those of the start.
+  const bool eulerian = section_.front()->eulerian;
+  const NeighbourLists searched = eulerian ? neighbours_within_parts(x) : NeighbourLists{};
+  const NeighbourLists& candidates = eulerian ? searched : bonds_;
+  // Weights phi(d / a_J) V_J: of the initial distance for the Lagrangian kernel, the current one
+  // for the Eulerian; zero for a broken pair, which drops it.
+  std::vector<double> weight(candidates.index.size()), scale(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(candidates.index[k]);
+      const Vec3 d = eulerian ? Vec3(x[i] - x[j]) : Vec3(initial_[i] - initial_[j]);
+      const bool broken = j != i && std::binary_search(broken_.begin(), broken_.end(), pair_key(i, j));
+      weight[k] = broken ? 0.0 : kernel_value(d, support_[j], section_[j]->shape) * volume_[j];
+      sum += support_[j].sum() / 3.0;
+    }
+    scale[i] = sum / static_cast<double>(std::max<std::size_t>(candidates.count(i), 1));
+  }
+  kernel_.build(x, candidates, weight, scale);
+  kernel_.smoothed_mass(mass_, smoothed_mass_);
+  reference_.assign(x.begin(), x.end());
+  steps_since_update_ = 0;
+  ++kernel_updates_;
+}
+
+bool SpgParticles::break_bonds(std::span<const Vec3> x) {
+  const NeighbourLists& lists = kernel_.neighbours();
+  std::vector<std::uint64_t> found;
+  for (std::size_t i = 0; i < size(); ++i) {
+    const SpgSection& s = *section_[i];
+    for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(lists.index[k]);
+      if (j <= i) continue;  // each pair once, from its lower particle (rows of both hold it)
+      const double initial = (initial_[j] - initial_[i]).norm();
+      const double stretch = initial > 0.0 ? (x[j] - x[i]).norm() / initial : 1.0;
+      const double strain = 0.5 * (state_[i].plastic_strain + state_[j].plastic_strain);
+      if ((strain >= s.failure_strain && stretch > 1.0) || stretch > s.stretch) found.push_back(pair_key(i, j));
+    }
+  }
+  if (found.empty()) return false;
+  std::vector<std::uint64_t> merged;
+  merged.reserve(broken_.size() + found.size());
+  std::sort(found.begin(), found.end());
+  std::merge(broken_.begin(), broken_.end(), found.begin(), found.end(), std::back_inserter(merged));
+  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+  broken_.swap(merged);
+  return true;
+}
+
+SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<const Vec3> v, double dt, std::span<Vec3> node_force) {
+  Update result;
+  const std::size_t n = size();
+  if (n == 0) return result;
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto node = static_cast<std::size_t>(node_[p]);
+    scratch_x_[p] = x[node], scratch_v_[p] = v[node], scratch_force_[p] = x[node] - reference_[p];
+  }
+  kernel_.deformation_gradient(scratch_force_, f_);  // scratch_force_ holds the displacement since X^r here
+  struct Sums {
+    double energy = 0.0, deformation = 0.0, strain = 0.0;
+    std::size_t failed = std::numeric_limits<std::size_t>::max();
+    Sums& operator+=(const Sums& o) {
+      energy += o.energy, deformation = std::max(deformation, o.deformation), strain = std::max(strain, o.strain);
+      failed = std::min(failed, o.failed);
+      return *this;
+    }
+  };
+  const Sums inverted = block_reduce<Sums>(n, [&](std::size_t p, Sums& sum) {
+    if (!(f_[p].determinant() > 0.0)) sum.failed = std::min(sum.failed, p);
+    else f_inverse_[p] = f_[p].inverse();
+    sum.deformation = std::max(sum.deformation, (f_[p] - Mat3::Identity()).norm());
+  });
+  if (inverted.failed < n) {
+    result.failed = static_cast<int>(inverted.failed);
+    result.reason = "inverted (det f " + std::to_string(f_[inverted.failed].determinant()) + ")";
+    return result;
+  }
+  kernel_.velocity_gradient(scratch_v_, f_inverse_, gradient_);
+  const Sums sums = block_reduce<Sums>(n, [&](std::size_t p, Sums& sum) {
+    const Mat3& L = gradient_[p];
+    const Mat3 D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
+    SolidPointState& s = state_[p];
+    const Mat3 sigma = tensor(s.stress), alpha = tensor(s.back_stress);
+    s.stress = voigt(sigma + dt * (W * sigma - sigma * W));
+    s.back_stress = voigt(alpha + dt * (W * alpha - alpha * W));
+    const Mat3 before = tensor(s.stress);
+    update_solid(laws_[static_cast<std::size_t>(law_[p])], voigt(dt * D), s);
+    const Mat3 mid = 0.5 * (before + tensor(s.stress));
+    density_[p] *= 1.0 - dt * D.trace();  // continuity (Eq. 8), then V = m / rho (Eq. 9)
+    volume_[p] = own_mass_[p] / density_[p];
+    sum.energy += volume_[p] * dt * mid.cwiseProduct(D).sum();
+    if (!(density_[p] > 0.0) || !std::isfinite(s.stress[0] + s.stress[1] + s.stress[2] + s.stress[3] + s.stress[4] + s.stress[5]))
+      sum.failed = std::min(sum.failed, p);
+    sum.strain = std::max(sum.strain, s.plastic_strain);
+  });
+  if (sums.failed < n) {
+    result.failed = static_cast<int>(sums.failed);
+    result.reason = !(density_[sums.failed] > 0.0) ? "was compressed to a non-positive density" : "produced a non-finite stress";
+    return result;
+  }
+  result.internal_energy = sums.energy;
+  ++steps_since_update_;
+  double smallest_fs = std::numeric_limits<double>::infinity(), smallest_stretch = smallest_fs;
+  int interval = std::numeric_limits<int>::max();
+  for (const SpgSection* s : section_)
+    smallest_fs = std::min(smallest_fs, s->failure_strain), smallest_stretch = std::min(smallest_stretch, s->stretch),
+    interval = std::min(interval, s->update_interval);
+  // Bonds can break only once a particle's plastic strain reaches FS, or with a stretch limit.
+  const bool broke = (sums.strain >= smallest_fs || smallest_stretch < 1e9) && break_bonds(scratch_x_);
+  if (broke || steps_since_update_ >= interval || inverted.deformation > largest_deformation_between_updates) {
+    build_kernel(scratch_x_);
+    std::fill(f_.begin(), f_.end(), Mat3::Identity());
+    std::fill(f_inverse_.begin(), f_inverse_.end(), Mat3::Identity());
+  }
+  for (std::size_t p = 0; p < n; ++p) weighted_stress_[p] = volume_[p] * tensor(state_[p].stress) * f_inverse_[p].transpose();
+  kernel_.internal_forces(weighted_stress_, scratch_force_);
+  for (std::size_t p = 0; p < n; ++p) node_force[static_cast<std::size_t>(node_[p])] += scratch_force_[p];
+  return result;
+}
+
+// Constraints act per component: a constrained component of a particle takes its own force and
+// no share of its neighbours', and lends none of its force to them.
+void SpgParticles::kick(std::span<const Vec3> node_force, double dt, std::span<Vec3> v) {
+  const std::size_t n = size();
+  for (std::size_t p = 0; p < n; ++p) {
+    scratch_force_[p] = -node_force[static_cast<std::size_t>(node_[p])] / smoothed_mass_[p];
+    for (int c = 0; c < 3; ++c)
+      if (constrained_[p] & (1u << c)) scratch_force_[p][c] = 0.0;
+  }
+  kernel_.spread(scratch_force_, scratch_v_);
+  v_hat_old_ = v_hat_;
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto node = static_cast<std::size_t>(node_[p]);
+    for (int c = 0; c < 3; ++c)
+      v_hat_[p][c] += constrained_[p] & (1u << c) ? -dt * node_force[node][c] / mass_[p] : dt * scratch_v_[p][c];
+    v[node] = v_hat_[p];
+  }
+}
+
+void SpgParticles::smooth(std::span<Vec3> v) {
+  const std::size_t n = size();
+  for (std::size_t p = 0; p < n; ++p)
+    if (constrained_[p]) v_hat_[p] = v[static_cast<std::size_t>(node_[p])];
+  kernel_.smooth(v_hat_, mass_, smoothed_mass_, scratch_v_);
+  for (std::size_t p = 0; p < n; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (!(constrained_[p] & (1u << c))) v[static_cast<std::size_t>(node_[p])][c] = scratch_v_[p][c];
+}
+
+double SpgParticles::stable_time_step(int* controlling) const {
+  struct Smallest {
+    double dt = std::numeric_limits<double>::infinity();
+    int particle = -1;
+    Smallest& operator+=(const Smallest& o) {
+      if (o.dt < dt) *this = o;
+      return *this;
+    }
+  };
+  std::vector<double>& bound = scratch_bound_;
+  bound.resize(size());
+  kernel_.stiffness_bound(volume_, bound);
+  const Smallest smallest = block_reduce<Smallest>(size(), [&](std::size_t i, Smallest& m) {
+    const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
+    const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
+    const double omega_squared = modulus * bound[i] / smoothed_mass_[i];
+    const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
+    if (step < m.dt) m = {step, static_cast<int>(i)};
+  });
+  if (controlling) *controlling = smallest.particle;
+  return smallest.dt;
+}
+
+int SpgParticles::intact_bonds(std::size_t p) const { return static_cast<int>(kernel_.neighbours().count(p)) - 1; }
+
+double SpgParticles::mean_neighbours() const {
+  return empty() ? 0.0 : static_cast<double>(kernel_.neighbours().index.size()) / static_cast<double>(size());
+}
+
+}  // namespace solver
