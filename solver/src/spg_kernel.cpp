@@ -68,42 +68,26 @@ void SpgKernel::build(std::span<const Vec3> x, std::span<const Vec3> support, st
 
 // Each operator is a gather over rows or over columns: every particle writes only its own entry,
 // so the loops run in parallel and give the same sums for any number of threads.
-void SpgKernel::smoothed_mass(std::span<const double> mass, std::span<double> smoothed) const {
+void SpgKernel::smooth(std::span<const Vec3> v, std::span<Vec3> smoothed) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto i = static_cast<std::size_t>(p);
-    double sum = 0.0;
-    for (std::size_t c = column_offset_[i]; c < column_offset_[i + 1]; ++c)
-      sum += mass[static_cast<std::size_t>(column_row_[c])] * s_[column_entry_[c]];
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) sum += s_[k] * v[static_cast<std::size_t>(lists_.index[k])];
     smoothed[i] = sum;
   }
 }
 
-void SpgKernel::smooth(std::span<const Vec3> v, std::span<const double> mass, std::span<const double> smoothed_mass,
-                       std::span<Vec3> smoothed) const {
+void SpgKernel::scatter(std::span<const Vec3> force, std::span<Vec3> scattered) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
-    const auto i = static_cast<std::size_t>(p);
+    const auto k = static_cast<std::size_t>(p);
     Vec3 sum = Vec3::Zero();
-    for (std::size_t c = column_offset_[i]; c < column_offset_[i + 1]; ++c) {
-      const auto j = static_cast<std::size_t>(column_row_[c]);
-      sum += (mass[j] * s_[column_entry_[c]]) * v[j];
-    }
-    smoothed[i] = sum / smoothed_mass[i];
-  }
-}
-
-void SpgKernel::spread(std::span<const Vec3> acceleration, std::span<Vec3> increment) const {
-  const auto n = static_cast<std::ptrdiff_t>(size());
-#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
-  for (std::ptrdiff_t p = 0; p < n; ++p) {
-    const auto i = static_cast<std::size_t>(p);
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
-      sum += s_[k] * acceleration[static_cast<std::size_t>(lists_.index[k])];
-    increment[i] = sum;
+    for (std::size_t c = column_offset_[k]; c < column_offset_[k + 1]; ++c)
+      sum += s_[column_entry_[c]] * force[static_cast<std::size_t>(column_row_[c])];
+    scattered[k] = sum;
   }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include <Eigen/LU>
 
@@ -15,6 +17,13 @@ namespace {
 // Largest change of the deformation gradient since the last kernel update before the kernel is
 // updated anyway: beyond it the reference shape functions stop describing the neighbourhood well.
 constexpr double largest_deformation_between_updates = 0.2;
+
+// Eq. (17)'s "in tension", e_IJ > 1, read with two guards: the bond must be longer than at the
+// start by more than this, and the pair's mean stress must not be compressive. The smoothing of
+// Eq. (2) reproduces constants but not linear fields, so the layers of a block squeezed in
+// uniaxial strain turn wavy by about 1 % of the spacing near its ends, and bonds within a layer
+// lengthen by 1e-4 while everything is in compression; e_IJ > 1 alone would break them.
+constexpr double stretched = 1e-4;
 
 std::uint64_t pair_key(std::size_t i, std::size_t j) {
   const auto a = static_cast<std::uint64_t>(std::min(i, j)), b = static_cast<std::uint64_t>(std::max(i, j));
@@ -97,7 +106,6 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
   state_.resize(n);
   f_.assign(n, Mat3::Identity()), f_inverse_ = f_, gradient_.assign(n, Mat3::Zero()), weighted_stress_ = gradient_;
   scratch_x_ = initial_, scratch_v_.resize(n), scratch_force_.resize(n);
-  smoothed_mass_.resize(n);
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
 }
@@ -148,7 +156,6 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
     scale[i] = sum / static_cast<double>(std::max<std::size_t>(candidates.count(i), 1));
   }
   kernel_.build(x, candidates, weight, scale);
-  kernel_.smoothed_mass(mass_, smoothed_mass_);
   reference_.assign(x.begin(), x.end());
   steps_since_update_ = 0;
   ++kernel_updates_;
@@ -165,7 +172,11 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
       const double initial = (initial_[j] - initial_[i]).norm();
       const double stretch = initial > 0.0 ? (x[j] - x[i]).norm() / initial : 1.0;
       const double strain = 0.5 * (state_[i].plastic_strain + state_[j].plastic_strain);
-      if ((strain >= s.failure_strain && stretch > 1.0) || stretch > s.stretch) found.push_back(pair_key(i, j));
+      // Tension: the bond longer than at the start and the pair's mean stress not compressive.
+      const double mean_stress = state_[i].stress[0] + state_[i].stress[1] + state_[i].stress[2] + state_[j].stress[0] +
+                                 state_[j].stress[1] + state_[j].stress[2];
+      const bool tension = stretch > 1.0 + stretched && mean_stress >= 0.0;
+      if ((strain >= s.failure_strain && tension) || stretch > s.stretch) found.push_back(pair_key(i, j));
     }
   }
   if (found.empty()) return false;
@@ -249,21 +260,19 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   return result;
 }
 
-// Constraints act per component: a constrained component of a particle takes its own force and
-// no share of its neighbours', and lends none of its force to them.
-void SpgParticles::kick(std::span<const Vec3> node_force, double dt, std::span<Vec3> v) {
+// Every force on a particle, the SPG internal force as any other, reaches the unsmoothed
+// velocities through the scatter (the transpose of the smoothing): momentum, angular momentum and
+// the power of the forces on the smoothed velocities are kept. The scattered force replaces the
+// node's, so that constraints and rigid bodies act on what the particle actually receives.
+void SpgParticles::kick(std::span<Vec3> node_force, double dt, std::span<Vec3> v) {
   const std::size_t n = size();
-  for (std::size_t p = 0; p < n; ++p) {
-    scratch_force_[p] = -node_force[static_cast<std::size_t>(node_[p])] / smoothed_mass_[p];
-    for (int c = 0; c < 3; ++c)
-      if (constrained_[p] & (1u << c)) scratch_force_[p][c] = 0.0;
-  }
-  kernel_.spread(scratch_force_, scratch_v_);
+  for (std::size_t p = 0; p < n; ++p) scratch_force_[p] = node_force[static_cast<std::size_t>(node_[p])];
+  kernel_.scatter(scratch_force_, scratch_v_);
   v_hat_old_ = v_hat_;
   for (std::size_t p = 0; p < n; ++p) {
     const auto node = static_cast<std::size_t>(node_[p]);
-    for (int c = 0; c < 3; ++c)
-      v_hat_[p][c] += constrained_[p] & (1u << c) ? -dt * node_force[node][c] / mass_[p] : dt * scratch_v_[p][c];
+    node_force[node] = scratch_v_[p];
+    v_hat_[p] -= (dt / mass_[p]) * scratch_v_[p];
     v[node] = v_hat_[p];
   }
 }
@@ -272,7 +281,7 @@ void SpgParticles::smooth(std::span<Vec3> v) {
   const std::size_t n = size();
   for (std::size_t p = 0; p < n; ++p)
     if (constrained_[p]) v_hat_[p] = v[static_cast<std::size_t>(node_[p])];
-  kernel_.smooth(v_hat_, mass_, smoothed_mass_, scratch_v_);
+  kernel_.smooth(v_hat_, scratch_v_);
   for (std::size_t p = 0; p < n; ++p)
     for (int c = 0; c < 3; ++c)
       if (!(constrained_[p] & (1u << c))) v[static_cast<std::size_t>(node_[p])][c] = scratch_v_[p][c];
@@ -293,7 +302,7 @@ double SpgParticles::stable_time_step(int* controlling) const {
   const Smallest smallest = block_reduce<Smallest>(size(), [&](std::size_t i, Smallest& m) {
     const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
     const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
-    const double omega_squared = modulus * bound[i] / smoothed_mass_[i];
+    const double omega_squared = modulus * bound[i] / mass_[i];
     const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
     if (step < m.dt) m = {step, static_cast<int>(i)};
   });

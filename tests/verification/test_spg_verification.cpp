@@ -3,8 +3,7 @@
 //  - a free-flying block with random velocities keeps its linear momentum to round-off and its
 //    angular momentum to the bound the method gives, through kernel updates and broken bonds;
 //  - a uniaxial-strain column of particles carries the compression wave at the dilatational speed
-//    with sigma = rho c v behind it (3 %);
-//  - compression with a small FS breaks no bond, tension with the same FS does.
+//    with sigma = rho c v behind it (3 %).
 
 #include <gtest/gtest.h>
 
@@ -141,15 +140,68 @@ TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) 
   // Linear momentum: the internal forces sum to zero and the increment adds exactly their sum
   // (SpgKernel), so only round-off of the sums is left.
   EXPECT_LT((end.momentum - start.momentum).norm(), 1e-12 * start.scale);
-  // Angular momentum is not exact: the increment of Eq. (11) puts the force of particle J at the
-  // mass centroid of its smoothing column, not at J, and the particles move with the smoothed
-  // velocity, not the unsmoothed one. Both defects vanish in the interior of a uniform cloud and
-  // are a fraction of the spacing at its surface: measured 4.3e-5 of sum |x| m |v| here, held
-  // to 1e-3.
+  // Angular momentum is not exact: the internal forces have no moment, before and after the
+  // scatter (SpgKernel), but the particles move with the smoothed velocities, so the moment of
+  // the momentum changes by sum m v^ x (v - v^) dt. That vanishes for any linear velocity field
+  // and is of the order of the particle-scale velocity differences otherwise: 2.8e-5 of
+  // sum |x| m |v| here with random velocities, held to 1e-3.
   EXPECT_LT((end.angular - start.angular).norm(), 1e-3 * start.angular_scale);
   // Energy: kinetic plus internal (plastic work included) within 1 % of the start (0.4 % measured).
   const double energy = domain.global().kinetic + domain.global().internal;
   EXPECT_NEAR(energy / initial_energy, 1.0, 0.01);
   EXPECT_GT(domain.particles().broken_bonds(), 100u);  // 249 break
   EXPECT_GT(domain.particles().kernel_updates(), 100);
+}
+
+// The uniaxial-strain column of the hexahedron test (tests/verification/test_shell_verification.cpp)
+// made of particles: 1 x 1 x 150 mm, every particle held in x and y, the bottom in z, the top
+// pushed down at 1 mm/ms. The compression wave runs at the dilatational speed c_d = 6001 mm/ms
+// with sigma_zz = -rho c_d v = -47.1 MPa behind it; at 15 microseconds its front is at z = 60.
+// The smoothing spreads the front over the kernel support and starts it about 1.5 spacings
+// behind the driven end (1.6 mm at 30 mm of travel, 1.9 mm at 60): the column is long enough
+// that this offset stays below the 3 % asked of the arrival.
+TEST(SpgRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
+  const Block block{1, 1, 150, 1.0};
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
+  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 1e10) + "*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
+  std::string all, bottom, top;
+  for (int i = 1; i <= block.nodes(); ++i) all += ifield(i) + (i % 8 == 0 ? "\n" : "");
+  for (int c = 1; c <= 4; ++c) bottom += ifield(c), top += ifield(block.nodes() - 4 + c);
+  d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + all + (all.back() == '\n' ? "" : "\n");
+  d += "*SET_NODE_LIST\n" + ifield(2) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(3) + "\n" + top + "\n";
+  d += "*BOUNDARY_SPC_SET\n" + ifield(1) + ifield(0) + ifield(1) + ifield(1) + ifield(0) + "\n";
+  d += "*BOUNDARY_SPC_SET\n" + ifield(2) + ifield(0) + ifield(0) + ifield(0) + ifield(1) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(3) + ifield(3) + ifield(0) + ifield(1) + field(-1.0) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(1.0, 20) + "\n" + field(10.0, 20) + field(1.0, 20) + "\n*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  ASSERT_EQ(domain.particles().size(), 604u);
+  while (domain.time() < 15e-3 - 1e-12) {
+    const auto failure = domain.step(std::min(domain.stable_time_step(), 15e-3 - domain.time()));
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+  }
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  const double c_d = std::sqrt((lambda + 2 * mu) / rho), expected = -rho * c_d * 1.0;
+  // sigma_zz per layer z = 0..150 (the mean of its four particles).
+  std::vector<double> szz(151, 0.0);
+  const SpgParticles& particles = domain.particles();
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const auto layer = static_cast<std::size_t>(std::lround(model.position[static_cast<std::size_t>(particles.nodes()[p])].z()));
+    szz[layer] += particles.point(p).stress[2] / 4.0;
+  }
+  double behind = 0.0, ahead = 0.0;
+  for (std::size_t k = 80; k < 140; ++k) behind += szz[k] / 60.0;
+  for (std::size_t k = 0; k < 50; ++k) ahead = std::max(ahead, std::fabs(szz[k]));
+  // The mean over 60 mm behind the front: rho c v within 3 %; nothing 10 mm ahead of it (3 %).
+  EXPECT_NEAR(behind / expected, 1.0, 0.03) << behind << " against " << expected;
+  EXPECT_LT(ahead, 0.03 * std::fabs(expected));
+  // The front where the layers' stress first reaches half of rho c v from the undisturbed end:
+  // the distance it has run against c_d t, within 3 %.
+  double front = 0.0;
+  for (std::size_t k = 0; k + 1 < szz.size(); ++k)
+    if (szz[k] > 0.5 * expected && szz[k + 1] <= 0.5 * expected) {
+      front = static_cast<double>(k) + (0.5 * expected - szz[k]) / (szz[k + 1] - szz[k]);
+      break;
+    }
+  EXPECT_NEAR((150.0 - front) / (c_d * 15e-3), 1.0, 0.03) << "front at z = " << front;
 }

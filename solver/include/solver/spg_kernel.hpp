@@ -1,19 +1,23 @@
 #pragma once
 // The operators of momentum-consistent smoothed particle Galerkin (MC-SPG) on one particle cloud
-// at one kernel state, in the notation of the paper (Wu et al.), with S_IJ = Psi_J(X_I) and
-// G_IJ = grad Psi_J(X_I) the first-order RK functions and their gradients at the particles of
-// the reference configuration X (the configuration of the last kernel update):
-//   smoothed mass     m_I = sum_J m^_J Psi_I(X_J)                          (Eq. 5)
-//   smoothing         v_I = sum_J m^_J Psi_I(X_J) v^_J / m_I               (Eqs. 2-4, gather)
-//   increment         dv^_I = sum_J Psi_J(X_I) a_J,  a_J = f_J / m_J       (Eqs. 10-11, scatter)
-//   deformation       f_I = I + sum_J (u_J - u_I) (x) G_IJ, u = x - X      (Eq. 14)
-//   velocity gradient L_I = [sum_J (v_J - v_I) (x) G_IJ] f_I^-1            (gradient at x)
-//   internal force    f_J = sum_I P_I G_IJ,  P_I = V_I sigma_I f_I^-T      (direct nodal integration)
-// The force is the power conjugate of the gradient (sum_I V_I sigma_I : L_I = sum_J v_J . f_J);
-// it sums to zero (partition of unity) and has no moment for symmetric stresses (gradient
-// reproduction). The smoothing and the increment are each other's transpose under the masses:
-// the unsmoothed momentum sum m^ v^ equals the smoothed one sum m v, and changes by exactly
-// dt sum f; the unsmoothed kinetic energy changes by the power of f on the smoothed velocities.
+// at one kernel state. S_IJ = Psi_J(X_I) and G_IJ = grad Psi_J(X_I) are the first-order RK
+// functions and their gradients at the particles of the reference configuration X (that of the
+// last kernel update):
+//   smoothing (gather)   v_I = sum_J S_IJ v^_J                            (Eqs. 2, 6)
+//   scatter              F_K = sum_J S_JK f_J, its transpose               (Eqs. 10-11)
+//   deformation          f_I = I + sum_J (u_J - u_I) (x) G_IJ, u = x - X      (Eq. 14)
+//   velocity gradient    L_I = [sum_J (v_J - v_I) (x) G_IJ] f_I^-1            (gradient at x)
+//   internal force       f_J = sum_I P_I G_IJ,  P_I = V_I sigma_I f_I^-T      (direct nodal integration)
+// The smoothing reproduces constant and linear fields (a rigid motion or a uniform strain rate is
+// its own smoothing). The force is the power conjugate of the gradient (sum_I V_I sigma_I : L_I =
+// sum_J v_J . f_J); it sums to zero (partition of unity) and has no moment for symmetric
+// stresses (gradient reproduction). The scatter keeps both: sum_K F_K = sum_J f_J and
+// sum_K x_K x F_K = sum_J x_J x f_J (linear reproduction), and sum_K v^_K . F_K = sum_J v_J . f_J.
+//
+// The paper writes the smoothing with mass weights, psi_I(X_J) = m_J phi_I(X_J) / sum_K m_K
+// phi_I(X_K); read with the RK functions for phi, that reproduces constants only, and a squeezed
+// block went wavy by 1 % of the spacing near its surfaces. The RK functions themselves, with their
+// transpose for the forces, are the gather/scatter pair with the same conservation.
 //
 // A particle whose moment matrix is singular (too few neighbours off one plane) keeps itself as
 // its only neighbour and has no gradient: it moves as a free mass point and carries no stress
@@ -52,10 +56,8 @@ class SpgKernel {
   [[nodiscard]] const NeighbourLists& neighbours() const { return lists_; }
 
   /// Precondition for all: spans of size().
-  void smoothed_mass(std::span<const double> mass, std::span<double> smoothed) const;
-  void smooth(std::span<const Vec3> v, std::span<const double> mass, std::span<const double> smoothed_mass,
-              std::span<Vec3> smoothed) const;
-  void spread(std::span<const Vec3> acceleration, std::span<Vec3> increment) const;
+  void smooth(std::span<const Vec3> v, std::span<Vec3> smoothed) const;
+  void scatter(std::span<const Vec3> force, std::span<Vec3> scattered) const;
   void deformation_gradient(std::span<const Vec3> displacement, std::span<Mat3> f) const;
   void velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const;
   /// f_J = sum_I P_I G_IJ with P_I = V_I sigma_I f_I^-T given (internal forces: M a = f_ext - f).

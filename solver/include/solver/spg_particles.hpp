@@ -6,8 +6,9 @@
 //    velocity gradient of the smoothed velocities, the Jaumann stress update with the 3D J2
 //    return of the part's material, the continuity density and volume (Eqs. 8-9); bonds fail;
 //    the kernel is updated when due; the internal force by direct nodal integration;
-//  - kick(): the unsmoothed velocities take the scattered smoothed accelerations (Eqs. 10-11);
-//  - smooth(): the velocities the particles move with, by the mass-weighted gather (Eqs. 2-6).
+//  - kick(): the unsmoothed velocities take the forces through the scatter (Eqs. 10-11);
+//  - smooth(): the velocities the particles move with, by the RK gather (Eqs. 2-6; see
+//    spg_kernel.hpp for why the RK functions rather than the paper's mass-weighted form).
 //
 // Kernel: Lagrangian (KERNEL 0, 2) keeps the neighbours of the start with kernel weights of the
 // initial distances (the support deforms and turns with the material); Eulerian (KERNEL 1)
@@ -15,13 +16,13 @@
 // the deformation since the last update exceeds |f - I| = 0.2 at a particle.
 //
 // Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
-// stretched (|x_J - x_I| > |X_J - X_I|), or when the stretch passes STRETCH; no kernel update
-// makes it again. A particle left without a regular moment matrix moves as a free mass point
+// in tension (longer than at the start, by 1e-4, with a mean stress that is not compressive; see
+// the source for why both), or when its stretch passes STRETCH; no kernel update makes it again. A particle left without a regular moment matrix moves as a free mass point
 // (it keeps its stress, carries no stress force) and is flagged failed in the output.
 //
 // Constraints, component by component: a particle's component held by an SPC, a prescribed
-// motion or a rigid body takes its own force directly and no share of its neighbours'; its
-// velocity is then what the constraint sets, and its free components are smoothed as usual.
+// motion or a rigid body takes the velocity the constraint sets (the reaction is what that took,
+// from the scattered force), and its free components are smoothed as usual.
 //
 // Units: the model's. Ownership: owns the particle state; borrows the Model (must outlive it).
 
@@ -56,9 +57,10 @@ class SpgParticles {
   /// The cycle at t^n (see the header): positions x^n and the smoothed velocities of the last
   /// half step are the nodes'; `dt` the last step. Adds the internal forces to `node_force`.
   Update update(std::span<const Vec3> x, std::span<const Vec3> v, double dt, std::span<Vec3> node_force);
-  /// Unsmoothed velocities to t^{n+1/2} from the nodes' internal-convention forces (M a = -f),
-  /// written into `v` at the particles' nodes for the constraints to act on.
-  void kick(std::span<const Vec3> node_force, double dt, std::span<Vec3> v);
+  /// Unsmoothed velocities to t^{n+1/2} from the nodes' internal-convention forces (M a = -f)
+  /// through the scatter; the scattered forces replace the particles' in `node_force`, and the
+  /// velocities are written into `v` at the particles' nodes for the constraints to act on.
+  void kick(std::span<Vec3> node_force, double dt, std::span<Vec3> v);
   /// Takes the constrained velocities back, then writes the smoothed ones into `v`.
   void smooth(std::span<Vec3> v);
 
@@ -92,7 +94,7 @@ class SpgParticles {
   std::vector<const SpgSection*> section_;
   std::vector<MaterialLaw> laws_;
   std::vector<Vec3> initial_, reference_, support_;  // X (start), X^r (last update), kernel support
-  std::vector<double> mass_, smoothed_mass_, own_mass_, density_, volume_;  // m^, m, rho V at start, rho, V
+  std::vector<double> mass_, own_mass_, density_, volume_;  // node mass, rho V at the start, rho, V
   std::vector<unsigned char> constrained_;  // bits 0-2: translations held by a constraint
   std::vector<SolidPointState> state_;
   std::vector<Vec3> v_hat_, v_hat_old_;

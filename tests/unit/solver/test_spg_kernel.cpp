@@ -1,12 +1,12 @@
-// The MC-SPG operators on a perturbed 6 x 6 x 6 particle block with masses and volumes that
-// differ. Each property is exact algebra of the operators, so each holds to round-off:
+// The MC-SPG operators on a perturbed 6 x 6 x 6 particle block with volumes that differ. Each
+// property is exact algebra of the operators, so each holds to round-off:
 // - a linear displacement gives the exact deformation gradient and a linear velocity the exact
 //   velocity gradient at every particle, surface ones included;
 // - for arbitrary symmetric stresses the internal forces sum to zero and have no moment, also
 //   in a deformed configuration (f != I);
 // - the forces are the power conjugate of the gradient (sum V sigma : L = sum v . f);
-// - smoothing keeps the momentum (sum m v = sum m^ v^), the increment adds exactly dt sum f,
-//   and the two are transposes: sum m^ v^ . dv^ = sum m a . v (the energy identity).
+// - the smoothing reproduces linear fields; its transpose, the scatter, keeps the sum and the
+//   moment of forces and their power (sum v^ . S^T f = sum (S v^) . f).
 
 #include <gtest/gtest.h>
 
@@ -24,7 +24,7 @@ namespace {
 
 struct Block {
   std::vector<Vec3> x, support;
-  std::vector<double> volume, mass;
+  std::vector<double> volume;
 };
 
 Block perturbed_block() {
@@ -37,7 +37,6 @@ Block perturbed_block() {
         b.x.emplace_back(i + 0.15 * next(), j + 0.15 * next(), k + 0.15 * next());
         b.support.push_back(Vec3::Constant(1.6));  // DX = 1.6 times the spacing
         b.volume.push_back(1.0 + 0.1 * next());
-        b.mass.push_back(7.85 * b.volume.back() * (1.0 + 0.2 * next()));
       }
   return b;
 }
@@ -118,55 +117,50 @@ TEST(SpgKernel, ForcesConserveMomentumAndAreThePowerConjugateOfTheGradient) {
   EXPECT_NEAR(stress_power, force_power, 1e-12 * magnitude);
 }
 
-TEST(SpgKernel, SmoothingAndIncrementKeepMomentumAndAreTransposes) {
+TEST(SpgKernel, SmoothingReproducesLinearFieldsAndTheScatterIsItsMomentumKeepingTranspose) {
   const Block b = perturbed_block();
   SpgKernel kernel;
   kernel.build(b.x, b.support, b.volume, KernelShape::cubical);
   const std::size_t n = b.x.size();
-  std::vector<double> m(n);
-  kernel.smoothed_mass(b.mass, m);
-  double total_mass = 0.0, total_smoothed = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    total_mass += b.mass[i], total_smoothed += m[i];
-    EXPECT_GT(m[i], 0.0);
-  }
-  EXPECT_NEAR(total_smoothed, total_mass, 1e-12 * total_mass);  // partition of unity
+  // A linear velocity (a drift, a spin and a stretch) is its own smoothing, surface particles too.
+  std::vector<Vec3> v(n), smoothed(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = Vec3(1.0, -2.0, 0.5) + some_matrix() * b.x[i];
+  kernel.smooth(v, smoothed);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (smoothed[i] - v[i]).norm());
+  EXPECT_LT(worst, 1e-12 * 10.0);  // relative to velocities of order 10
+  // Random forces: the scattered ones have the same sum and the same moment (linear
+  // reproduction), and the same power on the unsmoothed velocities as the forces on the smoothed.
   test_support::FixedRandom random(7u);
   auto next = [&] { return random.symmetric(); };
-  std::vector<Vec3> v(n), a(n), smoothed(n), increment(n), uniform(n, Vec3(1.0, -2.0, 3.0));
-  for (std::size_t i = 0; i < n; ++i) v[i] = Vec3(next(), next(), next()), a[i] = Vec3(next(), next(), next());
-  kernel.smooth(v, b.mass, m, smoothed);
-  kernel.spread(a, increment);
-  Vec3 p_hat = Vec3::Zero(), p = Vec3::Zero(), added = Vec3::Zero(), impulse = Vec3::Zero();
-  double work_hat = 0.0, work = 0.0, magnitude = 0.0;
+  std::vector<Vec3> f(n), scattered(n);
+  for (std::size_t i = 0; i < n; ++i) f[i] = Vec3(next(), next(), next()), v[i] = Vec3(next(), next(), next());
+  kernel.scatter(f, scattered);
+  kernel.smooth(v, smoothed);
+  Vec3 sum = Vec3::Zero(), sum_scattered = Vec3::Zero(), moment = Vec3::Zero(), moment_scattered = Vec3::Zero();
+  double power = 0.0, power_scattered = 0.0, magnitude = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    p_hat += b.mass[i] * v[i], p += m[i] * smoothed[i];
-    added += b.mass[i] * increment[i], impulse += m[i] * a[i];
-    work_hat += b.mass[i] * v[i].dot(increment[i]), work += m[i] * a[i].dot(smoothed[i]);
-    magnitude += std::fabs(m[i] * a[i].dot(smoothed[i]));
+    sum += f[i], sum_scattered += scattered[i];
+    moment += b.x[i].cross(f[i]), moment_scattered += b.x[i].cross(scattered[i]);
+    power += smoothed[i].dot(f[i]), power_scattered += v[i].dot(scattered[i]), magnitude += std::fabs(smoothed[i].dot(f[i]));
   }
-  EXPECT_LT((p - p_hat).norm(), 1e-12 * total_mass);
-  EXPECT_LT((added - impulse).norm(), 1e-12 * total_mass);
-  EXPECT_NEAR(work_hat, work, 1e-12 * magnitude);
-  kernel.smooth(uniform, b.mass, m, smoothed);  // a uniform velocity is its own smoothing
-  for (std::size_t i = 0; i < n; ++i) EXPECT_LT((smoothed[i] - uniform[i]).norm(), 1e-12 * 4.0);
+  EXPECT_LT((sum - sum_scattered).norm(), 1e-12 * static_cast<double>(n));
+  EXPECT_LT((moment - moment_scattered).norm(), 1e-12 * 6.0 * static_cast<double>(n));  // lever arms up to 6
+  EXPECT_NEAR(power, power_scattered, 1e-12 * magnitude);
 }
 
 TEST(SpgKernel, AParticleWithTooFewNeighboursIsAFreeMassPoint) {
   // The block and one particle far away: the far one has only itself in reach.
   Block b = perturbed_block();
-  b.x.emplace_back(50.0, 50.0, 50.0), b.support.push_back(Vec3::Constant(1.6)), b.volume.push_back(1.0), b.mass.push_back(8.0);
+  b.x.emplace_back(50.0, 50.0, 50.0), b.support.push_back(Vec3::Constant(1.6)), b.volume.push_back(1.0);
   SpgKernel kernel;
   kernel.build(b.x, b.support, b.volume, KernelShape::cubical);
   EXPECT_EQ(kernel.n_singular(), 1u);
   EXPECT_FALSE(kernel.regular(b.x.size() - 1));
   const std::size_t n = b.x.size();
-  std::vector<double> m(n);
-  kernel.smoothed_mass(b.mass, m);
-  EXPECT_DOUBLE_EQ(m.back(), 8.0);
   std::vector<Vec3> v(n, Vec3::Zero()), smoothed(n);
   v.back() = Vec3(3.0, 0.0, 0.0);
-  kernel.smooth(v, b.mass, m, smoothed);
+  kernel.smooth(v, smoothed);
   EXPECT_EQ(smoothed.back(), v.back());  // keeps its own velocity
   std::vector<Mat3> P(n, Mat3::Identity() * 50.0);
   std::vector<Vec3> force(n);
