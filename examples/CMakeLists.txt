@@ -20,3 +20,10 @@ if(Python3_Interpreter_FOUND)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/square_tube_mesh -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_is_current.cmake)
   set_tests_properties(example_square_tube_mesh_current PROPERTIES LABELS fast)
 endif()
+
+# The tension coupon (MC-SPG centre, hexahedra outside): the first 0.02 ms on every push (SPG
+# keywords, particles and hexahedra on shared nodes, particle output).
+add_test(NAME example_tension_coupon_start
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|run|${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/single_scale.k|-o|${CMAKE_CURRENT_BINARY_DIR}/tension_coupon|--end-time|0.02|--quiet"
+                 -DEXPECT=0 -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
+set_tests_properties(example_tension_coupon_start PROPERTIES LABELS fast)

@@ -19,39 +19,16 @@
 #include "keyword/reader.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/domain.hpp"
+#include "../support/deck_text.hpp"
 
 using namespace solver;
 
 namespace {
 
-std::string field(double v, int width = 10) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%*.*g", width, width - 4, v);
-  return buffer;
-}
-std::string efield(double v) {  // small values in ten columns
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%10.3e", v);
-  return buffer;
-}
-std::string ifield(long long v, int width = 10) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%*lld", width, v);
-  return buffer;
-}
-
-Model build(const std::string& text) {
-  keyword::Diagnostics d;
-  const keyword::Deck deck = keyword::read_deck_text(text, "/tmp/verification.k", d);
-  std::string messages;
-  for (const auto& x : d.all()) messages += keyword::to_string(x) + "\n";
-  EXPECT_FALSE(d.has_errors()) << messages;
-  keyword::Diagnostics md;
-  Model model = build_model(deck, md);
-  for (const auto& x : md.all()) messages += keyword::to_string(x) + "\n";
-  EXPECT_FALSE(md.has_errors()) << messages;
-  return model;
-}
+using test_support::build;
+using test_support::field;
+using test_support::ifield;
+using test_support::efield;
 
 constexpr double E = 210000.0, nu = 0.3, rho = 7.85e-3, sigma0 = 200.0, Et = 2000.0;  // mm, ms, g, N, MPa
 

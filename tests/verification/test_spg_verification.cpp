@@ -17,35 +17,16 @@
 #include "keyword/reader.hpp"
 #include "solver/domain.hpp"
 #include "solver/model_builder.hpp"
+#include "../support/deck_text.hpp"
 #include "../support/fixed_random.hpp"
 
 using namespace solver;
 
 namespace {
 
-std::string field(double v, int width = 10) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%*.*g", width, width - 4, v);
-  return buffer;
-}
-std::string ifield(long long v, int width = 10) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%*lld", width, v);
-  return buffer;
-}
-
-Model build(const std::string& text) {
-  keyword::Diagnostics d;
-  const keyword::Deck deck = keyword::read_deck_text(text, "/tmp/spg_verification.k", d);
-  std::string messages;
-  for (const auto& x : d.all()) messages += keyword::to_string(x) + "\n";
-  EXPECT_FALSE(d.has_errors()) << messages;
-  keyword::Diagnostics md;
-  Model model = build_model(deck, md);
-  for (const auto& x : md.all()) messages += keyword::to_string(x) + "\n";
-  EXPECT_FALSE(md.has_errors()) << messages;
-  return model;
-}
+using test_support::build;
+using test_support::field;
+using test_support::ifield;
 
 // A block of nx x ny x nz hexahedra of edge h from the origin; node (i, j, k) has the id
 // (k (ny + 1) + j) (nx + 1) + i + 1, element (i, j, k) the part part_of(i, j, k).

@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Writes single_scale.k: the paper's single-scale tension coupon (Section 4.1).
+
+24 x 8 x 4 mm steel coupon (density 7.85e-3 g/mm^3, E = 210 GPa, yield 1 GPa, Et = 1 GPa),
+pulled at 20 mm/ms at both ends. The centre 8 mm are MC-SPG particles (FS = 0.5), the rest
+one-point hexahedra; both share the nodes of one 0.5 mm mesh. Units: mm, ms, g, N, MPa.
+
+Usage: make_coupon.py [--spacing H] > single_scale.k
+"""
+import argparse
+
+LENGTH, WIDTH, THICKNESS, SPG_LENGTH = 24.0, 8.0, 4.0, 8.0
+
+
+def deck(h):
+    nx, ny, nz = round(LENGTH / h), round(WIDTH / h), round(THICKNESS / h)
+    node = lambda i, j, k: (k * (ny + 1) + j) * (nx + 1) + i + 1
+    out = ["*KEYWORD", "*TITLE", "single-scale tension coupon: MC-SPG centre, hexahedra outside",
+           "*CONTROL_TERMINATION", f"{0.3:10.4g}", "*CONTROL_TIMESTEP", f"{0.0:10.4g}{0.9:10.4g}",
+           "*DATABASE_GLSTAT", f"{0.002:10.4g}", "*DATABASE_BNDOUT", f"{0.002:10.4g}",
+           "*DATABASE_BINARY_D3PLOT", f"{0.02:10.4g}", "*NODE"]
+    for k in range(nz + 1):
+        for j in range(ny + 1):
+            for i in range(nx + 1):
+                out.append(f"{node(i, j, k):8d}{i * h - LENGTH / 2:16.8g}{j * h - WIDTH / 2:16.8g}{k * h - THICKNESS / 2:16.8g}")
+    out.append("*ELEMENT_SOLID")
+    eid = 1
+    for k in range(nz):
+        for j in range(ny):
+            for i in range(nx):
+                centre = (i + 0.5) * h - LENGTH / 2
+                pid = 2 if abs(centre) < SPG_LENGTH / 2 else 1
+                corners = [node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k), node(i, j + 1, k)]
+                corners += [node(i, j, k + 1), node(i + 1, j, k + 1), node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)]
+                out.append(f"{eid:8d}{pid:8d}" + "".join(f"{c:8d}" for c in corners))
+                eid += 1
+    out += ["*PART", "hexahedra outside", f"{1:10d}{1:10d}{1:10d}",
+            "*PART", "MC-SPG centre", f"{2:10d}{2:10d}{1:10d}",
+            "*SECTION_SOLID", f"{1:10d}{1:10d}",
+            "*SECTION_SOLID_SPG", f"{2:10d}{47:10d}",
+            "$       DX        DY        DZ   ISPLINE    KERNEL       -      SMSTEP",
+            f"{1.5:10.4g}{1.5:10.4g}{1.5:10.4g}{0:10d}{0:10d}{0.0:10.4g}{15:10d}",
+            "$     IDAM        FS   STRETCH       ITB",
+            f"{1:10d}{0.5:10.4g}{0.0:10.4g}{3:10d}",
+            "*MAT_PLASTIC_KINEMATIC", f"{1:10d}{7.85e-3:10.4g}{210000.0:10.6g}{0.3:10.4g}{1000.0:10.6g}{1000.0:10.6g}{1.0:10.4g}"]
+    for sid, i in ((1, 0), (2, nx)):
+        out += ["*SET_NODE_LIST", f"{sid:10d}"]
+        ids = [node(i, j, k) for k in range(nz + 1) for j in range(ny + 1)]
+        out += ["".join(f"{n:10d}" for n in ids[r:r + 8]) for r in range(0, len(ids), 8)]
+    out += ["*BOUNDARY_PRESCRIBED_MOTION_SET", f"{1:10d}{1:10d}{0:10d}{1:10d}{-1.0:10.4g}",
+            "*BOUNDARY_PRESCRIBED_MOTION_SET", f"{2:10d}{1:10d}{0:10d}{1:10d}{1.0:10.4g}",
+            "*DEFINE_CURVE", f"{1:10d}", f"{0.0:20.6g}{20.0:20.6g}", f"{1.0:20.6g}{20.0:20.6g}", "*END"]
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--spacing", type=float, default=0.5, help="mesh spacing in mm (default 0.5)")
+    print(deck(parser.parse_args().spacing), end="")
