@@ -1,5 +1,5 @@
 #pragma once
-// A domain: a model's nodes and elements (shells; solids to come), advanced together by the
+// A domain: a model's nodes, elements (shells, hexahedra) and MC-SPG particles, advanced together by the
 // central difference method at one time step. It owns the state (positions, velocities, element states) and computes its
 // forces, its stable time step and its energies. The run loop (simulation.hpp) drives it.
 
