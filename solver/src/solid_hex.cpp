@@ -64,11 +64,6 @@ const VolumeForm& volume_form() {
 
 using Tensor = Eigen::Matrix3d;
 
-Tensor tensor(const std::array<double, 6>& s) {
-  Tensor t;
-  t << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
-  return t;
-}
 std::array<double, 6> voigt(const Tensor& t) { return {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(2, 0)}; }
 
 // sigma : d for symmetric tensors in the (xx, yy, zz, xy, yz, zx) components.
@@ -125,6 +120,26 @@ std::array<std::array<double, 8>, 4> hex_hourglass_vectors(const std::array<Vec3
   return hourglass_vectors(x, b, volume / 3.0);
 }
 
+Eigen::Matrix3d symmetric_tensor(const std::array<double, 6>& s) {
+  Tensor t;
+  t << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+  return t;
+}
+
+double jaumann_update(const MaterialLaw& law, const Eigen::Matrix3d& L, double dt, SolidPointState& p) {
+  const Tensor D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
+  // Jaumann: the stress and back stress turn with the material's spin over the step.
+  const Tensor sigma = symmetric_tensor(p.stress), alpha = symmetric_tensor(p.back_stress);
+  p.stress = voigt(sigma + dt * (W * sigma - sigma * W));
+  p.back_stress = voigt(alpha + dt * (W * alpha - alpha * W));
+  const std::array<double, 6> before = p.stress;
+  const std::array<double, 6> increment = voigt(dt * D);
+  update_solid(law, increment, p);
+  std::array<double, 6> mid;
+  for (std::size_t k = 0; k < 6; ++k) mid[k] = 0.5 * (before[k] + p.stress[k]);
+  return contract(mid, increment);  // the spin does no work
+}
+
 void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const SolidSection& section, HexState& state,
                 HexForces& out) {
   const Hourglass& hourglass = section.hourglass;
@@ -141,21 +156,11 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
   Tensor L = Tensor::Zero();
   for (std::size_t i = 0; i < 8; ++i) L += nodes.v[i] * b[i].transpose();
   L /= volume;
-  const Tensor D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
-  // Jaumann: the stress and back stress turn with the material's spin over the step.
   SolidPointState& p = state.point;
-  const Tensor sigma = tensor(p.stress), alpha = tensor(p.back_stress);
-  p.stress = voigt(sigma + dt * (W * sigma - sigma * W));
-  p.back_stress = voigt(alpha + dt * (W * alpha - alpha * W));
-  const std::array<double, 6> before = p.stress;
-  const std::array<double, 6> increment = voigt(dt * D);
-  update_solid(law, increment, p);
-  std::array<double, 6> mid;
-  for (std::size_t k = 0; k < 6; ++k) mid[k] = 0.5 * (before[k] + p.stress[k]);
-  out.internal_power = volume * contract(mid, increment);  // the spin does no work
+  out.internal_power = volume * jaumann_update(law, L, dt, p);
   // Bulk viscosity: a pressure against fast compression, not part of the stored stress; its work
   // is dissipated (counted in the internal energy, as LS-DYNA does).
-  const double rate = D.trace();
+  const double rate = L.trace();
   state.volumetric_rate = rate;
   double q = 0.0;
   if (rate < 0.0) {
@@ -163,7 +168,7 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
     q = law.density * l * (section.bulk_quadratic * l * rate * rate - section.bulk_linear * law.dilatational_wave_speed * rate);
     out.internal_power -= q * rate * volume * dt;
   }
-  const Tensor s = tensor(p.stress) - q * Tensor::Identity();
+  const Tensor s = symmetric_tensor(p.stress) - q * Tensor::Identity();
   for (std::size_t i = 0; i < 8; ++i) out.force[i] = s * b[i];
 
   // Hourglass: rates of the four modes, resisted by the viscous or the stiffness form.

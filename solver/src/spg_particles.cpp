@@ -30,14 +30,6 @@ std::uint64_t pair_key(std::size_t i, std::size_t j) {
   return a << 32 | b;
 }
 
-Mat3 tensor(const std::array<double, 6>& v) {
-  Mat3 t;
-  t << v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2];
-  return t;
-}
-
-std::array<double, 6> voigt(const Mat3& t) { return {t(0, 0), t(1, 1), t(2, 2), t(0, 1), t(1, 2), t(0, 2)}; }
-
 }  // namespace
 
 SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass, std::span<const MaterialLaw> laws)
@@ -219,18 +211,11 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   }
   kernel_.velocity_gradient(scratch_v_, f_inverse_, gradient_);
   const Sums sums = block_reduce<Sums>(n, [&](std::size_t p, Sums& sum) {
-    const Mat3& L = gradient_[p];
-    const Mat3 D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
     SolidPointState& s = state_[p];
-    const Mat3 sigma = tensor(s.stress), alpha = tensor(s.back_stress);
-    s.stress = voigt(sigma + dt * (W * sigma - sigma * W));
-    s.back_stress = voigt(alpha + dt * (W * alpha - alpha * W));
-    const Mat3 before = tensor(s.stress);
-    update_solid(laws_[static_cast<std::size_t>(law_[p])], voigt(dt * D), s);
-    const Mat3 mid = 0.5 * (before + tensor(s.stress));
-    density_[p] *= 1.0 - dt * D.trace();  // continuity (Eq. 8), then V = m / rho (Eq. 9)
+    const double work = jaumann_update(laws_[static_cast<std::size_t>(law_[p])], gradient_[p], dt, s);
+    density_[p] *= 1.0 - dt * gradient_[p].trace();  // continuity (Eq. 8), then V = m / rho (Eq. 9)
     volume_[p] = own_mass_[p] / density_[p];
-    sum.energy += volume_[p] * dt * mid.cwiseProduct(D).sum();
+    sum.energy += volume_[p] * work;
     if (!(density_[p] > 0.0) || !std::isfinite(s.stress[0] + s.stress[1] + s.stress[2] + s.stress[3] + s.stress[4] + s.stress[5]))
       sum.failed = std::min(sum.failed, p);
     sum.strain = std::max(sum.strain, s.plastic_strain);
@@ -254,7 +239,7 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
     std::fill(f_.begin(), f_.end(), Mat3::Identity());
     std::fill(f_inverse_.begin(), f_inverse_.end(), Mat3::Identity());
   }
-  for (std::size_t p = 0; p < n; ++p) weighted_stress_[p] = volume_[p] * tensor(state_[p].stress) * f_inverse_[p].transpose();
+  for (std::size_t p = 0; p < n; ++p) weighted_stress_[p] = volume_[p] * symmetric_tensor(state_[p].stress) * f_inverse_[p].transpose();
   kernel_.internal_forces(weighted_stress_, scratch_force_);
   for (std::size_t p = 0; p < n; ++p) node_force[static_cast<std::size_t>(node_[p])] += scratch_force_[p];
   return result;

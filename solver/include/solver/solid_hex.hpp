@@ -57,6 +57,15 @@ double hex_volume(const std::array<Vec3, 8>& x);
 /// base vectors Gamma_alpha made orthogonal to every linear field on the element.
 std::array<std::array<double, 8>, 4> hex_hourglass_vectors(const std::array<Vec3, 8>& x);
 
+/// The symmetric tensor of the components (xx, yy, zz, xy, yz, zx).
+Eigen::Matrix3d symmetric_tensor(const std::array<double, 6>& components);
+
+/// One solid point over `dt` under the velocity gradient `L`: the stress and back stress turn
+/// with the spin (Jaumann rate), then the 3D return takes the strain increment sym(L) dt.
+/// Returns the stress work per unit volume over the step (midpoint stress; the spin does no
+/// work). The update of the hexahedron's point and of an MC-SPG particle.
+double jaumann_update(const MaterialLaw& law, const Eigen::Matrix3d& L, double dt, SolidPointState& point);
+
 /// Advances the element over `dt` and returns its internal forces. Hourglass resistance:
 ///  - viscous: f_I = a sum_alpha (sum_J v_J gamma_alpha,J) gamma_alpha,I with
 ///    a = QM rho c V^(2/3) / 4 (c the dilatational wave speed), LS-DYNA's IHQ 1-3;
