@@ -318,6 +318,9 @@ class Builder {
       diagnostics_.warning(at(b, failure), label(b), "msfac", "MSFAC is not applied: surface particles keep their full quadrature weight");
     if (failure.real("pdamp") != -0.001 && failure.real("pdamp") != 0.0)
       diagnostics_.warning(at(b, failure), label(b), "pdamp", "PDAMP is not applied (the smoothing alone stabilises)");
+    // One kernel type per model: the particles share one kernel update (spg_particles.hpp).
+    if (!model_.spg_sections.empty() && model_.spg_sections.front().eulerian != s.eulerian)
+      error(b, kernel, "kernel", "every *SECTION_SOLID_SPG of a model must have the same kind of KERNEL (Eulerian 1, or Lagrangian 0/2)");
     model_.spg_sections.push_back(s);
     return static_cast<int>(model_.spg_sections.size()) - 1;
   }

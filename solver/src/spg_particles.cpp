@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/LU>
 
@@ -19,10 +17,10 @@ namespace {
 constexpr double largest_deformation_between_updates = 0.2;
 
 // Eq. (17)'s "in tension", e_IJ > 1, read with two guards: the bond must be longer than at the
-// start by more than this, and the pair's mean stress must not be compressive. The smoothing of
-// Eq. (2) reproduces constants but not linear fields, so the layers of a block squeezed in
-// uniaxial strain turn wavy by about 1 % of the spacing near its ends, and bonds within a layer
-// lengthen by 1e-4 while everything is in compression; e_IJ > 1 alone would break them.
+// start by more than this, and the pair's mean stress must not be compressive. The layers of a
+// block squeezed in uniaxial strain turn wavy by about 1 % of the spacing near its held ends, and
+// bonds within a layer lengthen by 1e-4 while everything is in compression; e_IJ > 1 alone
+// would break them.
 constexpr double stretched = 1e-4;
 
 std::uint64_t pair_key(std::size_t i, std::size_t j) {
@@ -33,7 +31,7 @@ std::uint64_t pair_key(std::size_t i, std::size_t j) {
 }  // namespace
 
 SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass, std::span<const MaterialLaw> laws)
-    : model_(model), laws_(laws.begin(), laws.end()) {
+    : laws_(laws.begin(), laws.end()) {
   const std::size_t n_nodes = model.n_nodes();
   particle_of_node_.assign(n_nodes, -1);
   std::vector<int> node_part(n_nodes, -1);
@@ -97,7 +95,17 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
   v_hat_old_ = v_hat_;
   state_.resize(n);
   f_.assign(n, Mat3::Identity()), f_inverse_ = f_, gradient_.assign(n, Mat3::Zero()), weighted_stress_ = gradient_;
-  scratch_x_ = initial_, scratch_v_.resize(n), scratch_force_.resize(n);
+  scratch_x_ = initial_, scratch_u_.resize(n), scratch_v_.resize(n), scratch_force_.resize(n);
+  for (const SpgSection* s : section_) {
+    smallest_failure_strain_ = std::min(smallest_failure_strain_, s->failure_strain);
+    smallest_stretch_ = std::min(smallest_stretch_, s->stretch);
+    update_interval_ = std::min(update_interval_, s->update_interval);
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    auto at = std::find(member_part_.begin(), member_part_.end(), part_[p]);
+    if (at == member_part_.end()) member_part_.push_back(part_[p]), members_.emplace_back(), at = member_part_.end() - 1;
+    members_[static_cast<std::size_t>(at - member_part_.begin())].push_back(static_cast<int>(p));
+  }
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
 }
@@ -108,11 +116,7 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
   lists.offset.assign(n + 1, 0);
   if (n == 0) return lists;
   std::vector<std::vector<int>> rows(n);
-  for (std::size_t q = 0; q < model_.parts.size(); ++q) {  // particles of two parts never bond
-    std::vector<int> members;
-    for (std::size_t p = 0; p < n; ++p)
-      if (part_[p] == static_cast<int>(q)) members.push_back(static_cast<int>(p));
-    if (members.empty()) continue;
+  for (const std::vector<int>& members : members_) {  // particles of two parts never bond
     std::vector<Vec3> at, support;
     for (int p : members) at.push_back(x[static_cast<std::size_t>(p)]), support.push_back(support_[static_cast<std::size_t>(p)]);
     const NeighbourLists local = find_neighbours(at, support, section_[static_cast<std::size_t>(members.front())]->shape);
@@ -187,9 +191,9 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   if (n == 0) return result;
   for (std::size_t p = 0; p < n; ++p) {
     const auto node = static_cast<std::size_t>(node_[p]);
-    scratch_x_[p] = x[node], scratch_v_[p] = v[node], scratch_force_[p] = x[node] - reference_[p];
+    scratch_x_[p] = x[node], scratch_v_[p] = v[node], scratch_u_[p] = x[node] - reference_[p];
   }
-  kernel_.deformation_gradient(scratch_force_, f_);  // scratch_force_ holds the displacement since X^r here
+  kernel_.deformation_gradient(scratch_u_, f_);
   struct Sums {
     double energy = 0.0, deformation = 0.0, strain = 0.0;
     std::size_t failed = std::numeric_limits<std::size_t>::max();
@@ -227,14 +231,9 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   }
   result.internal_energy = sums.energy;
   ++steps_since_update_;
-  double smallest_fs = std::numeric_limits<double>::infinity(), smallest_stretch = smallest_fs;
-  int interval = std::numeric_limits<int>::max();
-  for (const SpgSection* s : section_)
-    smallest_fs = std::min(smallest_fs, s->failure_strain), smallest_stretch = std::min(smallest_stretch, s->stretch),
-    interval = std::min(interval, s->update_interval);
   // Bonds can break only once a particle's plastic strain reaches FS, or with a stretch limit.
-  const bool broke = (sums.strain >= smallest_fs || smallest_stretch < 1e9) && break_bonds(scratch_x_);
-  if (broke || steps_since_update_ >= interval || inverted.deformation > largest_deformation_between_updates) {
+  const bool broke = (sums.strain >= smallest_failure_strain_ || smallest_stretch_ < 1e9) && break_bonds(scratch_x_);
+  if (broke || steps_since_update_ >= update_interval_ || inverted.deformation > largest_deformation_between_updates) {
     build_kernel(scratch_x_);
     std::fill(f_.begin(), f_.end(), Mat3::Identity());
     std::fill(f_inverse_.begin(), f_inverse_.end(), Mat3::Identity());

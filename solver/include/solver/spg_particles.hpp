@@ -12,22 +12,26 @@
 //
 // Kernel: Lagrangian (KERNEL 0, 2) keeps the neighbours of the start with kernel weights of the
 // initial distances (the support deforms and turns with the material); Eulerian (KERNEL 1)
-// searches again at every update. Updates come every SMSTEP steps, when a bond breaks, and when
-// the deformation since the last update exceeds |f - I| = 0.2 at a particle.
+// searches again at every update. Updates come every SMSTEP steps (the smallest of the SPG
+// parts'), when a bond breaks, and when the deformation since the last update exceeds
+// |f - I| = 0.2 at a particle. All SPG parts of a model have the same KERNEL (the model builder
+// checks it).
 //
 // Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
 // in tension (longer than at the start, by 1e-4, with a mean stress that is not compressive; see
-// the source for why both), or when its stretch passes STRETCH; no kernel update makes it again. A particle left without a regular moment matrix moves as a free mass point
-// (it keeps its stress, carries no stress force) and is flagged failed in the output.
+// the source for why both), or when its stretch passes STRETCH; no kernel update makes it again.
+// A particle left without a regular moment matrix moves as a free mass point (it keeps its
+// stress, carries no stress force) and is flagged failed in the output.
 //
 // Constraints, component by component: a particle's component held by an SPC, a prescribed
 // motion or a rigid body takes the velocity the constraint sets (the reaction is what that took,
 // from the scattered force), and its free components are smoothed as usual.
 //
-// Units: the model's. Ownership: owns the particle state; borrows the Model (must outlive it).
+// Units: the model's. Ownership: owns the particle state; points into the Model's SPG sections
+// (the Model must outlive it).
 
 #include <cstdint>
-#include <optional>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -89,8 +93,9 @@ class SpgParticles {
   [[nodiscard]] NeighbourLists neighbours_within_parts(std::span<const Vec3> x) const;
   bool break_bonds(std::span<const Vec3> x);
 
-  const Model& model_;
   std::vector<int> node_, particle_of_node_, part_, law_;
+  std::vector<int> member_part_;                // the SPG parts, and per part its particles
+  std::vector<std::vector<int>> members_;
   std::vector<const SpgSection*> section_;
   std::vector<MaterialLaw> laws_;
   std::vector<Vec3> initial_, reference_, support_;  // X (start), X^r (last update), kernel support
@@ -102,8 +107,12 @@ class SpgParticles {
   std::vector<std::uint64_t> broken_;  // broken pairs (min << 32 | max), sorted
   SpgKernel kernel_;
   std::int64_t steps_since_update_ = 0, kernel_updates_ = 0;
+  // Over the SPG parts: the smallest FS and STRETCH (below them no bond can break), SMSTEP.
+  double smallest_failure_strain_ = std::numeric_limits<double>::infinity();
+  double smallest_stretch_ = std::numeric_limits<double>::infinity();
+  int update_interval_ = std::numeric_limits<int>::max();
   // Scratch, one entry per particle.
-  std::vector<Vec3> scratch_x_, scratch_v_, scratch_force_;
+  std::vector<Vec3> scratch_x_, scratch_u_, scratch_v_, scratch_force_;
   std::vector<Mat3> f_, f_inverse_, gradient_, weighted_stress_;
   mutable std::vector<double> scratch_bound_;  // stable_time_step()
 };
