@@ -20,6 +20,7 @@
 #include "solver/model_builder.hpp"
 #include "solver/domain.hpp"
 #include "../support/deck_text.hpp"
+#include "../support/wave_front.hpp"
 
 using namespace solver;
 
@@ -461,12 +462,7 @@ TEST(SolidRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
     // The front: where the stress, read at the element centres and interpolated between them,
     // first reaches half of rho c v coming up from the undisturbed end. The distance it has run,
     // against c_d t: within 3 % (the discrete front starts about one step late).
-    double front = 0.0;
-    for (std::size_t k = 0; k + 1 < szz.size(); ++k)
-      if (szz[k] > 0.5 * expected && szz[k + 1] <= 0.5 * expected) {
-        front = static_cast<double>(k) + 0.5 + (0.5 * expected - szz[k]) / (szz[k + 1] - szz[k]);
-        break;
-      }
+    const double front = 0.5 + test_support::front_position(szz, 0.5 * expected);  // element k's centre is at k + 0.5
     EXPECT_NEAR((60.0 - front) / (c_d * 5e-3), 1.0, 0.03) << "front at z = " << front;
     ++run;
   }

@@ -18,6 +18,7 @@
 #include "solver/domain.hpp"
 #include "solver/model_builder.hpp"
 #include "../support/deck_text.hpp"
+#include "../support/wave_front.hpp"
 #include "../support/fixed_random.hpp"
 
 using namespace solver;
@@ -178,11 +179,6 @@ TEST(SpgRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
   EXPECT_LT(ahead, 0.03 * std::fabs(expected));
   // The front where the layers' stress first reaches half of rho c v from the undisturbed end:
   // the distance it has run against c_d t, within 3 %.
-  double front = 0.0;
-  for (std::size_t k = 0; k + 1 < szz.size(); ++k)
-    if (szz[k] > 0.5 * expected && szz[k + 1] <= 0.5 * expected) {
-      front = static_cast<double>(k) + (0.5 * expected - szz[k]) / (szz[k + 1] - szz[k]);
-      break;
-    }
+  const double front = test_support::front_position(szz, 0.5 * expected);
   EXPECT_NEAR((150.0 - front) / (c_d * 15e-3), 1.0, 0.03) << "front at z = " << front;
 }

@@ -10,31 +10,16 @@
 #include <vector>
 
 #include "solver/rk_shape.hpp"
-#include "../../support/fixed_random.hpp"
+#include "../../support/particle_cloud.hpp"
 
 using namespace solver;
 
 namespace {
 
-// A 7 x 7 x 7 lattice of spacing 1, every particle moved by up to 0.2 in each direction by a
-// fixed pseudo-random sequence (the same cloud every run).
-struct Cloud {
-  std::vector<Vec3> x, support;
-  std::vector<double> weight;
-};
-Cloud perturbed_cloud(double dilation) {
-  Cloud c;
-  test_support::FixedRandom random(12345u);
-  auto next = [&] { return random.symmetric(); };
-  for (int i = 0; i < 7; ++i)
-    for (int j = 0; j < 7; ++j)
-      for (int k = 0; k < 7; ++k) {
-        c.x.emplace_back(i + 0.2 * next(), j + 0.2 * next(), k + 0.2 * next());
-        c.support.push_back(Vec3::Constant(dilation));  // DX times the spacing 1
-        c.weight.push_back(1.0 + 0.1 * next());         // volumes that differ a little
-      }
-  return c;
-}
+// A 7 x 7 x 7 lattice of spacing 1, every particle moved by up to 0.2 in each direction; the
+// particle volumes are the RK weights.
+using Cloud = test_support::ParticleCloud;
+Cloud perturbed_cloud(double dilation) { return test_support::perturbed_cloud(7, 0.2, dilation, 12345u); }
 
 struct Shape {
   RkPoint point;
@@ -45,8 +30,26 @@ Shape evaluate(const Cloud& c, const Vec3& at, KernelShape shape) {
   Shape s;
   s.psi.resize(c.x.size());
   s.gradient.resize(c.x.size());
-  s.point = rk_shape_functions(at, c.x, c.support, c.weight, shape, s.psi, s.gradient);
+  s.point = rk_shape_functions(at, c.x, c.support, c.volume, shape, s.psi, s.gradient);
   return s;
+}
+
+// The reproduction properties at particle `at` of the cloud, each to round-off: partition of
+// unity, linear reproduction, and gradients that sum to zero and reproduce the identity.
+void expect_reproduction(const Cloud& cloud, std::size_t at, const std::vector<double>& psi, const std::vector<Vec3>& gradient) {
+  double sum = 0.0;
+  Vec3 first = Vec3::Zero(), sum_gradient = Vec3::Zero();
+  Eigen::Matrix3d xg = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < cloud.x.size(); ++i) {
+    sum += psi[i];
+    first += psi[i] * cloud.x[i];
+    sum_gradient += gradient[i];
+    xg += cloud.x[i] * gradient[i].transpose();
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12) << at;
+  EXPECT_LT((first - cloud.x[at]).norm(), 1e-12 * 7.0) << at;  // relative to the cloud's size
+  EXPECT_LT(sum_gradient.norm(), 1e-12) << at;
+  EXPECT_LT((xg - Eigen::Matrix3d::Identity()).norm(), 1e-12) << at;
 }
 
 }  // namespace
@@ -74,19 +77,7 @@ TEST_P(RkReproduction, ConstantsLinearFieldsAndGradientsAreExact) {
   for (std::size_t at : {interior, face, corner}) {
     const Shape s = evaluate(cloud, cloud.x[at], shape);
     ASSERT_TRUE(s.point.regular) << "particle " << at;
-    double sum = 0.0;
-    Vec3 first = Vec3::Zero(), sum_gradient = Vec3::Zero();
-    Eigen::Matrix3d xg = Eigen::Matrix3d::Zero();
-    for (std::size_t i = 0; i < cloud.x.size(); ++i) {
-      sum += s.psi[i];
-      first += s.psi[i] * cloud.x[i];
-      sum_gradient += s.gradient[i];
-      xg += cloud.x[i] * s.gradient[i].transpose();
-    }
-    EXPECT_NEAR(sum, 1.0, 1e-12) << at;
-    EXPECT_LT((first - cloud.x[at]).norm(), 1e-12 * 7.0) << at;  // relative to the cloud's size
-    EXPECT_LT(sum_gradient.norm(), 1e-12) << at;
-    EXPECT_LT((xg - Eigen::Matrix3d::Identity()).norm(), 1e-12) << at;
+    expect_reproduction(cloud, at, s.psi, s.gradient);
     EXPECT_GE(s.point.in_support, 4);  // a linear basis in 3D needs four
     EXPECT_GT(s.point.reciprocal_condition, 1e-6) << at;
   }
@@ -122,22 +113,13 @@ TEST_P(RkReproduction, SynchronizedGradientFromWeightsReproducesTooAndSharesTheF
     std::vector<double> weight(cloud.x.size()), psi(cloud.x.size());
     std::vector<Vec3> gradient(cloud.x.size());
     for (std::size_t i = 0; i < cloud.x.size(); ++i)
-      weight[i] = kernel_value(cloud.x[at] - cloud.x[i], cloud.support[i], shape) * cloud.weight[i];
+      weight[i] = kernel_value(cloud.x[at] - cloud.x[i], cloud.support[i], shape) * cloud.volume[i];
     const RkPoint point = rk_shape_functions_from_weights(cloud.x[at], cloud.x, weight, 1.5, psi, gradient);
     ASSERT_TRUE(point.regular) << at;
-    double worst_psi = 0.0, sum = 0.0;
-    Vec3 sum_gradient = Vec3::Zero();
-    Eigen::Matrix3d xg = Eigen::Matrix3d::Zero();
-    for (std::size_t i = 0; i < cloud.x.size(); ++i) {
-      worst_psi = std::max(worst_psi, std::fabs(psi[i] - direct.psi[i]));
-      sum += psi[i];
-      sum_gradient += gradient[i];
-      xg += cloud.x[i] * gradient[i].transpose();
-    }
+    double worst_psi = 0.0;
+    for (std::size_t i = 0; i < cloud.x.size(); ++i) worst_psi = std::max(worst_psi, std::fabs(psi[i] - direct.psi[i]));
     EXPECT_LT(worst_psi, 1e-12) << at;
-    EXPECT_NEAR(sum, 1.0, 1e-12) << at;
-    EXPECT_LT(sum_gradient.norm(), 1e-12) << at;
-    EXPECT_LT((xg - Eigen::Matrix3d::Identity()).norm(), 1e-12) << at;
+    expect_reproduction(cloud, at, psi, gradient);
   }
 }
 

@@ -17,29 +17,15 @@
 
 #include "solver/spg_kernel.hpp"
 #include "../../support/fixed_random.hpp"
+#include "../../support/particle_cloud.hpp"
 
 using namespace solver;
 
 namespace {
 
-struct Block {
-  std::vector<Vec3> x, support;
-  std::vector<double> volume;
-};
-
-Block perturbed_block() {
-  Block b;
-  test_support::FixedRandom random(99u);
-  auto next = [&] { return random.symmetric(); };
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int k = 0; k < 6; ++k) {
-        b.x.emplace_back(i + 0.15 * next(), j + 0.15 * next(), k + 0.15 * next());
-        b.support.push_back(Vec3::Constant(1.6));  // DX = 1.6 times the spacing
-        b.volume.push_back(1.0 + 0.1 * next());
-      }
-  return b;
-}
+// A 6 x 6 x 6 lattice moved by up to 0.15, DX = 1.6 times the spacing.
+using Block = test_support::ParticleCloud;
+Block perturbed_block() { return test_support::perturbed_cloud(6, 0.15, 1.6, 99u); }
 
 Mat3 some_matrix() {
   Mat3 G;
