@@ -521,6 +521,8 @@ class Builder {
       if (material == material_index_.end())
         error(*block, *card, "mid", "material " + std::to_string(card->integer("mid")) + " does not exist (or is not supported)");
       else part.material = material->second;
+      if (part.spg_section >= 0 && part.material >= 0 && model_.material_rigid[static_cast<std::size_t>(part.material)])
+        error(*block, *card, "mid", "an SPG part (ELFORM 47) cannot be *MAT_RIGID: attach its particles to a rigid part instead");
       if (card->integer("hgid") != 0 && !hourglass_.count(card->integer("hgid")))
         error(*block, *card, "hgid", "hourglass " + std::to_string(card->integer("hgid")) + " does not exist");
       if (!part_index.emplace(part.id, static_cast<int>(model_.parts.size())).second)

@@ -44,6 +44,14 @@ double kernel(const Vec3& d, const Vec3& a, KernelShape shape, Vec3& gradient) {
   return value[0] * value[1] * value[2];
 }
 
+// A point without a regular moment matrix: zeros, never NaN.
+RkPoint singular(RkPoint point, std::span<double> psi, std::span<Vec3> gradient) {
+  std::fill(psi.begin(), psi.end(), 0.0);
+  std::fill(gradient.begin(), gradient.end(), Vec3::Zero());
+  point.reciprocal_condition = 0.0;
+  return point;
+}
+
 }  // namespace
 
 double kernel_value(const Vec3& d, const Vec3& a, KernelShape shape) {
@@ -88,12 +96,7 @@ RkPoint rk_shape_functions(const Vec3& x, std::span<const Vec3> positions, std::
   const Eigen::LDLT<Mat4> ldlt(M);
   point.reciprocal_condition = point.in_support >= 4 ? ldlt.rcond() : 0.0;
   point.regular = ldlt.info() == Eigen::Success && point.reciprocal_condition > 1e-12;
-  if (!point.regular) {
-    std::fill(psi.begin(), psi.end(), 0.0);
-    std::fill(gradient.begin(), gradient.end(), Vec3::Zero());
-    point.reciprocal_condition = 0.0;
-    return point;
-  }
+  if (!point.regular) return singular(point, psi, gradient);
   const Vec4 b = ldlt.solve(Vec4::UnitX());
   Vec4 db[3];
   for (int k = 0; k < 3; ++k) db[k] = -ldlt.solve(dM[k] * b);  // d(M^-1) = -M^-1 dM M^-1
@@ -130,12 +133,7 @@ RkPoint rk_shape_functions_from_weights(const Vec3& x, std::span<const Vec3> pos
   // Stricter than the direct form: nearly singular neighbourhoods, which broken bonds leave,
   // give gradients large enough to need a far shorter step; below 1e-4 the point is singular.
   point.regular = ldlt.info() == Eigen::Success && point.reciprocal_condition > 1e-4;
-  if (!point.regular) {
-    std::fill(psi.begin(), psi.end(), 0.0);
-    std::fill(gradient.begin(), gradient.end(), Vec3::Zero());
-    point.reciprocal_condition = 0.0;
-    return point;
-  }
+  if (!point.regular) return singular(point, psi, gradient);
   // Columns of M^-1 (symmetric): the first gives Psi, the other three the gradient.
   const Mat4 inverse = ldlt.solve(Mat4::Identity());
   for (std::size_t i = 0; i < n; ++i) {
