@@ -37,6 +37,12 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
     }
   });
   n_singular_ = singular;
+  // |G_IJ| and its row sums, for the stiffness bound the time step asks for every cycle.
+  gradient_norm_.resize(g_.size());
+  gradient_sum_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+      gradient_norm_[k] = g_[k].norm(), gradient_sum_[i] += gradient_norm_[k];
   // The columns, by a counting sort of the entries over their particle.
   column_offset_.assign(n + 1, 0);
   for (int j : lists_.index) ++column_offset_[static_cast<std::size_t>(j) + 1];
@@ -128,17 +134,15 @@ void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span
 }
 
 void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double> bound) const {
-  const std::size_t n = size();
-  std::vector<double> row(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto j = static_cast<std::size_t>(p);
     double sum = 0.0;
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) sum += g_[k].norm();
-    row[i] = volume[i] * sum;
-  }
-  for (std::size_t j = 0; j < n; ++j) {
-    double sum = 0.0;
-    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
-      sum += row[static_cast<std::size_t>(column_row_[c])] * g_[column_entry_[c]].norm();
+    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c) {
+      const auto i = static_cast<std::size_t>(column_row_[c]);
+      sum += volume[i] * gradient_sum_[i] * gradient_norm_[column_entry_[c]];
+    }
     bound[j] = sum;
   }
 }

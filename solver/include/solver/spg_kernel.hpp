@@ -71,6 +71,7 @@ class SpgKernel {
   NeighbourLists lists_;
   std::vector<double> s_;  // S_IJ in the order of lists_.index
   std::vector<Vec3> g_;    // G_IJ likewise
+  std::vector<double> gradient_norm_, gradient_sum_;  // |G_IJ|, and sum_J |G_IJ| per particle I
   // Columns: for particle J, the entries k (into s_, g_) with lists_.index[k] == J, and their rows.
   std::vector<std::size_t> column_offset_, column_entry_;
   std::vector<int> column_row_;
