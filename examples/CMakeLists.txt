@@ -22,8 +22,9 @@ if(Python3_Interpreter_FOUND)
 endif()
 
 # The tension coupon (MC-SPG centre, hexahedra outside): the first 0.02 ms on every push (SPG
-# keywords, particles and hexahedra on shared nodes, particle output).
-add_test(NAME example_tension_coupon_start
-         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|run|${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/single_scale.k|-o|${CMAKE_CURRENT_BINARY_DIR}/tension_coupon|--end-time|0.02|--quiet"
-                 -DEXPECT=0 -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
-set_tests_properties(example_tension_coupon_start PROPERTIES LABELS fast)
+# keywords, particles and hexahedra on shared nodes) and its particle output read back.
+add_test(NAME example_tension_coupon_particles
+         COMMAND ${CMAKE_COMMAND} -DTWOSCALE=$<TARGET_FILE:twoscale> -DDECK=${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/single_scale.k
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon -DEND_TIME=0.02
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/check_particles.cmake)
+set_tests_properties(example_tension_coupon_particles PROPERTIES LABELS fast)
