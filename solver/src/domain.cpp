@@ -282,8 +282,20 @@ double Domain::stable_time_step(int* controlling_element) {
   });
   Smallest overall = smallest;
   if (!particles_->empty()) {
+    // A node that particles share with shells or hexahedra takes the stiffness of both: the
+    // smallest step of those elements goes into the particle's bound.
+    const std::span<const int> nodes = particles_->nodes();
+    particle_step_elsewhere_.resize(nodes.size());
+    for (std::size_t p = 0; p < nodes.size(); ++p) {
+      const auto n = static_cast<std::size_t>(nodes[p]);
+      double step = std::numeric_limits<double>::infinity();
+      for (std::size_t c = corner_offset_[n]; c < corner_offset_[n + 1]; ++c)
+        step = std::min(step, corners_[c] < shell_count * 4 ? element_time_step_[corners_[c] / 4]
+                                                            : solid_time_step_[(corners_[c] - shell_count * 4) / 8]);
+      particle_step_elsewhere_[p] = step;
+    }
     int particle = -1;
-    const double step = particles_->stable_time_step(&particle);
+    const double step = particles_->stable_time_step(particle_step_elsewhere_, &particle);
     if (step < overall.dt) overall = {step, static_cast<int>(shell_count + model_.n_solids()) + particle};
   }
   if (controlling_element) *controlling_element = overall.element;
@@ -534,6 +546,7 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     x_[n] += dt * v_[n];
     rotation_increment_[n] = dt * w_[n];
   }
+  if (particles) particles_->update_kernel(x_);
   dt_previous_ = dt;
   time_ += dt;
   ++cycle_;

@@ -127,9 +127,9 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
   const SpgParticles& particles = domain.particles();
   if (!particles.empty()) {
     int particle = -1;
-    const double step = particles.stable_time_step(&particle);
+    const double step = particles.stable_time_step({}, &particle);
     std::fprintf(log, "  SPG particles %zu (MC-SPG), %.1f neighbours on average, %zu without a regular moment matrix;"
-                 " smallest particle step %.6g (before TSSFAC), %s\n",
+                 " smallest particle step %.6g (before TSSFAC, particles alone), %s\n",
                  particles.size(), particles.mean_neighbours(), particles.n_failed(), step,
                  describe_element(model, particles, static_cast<int>(model.n_shells() + model.n_solids()) + particle).c_str());
   }

@@ -1,13 +1,14 @@
 #include "solver/spg_kernel.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "solver/parallel.hpp"
 
 namespace solver {
 
 void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates, std::span<const double> weight,
-                      std::span<const double> scale) {
+                      std::span<const double> scale, std::span<const unsigned char> unsmoothed) {
   const std::size_t n = x.size();
   // Keep the pairs with a weight: the operators' sparsity.
   lists_.offset.assign(n + 1, 0);
@@ -30,11 +31,9 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
     for (std::size_t k = 0; k < m; ++k) at[k] = x[static_cast<std::size_t>(lists_.index[first + k])];
     const RkPoint point = rk_shape_functions_from_weights(x[i], at, std::span(kept_weight).subspan(first, m), scale[i],
                                                           std::span(s_).subspan(first, m), std::span(g_).subspan(first, m));
-    if (!point.regular) {  // itself alone, no gradient (see the header)
-      ++count;
-      regular_[i] = 0;
+    if (!point.regular) ++count, regular_[i] = 0;  // itself alone, no gradient (see the header)
+    if (!point.regular || (!unsmoothed.empty() && unsmoothed[i]))
       for (std::size_t k = 0; k < m; ++k) s_[first + k] = lists_.index[first + k] == static_cast<int>(i) ? 1.0 : 0.0;
-    }
   });
   n_singular_ = singular;
   // |G_IJ| and its row sums, for the stiffness bound the time step asks for every cycle.
@@ -43,6 +42,21 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
       gradient_norm_[k] = g_[k].norm(), gradient_sum_[i] += gradient_norm_[k];
+  // The smoothing's gain for the stiffness bound: the absolute row sums r_K of S, and for each
+  // particle the largest r_K within two neighbourhoods (the reach of one row of S^T K S).
+  std::vector<double> row_sum(n, 0.0), near(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) row_sum[i] += std::abs(s_[k]);
+  smoothing_gain_ = row_sum;
+  for (int ring = 0; ring < 2; ++ring) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double largest = 0.0;
+      for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+        largest = std::max(largest, smoothing_gain_[static_cast<std::size_t>(lists_.index[k])]);
+      near[i] = largest;
+    }
+    smoothing_gain_.swap(near);
+  }
   // The columns, by a counting sort of the entries over their particle.
   column_offset_.assign(n + 1, 0);
   for (int j : lists_.index) ++column_offset_[static_cast<std::size_t>(j) + 1];
@@ -135,6 +149,9 @@ void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span
 
 void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double> bound) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
+  stiffness_row_.resize(size());
+  // b_J = sum_I V_I |G_IJ| sum_K |G_IK| >= sum_K |K_JK|, then through the smoothing:
+  // row J of |S^T K S| <= sum_I |S_IJ| b_I r_max(I).
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto j = static_cast<std::size_t>(p);
@@ -143,6 +160,14 @@ void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double
       const auto i = static_cast<std::size_t>(column_row_[c]);
       sum += volume[i] * gradient_sum_[i] * gradient_norm_[column_entry_[c]];
     }
+    stiffness_row_[j] = sum * smoothing_gain_[j];
+  }
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const auto j = static_cast<std::size_t>(p);
+    double sum = 0.0;
+    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
+      sum += std::abs(s_[column_entry_[c]]) * stiffness_row_[static_cast<std::size_t>(column_row_[c])];
     bound[j] = sum;
   }
 }

@@ -92,6 +92,22 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
       for (int node : motion.nodes) constrain(node, 1u << motion.component);
   for (const RigidBodyDefinition& body : model.rigid_bodies)
     for (int node : body.nodes) constrain(node, 7u);
+  // Particles whose node other elements or a rigid body share smooth to themselves: the forces of
+  // those elements then act on the particle as on any node. Smoothed through a one-sided
+  // neighbourhood (the row sums of |S| reach 2 to 3 at the interface's edges), the hexahedra's
+  // stiffness would be amplified past their own stable step.
+  shared_.assign(n, 0);
+  auto share = [&](int node) {
+    const int p = particle_of_node_[static_cast<std::size_t>(node)];
+    if (p >= 0) shared_[static_cast<std::size_t>(p)] = 1;
+  };
+  for (std::size_t e = 0; e < model.n_solids(); ++e)
+    if (model.parts[static_cast<std::size_t>(model.solid_part[e])].spg_section < 0)
+      for (int node : model.solid_nodes[e]) share(node);
+  for (const auto& shell : model.shell_nodes)
+    for (int node : shell) share(node);
+  for (const RigidBodyDefinition& body : model.rigid_bodies)
+    for (int node : body.nodes) share(node);
   v_hat_old_ = v_hat_;
   state_.resize(n);
   f_.assign(n, Mat3::Identity()), f_inverse_ = f_, gradient_.assign(n, Mat3::Zero()), weighted_stress_ = gradient_;
@@ -151,7 +167,7 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
     }
     scale[i] = sum / static_cast<double>(std::max<std::size_t>(candidates.count(i), 1));
   }
-  kernel_.build(x, candidates, weight, scale);
+  kernel_.build(x, candidates, weight, scale, shared_);
   reference_.assign(x.begin(), x.end());
   steps_since_update_ = 0;
   ++kernel_updates_;
@@ -231,17 +247,23 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   }
   result.internal_energy = sums.energy;
   ++steps_since_update_;
-  // Bonds can break only once a particle's plastic strain reaches FS, or with a stretch limit.
-  const bool broke = (sums.strain >= smallest_failure_strain_ || smallest_stretch_ < 1e9) && break_bonds(scratch_x_);
-  if (broke || steps_since_update_ >= update_interval_ || inverted.deformation > largest_deformation_between_updates) {
-    build_kernel(scratch_x_);
-    std::fill(f_.begin(), f_.end(), Mat3::Identity());
-    std::fill(f_inverse_.begin(), f_inverse_.end(), Mat3::Identity());
-  }
+  largest_plastic_strain_ = sums.strain;
+  kernel_due_ = steps_since_update_ >= update_interval_ || inverted.deformation > largest_deformation_between_updates;
   for (std::size_t p = 0; p < n; ++p) weighted_stress_[p] = volume_[p] * symmetric_tensor(state_[p].stress) * f_inverse_[p].transpose();
   kernel_.internal_forces(weighted_stress_, scratch_force_);
   for (std::size_t p = 0; p < n; ++p) node_force[static_cast<std::size_t>(node_[p])] += scratch_force_[p];
   return result;
+}
+
+void SpgParticles::update_kernel(std::span<const Vec3> x) {
+  const std::size_t n = size();
+  if (n == 0) return;
+  for (std::size_t p = 0; p < n; ++p) scratch_x_[p] = x[static_cast<std::size_t>(node_[p])];
+  // Bonds can break only once a particle's plastic strain reaches FS, or with a stretch limit.
+  const bool broke = (largest_plastic_strain_ >= smallest_failure_strain_ || smallest_stretch_ < 1e9) && break_bonds(scratch_x_);
+  if (!broke && !kernel_due_) return;
+  build_kernel(scratch_x_);
+  kernel_due_ = false;
 }
 
 // Every force on a particle, the SPG internal force as any other, reaches the unsmoothed
@@ -271,7 +293,7 @@ void SpgParticles::smooth(std::span<Vec3> v) {
       if (!(constrained_[p] & (1u << c))) v[static_cast<std::size_t>(node_[p])][c] = scratch_v_[p][c];
 }
 
-double SpgParticles::stable_time_step(int* controlling) const {
+double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, int* controlling) const {
   struct Smallest {
     double dt = std::numeric_limits<double>::infinity();
     int particle = -1;
@@ -286,7 +308,10 @@ double SpgParticles::stable_time_step(int* controlling) const {
   const Smallest smallest = block_reduce<Smallest>(size(), [&](std::size_t i, Smallest& m) {
     const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
     const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
-    const double omega_squared = modulus * bound[i] / mass_[i];
+    // Stiffnesses at a node add: so do the squared frequencies of the particle and of the other
+    // elements at its node (2 / their step).
+    const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
+    const double omega_squared = modulus * bound[i] / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
     const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
     if (step < m.dt) m = {step, static_cast<int>(i)};
   });

@@ -104,6 +104,7 @@ class Domain {
   std::vector<HexState> solid_states_;
   std::vector<HexForces> solid_forces_;                 // per hexahedron, last force evaluation
   std::vector<double> solid_time_step_;                 // per hexahedron, scratch of stable_time_step()
+  std::vector<double> particle_step_elsewhere_;         // per particle: the smallest step of other elements at its node
   std::vector<double> solid_mass_;                      // per hexahedron, rho V at the start
   std::vector<MaterialLaw> laws_;
   std::optional<SpgParticles> particles_;               // set once the nodal masses are known

@@ -42,10 +42,13 @@ class SpgKernel {
  public:
   /// Operators at reference positions `x` from candidate neighbour lists and their kernel
   /// weights (phi times the neighbour's volume, one per candidate entry; zero drops the pair).
-  /// `scale[I]` is the RK basis scale at I (about its support). Preconditions: every list holds
-  /// its own particle with a positive weight; spans sized to match.
+  /// `scale[I]` is the RK basis scale at I (about its support). Particles flagged in
+  /// `unsmoothed` (empty: none) keep their gradient but smooth to themselves (S_IJ = delta_IJ):
+  /// those that share their node with other elements, whose forces then act on the particle
+  /// directly. Preconditions: every list holds its own particle with a positive weight; spans
+  /// sized to match.
   void build(std::span<const Vec3> x, const NeighbourLists& candidates, std::span<const double> weight,
-             std::span<const double> scale);
+             std::span<const double> scale, std::span<const unsigned char> unsmoothed = {});
   /// The common case: candidates found by a cell search, weights phi(|X_I - X_J| / a_J) V_J.
   void build(std::span<const Vec3> x, std::span<const Vec3> support, std::span<const double> volume, KernelShape shape);
 
@@ -62,9 +65,12 @@ class SpgKernel {
   void velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const;
   /// f_J = sum_I P_I G_IJ with P_I = V_I sigma_I f_I^-T given (internal forces: M a = f_ext - f).
   void internal_forces(std::span<const Mat3> weighted_stress, std::span<Vec3> force) const;
-  /// Gershgorin row sums of the direct-nodal-integration stiffness per unit modulus,
-  /// k_J = sum_I V_I |G_IJ| sum_K |G_IK|: (lambda + 2 mu) k_J / m_J bounds the squared highest
-  /// frequency a particle can take part in (the smoothing only lowers it).
+  /// Gershgorin row sums, per unit modulus, of the stiffness the unsmoothed velocities see,
+  /// S^T K S with K the direct-nodal-integration stiffness: b_J = sum_I V_I |G_IJ| sum_K |G_IK|
+  /// bounds K's rows, and row J of S^T K S is at most sum_I |S_IJ| b_I r_I, r_I the largest
+  /// |S| row sum within two neighbourhoods of I. (lambda + 2 mu) k_J / m_J bounds the squared
+  /// highest frequency a particle can take part in. RK functions are not positive: through a
+  /// one-sided neighbourhood the smoothing raises the stiffness rather than lowering it.
   void stiffness_bound(std::span<const double> volume, std::span<double> bound) const;
 
  private:
@@ -72,6 +78,8 @@ class SpgKernel {
   std::vector<double> s_;  // S_IJ in the order of lists_.index
   std::vector<Vec3> g_;    // G_IJ likewise
   std::vector<double> gradient_norm_, gradient_sum_;  // |G_IJ|, and sum_J |G_IJ| per particle I
+  std::vector<double> smoothing_gain_;  // largest sum_J |S_KJ| over K within two neighbourhoods of I
+  mutable std::vector<double> stiffness_row_;  // scratch of stiffness_bound()
   // Columns: for particle J, the entries k (into s_, g_) with lists_.index[k] == J, and their rows.
   std::vector<std::size_t> column_offset_, column_entry_;
   std::vector<int> column_row_;

@@ -4,11 +4,20 @@
 // (a node shared with FE solids carries both). One explicit cycle, as the paper's Section 2:
 //  - at t^n: the incremental deformation gradient since the last kernel update (Eq. 14), the
 //    velocity gradient of the smoothed velocities, the Jaumann stress update with the 3D J2
-//    return of the part's material, the continuity density and volume (Eqs. 8-9); bonds fail;
-//    the kernel is updated when due; the internal force by direct nodal integration;
+//    return of the part's material, the continuity density and volume (Eqs. 8-9); the internal
+//    force by direct nodal integration;
 //  - kick(): the unsmoothed velocities take the forces through the scatter (Eqs. 10-11);
 //  - smooth(): the velocities the particles move with, by the RK gather (Eqs. 2-6; see
-//    spg_kernel.hpp for why the RK functions rather than the paper's mass-weighted form).
+//    spg_kernel.hpp for why the RK functions rather than the paper's mass-weighted form);
+//  - update_kernel(), at t^{n+1}: bonds fail and the kernel is updated when due. It comes after
+//    the step, not within it, so that the step size is always that of the kernel the forces
+//    use: a broken bond can make a neighbourhood one-sided and its particles ten times stiffer,
+//    and one step at the old size then threw them off (energy_ratio 1.13 at separation).
+//
+// Particles that share their node with other elements (the hexahedra around an SPG zone,
+// shells, a rigid body) are not smoothed (S_IJ = delta_IJ in their row): the other elements'
+// forces act on them as on any node. Smoothed through their one-sided neighbourhood (|S| row sums
+// of 2 to 3 at the interface's edges), those elements' stiffness would grow past their own step.
 //
 // Kernel: Lagrangian (KERNEL 0, 2) keeps the neighbours of the start with kernel weights of the
 // initial distances (the support deforms and turns with the material); Eulerian (KERNEL 1)
@@ -61,6 +70,10 @@ class SpgParticles {
   /// The cycle at t^n (see the header): positions x^n and the smoothed velocities of the last
   /// half step are the nodes'; `dt` the last step. Adds the internal forces to `node_force`.
   Update update(std::span<const Vec3> x, std::span<const Vec3> v, double dt, std::span<Vec3> node_force);
+  /// After the positions reached t^{n+1}: breaks the bonds that failed and updates the kernel
+  /// when it is due (every SMSTEP cycles, a bond broken, or too large a deformation since the
+  /// last update), so that the next stable step is that of the kernel the next forces use.
+  void update_kernel(std::span<const Vec3> x);
   /// Unsmoothed velocities to t^{n+1/2} from the nodes' internal-convention forces (M a = -f)
   /// through the scatter; the scattered forces replace the particles' in `node_force`, and the
   /// velocities are written into `v` at the particles' nodes for the constraints to act on.
@@ -71,8 +84,11 @@ class SpgParticles {
   /// The largest stable step without TSSFAC, 2 / omega_max with omega_max^2 bounded per particle
   /// by Gershgorin's row sums of the DNI stiffness, (lambda + 2 mu) k_J / m_J (see SpgKernel::
   /// stiffness_bound): about 0.6 of spacing / c on a regular lattice, shorter where broken bonds
-  /// leave one-sided neighbourhoods (spacing / c there is not stable). The particle setting it.
-  double stable_time_step(int* controlling = nullptr) const;
+  /// leave one-sided neighbourhoods (spacing / c there is not stable). `step_elsewhere[p]`
+  /// (empty: none) is the smallest stable step of the other elements at particle p's node
+  /// (infinite where there are none): their squared frequency adds to the particle's. The
+  /// particle setting it.
+  double stable_time_step(std::span<const double> step_elsewhere = {}, int* controlling = nullptr) const;
 
   /// The unsmoothed velocity at t^{n+1/2} and at t^{n-1/2} (the kinetic energy's velocity).
   [[nodiscard]] const Vec3& momentum_velocity(std::size_t p) const { return v_hat_[p]; }
@@ -101,12 +117,15 @@ class SpgParticles {
   std::vector<Vec3> initial_, reference_, support_;  // X (start), X^r (last update), kernel support
   std::vector<double> mass_, own_mass_, density_, volume_;  // node mass, rho V at the start, rho, V
   std::vector<unsigned char> constrained_;  // bits 0-2: translations held by a constraint
+  std::vector<unsigned char> shared_;       // the node belongs to other elements too: not smoothed
   std::vector<SolidPointState> state_;
   std::vector<Vec3> v_hat_, v_hat_old_;
   NeighbourLists bonds_;             // Lagrangian: the neighbours of the start
   std::vector<std::uint64_t> broken_;  // broken pairs (min << 32 | max), sorted
   SpgKernel kernel_;
   std::int64_t steps_since_update_ = 0, kernel_updates_ = 0;
+  bool kernel_due_ = false;             // set by update(), acted on by update_kernel()
+  double largest_plastic_strain_ = 0.0;  // over the particles, at the last update()
   // Over the SPG parts: the smallest FS and STRETCH (below them no bond can break), SMSTEP.
   double smallest_failure_strain_ = std::numeric_limits<double>::infinity();
   double smallest_stretch_ = std::numeric_limits<double>::infinity();

@@ -6,10 +6,15 @@
 //   in a deformed configuration (f != I);
 // - the forces are the power conjugate of the gradient (sum V sigma : L = sum v . f);
 // - the smoothing reproduces linear fields; its transpose, the scatter, keeps the sum and the
-//   moment of forces and their power (sum v^ . S^T f = sum (S v^) . f).
+//   moment of forces and their power (sum v^ . S^T f = sum (S v^) . f);
+// - particles left unsmoothed smooth to themselves and keep their exact gradients;
+// - the stiffness bound bounds the highest frequency of the smoothed DNI system, found by power
+//   iteration, also where a cut leaves one-sided neighbourhoods.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -152,4 +157,101 @@ TEST(SpgKernel, AParticleWithTooFewNeighboursIsAFreeMassPoint) {
   std::vector<Vec3> force(n);
   kernel.internal_forces(P, force);
   EXPECT_TRUE(force.back().isZero());  // and carries no stress force
+}
+
+TEST(SpgKernel, UnsmoothedParticlesSmoothToThemselvesAndKeepTheirGradients) {
+  const Block b = perturbed_block();
+  const std::size_t n = b.x.size();
+  const NeighbourLists candidates = find_neighbours(b.x, b.support, KernelShape::cubical);
+  std::vector<double> weight(candidates.index.size()), scale(n, 1.6);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(candidates.index[k]);
+      weight[k] = kernel_value(b.x[i] - b.x[j], b.support[j], KernelShape::cubical) * b.volume[j];
+    }
+  std::vector<unsigned char> unsmoothed(n, 0);
+  for (std::size_t i = 0; i < n; i += 5) unsmoothed[i] = 1;  // interior and surface particles
+  SpgKernel kernel;
+  kernel.build(b.x, candidates, weight, scale, unsmoothed);
+  test_support::FixedRandom random(3u);
+  std::vector<Vec3> v(n), smoothed(n), u(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = Vec3(random.symmetric(), random.symmetric(), random.symmetric());
+    u[i] = some_matrix() * b.x[i];
+  }
+  kernel.smooth(v, smoothed);
+  std::vector<Mat3> f(n);
+  kernel.deformation_gradient(u, f);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (unsmoothed[i]) {
+      EXPECT_EQ(smoothed[i], v[i]) << i;
+    }
+    EXPECT_LT((f[i] - Mat3::Identity() - some_matrix()).norm(), 1e-12) << i;
+  }
+}
+
+namespace {
+
+// The largest eigenvalue of M^-1 S^T K S, the stiffness the unsmoothed velocities see, for an
+// isotropic elastic material (lambda, mu) and particle masses m: power iteration in the
+// mass-weighted inner product, where the operator is symmetric.
+double highest_squared_frequency(const SpgKernel& kernel, std::span<const double> volume, std::span<const double> mass,
+                                 double lambda, double mu) {
+  const std::size_t n = kernel.size();
+  test_support::FixedRandom random(11u);
+  std::vector<Vec3> q(n), u(n), force(n), a(n);
+  for (Vec3& value : q) value = Vec3(random.symmetric(), random.symmetric(), random.symmetric());
+  std::vector<Mat3> f(n), P(n);
+  double estimate = 0.0;
+  for (int iteration = 0; iteration < 400; ++iteration) {
+    double norm = 0.0;
+    for (std::size_t i = 0; i < n; ++i) norm += mass[i] * q[i].squaredNorm();
+    for (Vec3& value : q) value /= std::sqrt(norm);
+    kernel.smooth(q, u);
+    kernel.deformation_gradient(u, f);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Mat3 strain = 0.5 * (f[i] - Mat3::Identity() + (f[i] - Mat3::Identity()).transpose());
+      P[i] = volume[i] * (lambda * strain.trace() * Mat3::Identity() + 2.0 * mu * strain);
+    }
+    kernel.internal_forces(P, force);
+    kernel.scatter(force, a);
+    estimate = 0.0;  // Rayleigh quotient q . S^T K S q / q . M q, with q . M q = 1
+    for (std::size_t i = 0; i < n; ++i) estimate += q[i].dot(a[i]), q[i] = a[i] / mass[i];
+  }
+  return estimate;
+}
+
+}  // namespace
+
+TEST(SpgKernel, StiffnessBoundHoldsThroughTheSmoothingAlsoAcrossACut) {
+  // The perturbed block, and the same block cut in two at x = 2.5 (the pairs across it dropped,
+  // as broken bonds are): its particles next to the cut have one-sided neighbourhoods, where the
+  // RK smoothing has |S| row sums above 1 and raises the stiffness.
+  const Block b = perturbed_block();
+  const std::size_t n = b.x.size();
+  const double lambda = 1.0, mu = 0.7, modulus = lambda + 2.0 * mu;
+  std::vector<double> mass(n);
+  for (std::size_t i = 0; i < n; ++i) mass[i] = b.volume[i] * (1.0 + 0.2 * std::sin(static_cast<double>(i)));
+  const NeighbourLists candidates = find_neighbours(b.x, b.support, KernelShape::cubical);
+  for (const bool cut : {false, true}) {
+    std::vector<double> weight(candidates.index.size()), scale(n, 1.6);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(candidates.index[k]);
+        const bool across = (b.x[i].x() < 2.5) != (b.x[j].x() < 2.5);
+        weight[k] = cut && across ? 0.0 : kernel_value(b.x[i] - b.x[j], b.support[j], KernelShape::cubical) * b.volume[j];
+      }
+    SpgKernel kernel;
+    kernel.build(b.x, candidates, weight, scale);
+    ASSERT_EQ(kernel.n_singular(), 0u);
+    std::vector<double> bound(n);
+    kernel.stiffness_bound(b.volume, bound);
+    double bounded = 0.0;
+    for (std::size_t i = 0; i < n; ++i) bounded = std::max(bounded, modulus * bound[i] / mass[i]);
+    const double highest = highest_squared_frequency(kernel, b.volume, mass, lambda, mu);
+    // A bound, and not a loose one: on this cloud the highest squared frequency is 0.19 of it
+    // (Gershgorin's sums of absolute values), never below a hundredth.
+    EXPECT_LE(highest, bounded) << (cut ? "cut" : "whole");
+    EXPECT_GT(highest, 0.01 * bounded) << (cut ? "cut" : "whole");
+  }
 }
