@@ -3,7 +3,9 @@
 //  - a free-flying block with random velocities keeps its linear momentum to round-off and its
 //    angular momentum to the bound the method gives, through kernel updates and broken bonds;
 //  - a uniaxial-strain column of particles carries the compression wave at the dilatational speed
-//    with sigma = rho c v behind it (3 %).
+//    with sigma = rho c v behind it (3 %);
+//  - a block squeezed far past FS breaks no bond; pulled the same way, it breaks apart, and the
+//    energy balance holds through the separation.
 
 #include <gtest/gtest.h>
 
@@ -181,4 +183,69 @@ TEST(SpgRun, UniaxialStrainWaveRunsAtTheDilatationalSpeedWithRhoCV) {
   // the distance it has run against c_d t, within 3 %.
   const double front = test_support::front_position(szz, 0.5 * expected);
   EXPECT_NEAR((150.0 - front) / (c_d * 15e-3), 1.0, 0.03) << "front at z = " << front;
+}
+
+namespace {
+
+struct SqueezeResult {
+  std::size_t broken_bonds = 0, failed_particles = 0;
+  double largest_plastic_strain = 0.0, energy_ratio = 0.0, worst_energy_ratio = 1.0;
+};
+
+// A 4 x 4 x 8 mm particle block (1 mm spacing, FS = 0.01, steel with a 200 MPa yield), its end
+// layers z = 0 and z = 8 driven along z at 2 mm/ms towards each other (`sign` = -1) or apart
+// (+1) for 0.25 ms: 12.5 % of its length, free in x and y everywhere (frictionless platens), so
+// that squeezing is a uniform uniaxial compression.
+SqueezeResult squeeze(double sign) {
+  const Block block{4, 4, 8, 1.0};
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
+  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 0.01) + steel(1, 200.0, 2000.0);
+  std::string bottom, top;
+  int count = 0;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i, ++count) {
+      const std::string sep = count % 8 == 7 ? "\n" : "";
+      bottom += ifield(block.node(i, j, 0)) + sep, top += ifield(block.node(i, j, 8)) + sep;
+    }
+  d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(2) + "\n" + top + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(1) + ifield(3) + ifield(0) + ifield(1) + field(-2.0 * sign) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(2.0 * sign) + "\n";
+  // The speed ramps up over 0.02 ms: a sudden start would leave its O(dt) error of the reaction's
+  // work in the energy balance.
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
+       field(10.0, 20) + field(1.0, 20) + "\n*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  SqueezeResult r;
+  while (domain.time() < 0.25 - 1e-12) {
+    const auto failure = domain.step(std::min(domain.stable_time_step(), 0.25 - domain.time()));
+    if (failure) ADD_FAILURE() << failure->message;
+    if (failure) return r;
+    const GlobalState& g = domain.global();
+    if (g.external_work > 1.0) {  // past the first steps, where the balance is a ratio of small numbers
+      r.energy_ratio = (g.kinetic + g.internal + g.hourglass) / g.external_work;
+      r.worst_energy_ratio = std::fabs(r.energy_ratio - 1.0) > std::fabs(r.worst_energy_ratio - 1.0) ? r.energy_ratio : r.worst_energy_ratio;
+    }
+  }
+  const SpgParticles& particles = domain.particles();
+  r.broken_bonds = particles.broken_bonds();
+  r.failed_particles = particles.n_failed();
+  for (std::size_t p = 0; p < particles.size(); ++p) r.largest_plastic_strain = std::max(r.largest_plastic_strain, particles.point(p).plastic_strain);
+  return r;
+}
+
+}  // namespace
+
+// Eq. (17): bonds break only in tension. Squeezed to a plastic strain ten times FS, the block
+// keeps every bond; pulled the same way it breaks apart at FS.
+TEST(SpgRun, CompressionPastFsBreaksNoBondAndTensionBreaksThemWithTheEnergyKept) {
+  const SqueezeResult compression = squeeze(-1.0), tension = squeeze(1.0);
+  EXPECT_GT(compression.largest_plastic_strain, 10 * 0.01);
+  EXPECT_EQ(compression.broken_bonds, 0u);
+  EXPECT_GT(tension.broken_bonds, 100u);  // 338 break, and the block is in two by 0.03 ms
+  // External work against kinetic, internal and hourglass energy, through the whole run: within
+  // 1 %. Measured: compression within 2e-4; tension 0.998 before the bonds break and 0.994 after
+  // (0.4 % of the work goes in the 0.01 ms of the separation).
+  EXPECT_NEAR(compression.worst_energy_ratio, 1.0, 0.01);
+  EXPECT_NEAR(tension.worst_energy_ratio, 1.0, 0.01);
 }
