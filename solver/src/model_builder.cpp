@@ -354,8 +354,8 @@ class Builder {
     rigid_fixed_.push_back(b.resolved.schema->name == "MAT_RIGID" ? rigid_constraints(b) : 0);
   }
 
-  // *MAT_RIGID card 2: CMO = 1 fixes global directions, CON1 the translations (1 x, 2 y, 3 z,
-  // 4 x and y, 5 y and z, 6 z and x, 7 all), CON2 the rotations (7: all; others not yet).
+  // *MAT_RIGID card 2: CMO = 1 fixes global directions, CON1 the translations and CON2 the
+  // rotations, each 1 x, 2 y, 3 z, 4 x and y, 5 y and z, 6 z and x, 7 all.
   std::uint8_t rigid_constraints(const KeywordBlock& b) {
     if (b.cards.size() < 2) return 0;
     const CardRecord& c = b.cards[1];
@@ -368,8 +368,10 @@ class Builder {
     static const std::uint8_t translations[8] = {0, 1, 2, 4, 3, 6, 5, 7};
     const auto con1 = static_cast<int>(c.real("con1")), con2 = static_cast<int>(c.real("con2"));
     if (con1 < 0 || con1 > 7) error(b, c, "con1", "CON1 must be 0..7");
-    if (con2 != 0 && con2 != 7) error(b, c, "con2", "CON2=" + std::to_string(con2) + ": only no (0) or all (7) rotations fixed are supported");
-    return static_cast<std::uint8_t>((con1 >= 0 && con1 <= 7 ? translations[con1] : 0) | (con2 == 7 ? 0x38 : 0));
+    if (con2 < 0 || con2 > 7) error(b, c, "con2", "CON2 must be 0..7");
+    const std::uint8_t fixed_translations = con1 >= 0 && con1 <= 7 ? translations[con1] : 0;
+    const std::uint8_t fixed_rotations = con2 >= 0 && con2 <= 7 ? translations[con2] : 0;
+    return static_cast<std::uint8_t>(fixed_translations | fixed_rotations << 3);
   }
 
   // *MAT_PIECEWISE_LINEAR_PLASTICITY: the yield curve from LCSS (resolved once all curves are

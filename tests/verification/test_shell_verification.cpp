@@ -510,6 +510,41 @@ TEST(RigidRun, TorqueFreeRigidBlockKeepsEnergyMomentumAndItsAttachedNode) {
   EXPECT_EQ(domain.global().internal, 0.0);  // a rigid element does no work
 }
 
+// *MAT_RIGID CON1 = 3 (z fixed) and CON2 = 4 (rotations about x and y fixed): a block started
+// with a velocity (1, 0, 2) mm/ms and a spin (0.3, 0.2, 5) rad/ms keeps only what is free: its
+// centre moves along x alone and it turns about z at 5 rad/ms, so that after 1 ms a corner's arm
+// is the start's turned by 5 rad (to round-off: a spin about a principal axis is exact).
+TEST(RigidRun, MaterialConstraintsFixSomeTranslationsAndRotations) {
+  const double corners[8][3] = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}, {0, 0, 0.5}, {2, 0, 0.5}, {2, 1, 0.5}, {0, 1, 0.5}};
+  const Vec3 centre(1.0, 0.5, 0.25), omega(0.3, 0.2, 5.0), velocity(1.0, 0.0, 2.0);
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n*NODE\n";
+  for (int i = 0; i < 8; ++i) d += ifield(i + 1, 8) + field(corners[i][0], 16) + field(corners[i][1], 16) + field(corners[i][2], 16) + "\n";
+  d += "*ELEMENT_SOLID\n" + ifield(1, 8) + ifield(1, 8);
+  for (int i = 1; i <= 8; ++i) d += ifield(i, 8);
+  d += "\n*PART\nbolt\n" + ifield(1) + ifield(1) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
+  d += "*MAT_RIGID\n" + ifield(1) + field(7.85e-3) + field(210000.0) + field(0.3) + "\n" + field(1.0) + field(3.0) + field(4.0) + "\n";
+  d += "*INITIAL_VELOCITY_NODE\n";
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 v = velocity + omega.cross(Vec3(corners[i][0], corners[i][1], corners[i][2]) - centre);
+    d += ifield(i + 1) + efield(v.x()) + efield(v.y()) + efield(v.z()) + efield(omega.x()) + efield(omega.y()) + efield(omega.z()) + "\n";
+  }
+  d += "*END\n";
+  const Model model = build(d);
+  ASSERT_EQ(model.rigid_bodies.size(), 1u);
+  EXPECT_EQ(model.rigid_bodies[0].fixed, 0x4 | 0x8 | 0x10);
+  Domain domain(model);
+  const double dt = 1e-4;
+  for (int step = 0; step < 10000; ++step) ASSERT_FALSE(domain.step(dt).has_value());
+  const auto& x = domain.positions();
+  Vec3 now = Vec3::Zero();
+  for (const Vec3& p : x) now += p / 8.0;
+  EXPECT_NEAR(now.x(), centre.x() + 1.0, 1e-9);
+  EXPECT_NEAR(now.y(), centre.y(), 1e-9);
+  EXPECT_NEAR(now.z(), centre.z(), 1e-12);
+  const Vec3 arm = x[0] - now, expected = Eigen::AngleAxisd(5.0, Vec3::UnitZ()) * (Vec3(0, 0, 0) - centre);
+  EXPECT_LT((arm - expected).norm(), 1e-9) << arm.transpose() << " against " << expected.transpose();
+}
+
 // *BOUNDARY_PRESCRIBED_MOTION_RIGID: a rigid cube driven at 2 mm/ms along x and spun at
 // 0.5 rad/ms about z. After 1 ms its centre has moved 2 mm and a corner has turned 0.5 rad
 // about it: to round-off for the translation, to the (w dt)^2 of the midpoint turn for the angle.

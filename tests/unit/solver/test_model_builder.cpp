@@ -164,8 +164,8 @@ TEST(ModelBuilder, SolidsNeedASolidSectionOfElformOne) {
 
 TEST(ModelBuilder, RigidPartsAndTheirConstraints) {
   // A *MAT_RIGID shell part with CMO = 1, CON1 = 7, CON2 = 7: one body of its four nodes, all six
-  // motions fixed. CON2 = 3 (a single rotation) is not supported; an SPC on a body's node would be
-  // overruled by the body, so it is an error too.
+  // motions fixed; CON1 = 4 (x and y) with CON2 = 3 (z) fixes those three. CON2 = 9 is no code; an
+  // SPC on a body's node would be overruled by the body, so it is an error too.
   const std::string part = "*ELEMENT_SHELL\n       1       1       1       2       3       4\n"
                            "*PART\nplate\n         1         1         1\n*SECTION_SHELL\n         1         2\n       1.0\n";
   const Built good = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0       7.0       7.0\n");
@@ -173,10 +173,13 @@ TEST(ModelBuilder, RigidPartsAndTheirConstraints) {
   ASSERT_EQ(good.model.rigid_bodies.size(), 1u);
   EXPECT_EQ(good.model.rigid_bodies[0].nodes, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_EQ(good.model.rigid_bodies[0].fixed, 0x3F);
-  const Built bad = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0       0.0       3.0\n" +
+  const Built some = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0       4.0       3.0\n");
+  ASSERT_EQ(some.model.rigid_bodies.size(), 1u);
+  EXPECT_EQ(some.model.rigid_bodies[0].fixed, 0x1 | 0x2 | 0x20);
+  const Built bad = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0       0.0       9.0\n" +
                           "*BOUNDARY_SPC_NODE\n         2         0         1\n");
   const std::string all = errors(bad.diagnostics);
-  EXPECT_NE(all.find("CON2=3"), std::string::npos) << all;
+  EXPECT_NE(all.find("CON2 must be 0..7"), std::string::npos) << all;
   EXPECT_NE(all.find("node 2 of rigid body 1 has an SPC"), std::string::npos) << all;
 }
 
