@@ -28,3 +28,12 @@ add_test(NAME example_tension_coupon_particles
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon -DEND_TIME=0.02
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/check_particles.cmake)
 set_tests_properties(example_tension_coupon_particles PROPERTIES LABELS fast)
+# Its picture: render_coupon.py on that output writes a PNG. The Debian Python that scripts/setup
+# gives python3-h5py and python3-matplotlib, not whatever python3 comes first on the PATH.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME example_tension_coupon_render
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/render_coupon.py
+                 -DRESULTS=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon -DPNG=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon/coupon.png
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/check_render.cmake)
+set_tests_properties(example_tension_coupon_particles PROPERTIES FIXTURES_SETUP coupon_results)
+set_tests_properties(example_tension_coupon_render PROPERTIES LABELS fast FIXTURES_REQUIRED coupon_results)
