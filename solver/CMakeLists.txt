@@ -2,6 +2,14 @@
 add_library(solver
   src/field_output.cpp
   src/model_builder.cpp
+  src/model_builder/boundary.cpp
+  src/model_builder/contacts.cpp
+  src/model_builder/controls.cpp
+  src/model_builder/materials.cpp
+  src/model_builder/mesh.cpp
+  src/model_builder/parts.cpp
+  src/model_builder/rigid_bodies.cpp
+  src/model_builder/sections.cpp
   src/neighbour_search.cpp
   src/rigid_body.cpp
   src/rk_shape.cpp
