@@ -5,15 +5,19 @@
 pulled at 20 mm/ms at both ends. The centre 8 mm are MC-SPG particles (FS = 0.5), the rest
 one-point hexahedra; both share the nodes of one 0.5 mm mesh. Units: mm, ms, g, N, MPa.
 
-Usage: make_coupon.py [--spacing H] > single_scale.k
+Usage: make_coupon.py [--spacing H] [--perturb F] > single_scale.k
+(--perturb F moves every node of the SPG zone by up to F times the spacing in each direction,
+from a fixed seed: the stability check of a disordered particle cloud)
 """
 import argparse
+import random
 
 LENGTH, WIDTH, THICKNESS, SPG_LENGTH = 24.0, 8.0, 4.0, 8.0
 
 
-def deck(h):
+def deck(h, perturb=0.0):
     nx, ny, nz = round(LENGTH / h), round(WIDTH / h), round(THICKNESS / h)
+    shift = random.Random(2024)
     node = lambda i, j, k: (k * (ny + 1) + j) * (nx + 1) + i + 1
     out = ["*KEYWORD", "*TITLE", "single-scale tension coupon: MC-SPG centre, hexahedra outside",
            "*CONTROL_TERMINATION", f"{0.3:10.4g}", "*CONTROL_TIMESTEP", f"{0.0:10.4g}{0.9:10.4g}",
@@ -22,7 +26,10 @@ def deck(h):
     for k in range(nz + 1):
         for j in range(ny + 1):
             for i in range(nx + 1):
-                out.append(f"{node(i, j, k):8d}{i * h - LENGTH / 2:16.8g}{j * h - WIDTH / 2:16.8g}{k * h - THICKNESS / 2:16.8g}")
+                x, y, z = i * h - LENGTH / 2, j * h - WIDTH / 2, k * h - THICKNESS / 2
+                if perturb > 0.0 and abs(x) <= SPG_LENGTH / 2:
+                    x, y, z = (c + perturb * h * shift.uniform(-1.0, 1.0) for c in (x, y, z))
+                out.append(f"{node(i, j, k):8d}{x:16.8g}{y:16.8g}{z:16.8g}")
     out.append("*ELEMENT_SOLID")
     eid = 1
     for k in range(nz):
@@ -56,4 +63,6 @@ def deck(h):
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--spacing", type=float, default=0.5, help="mesh spacing in mm (default 0.5)")
-    print(deck(parser.parse_args().spacing), end="")
+    parser.add_argument("--perturb", type=float, default=0.0, help="SPG nodes moved by up to this times the spacing")
+    args = parser.parse_args()
+    print(deck(args.spacing, args.perturb), end="")
