@@ -61,13 +61,14 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
   column_offset_.assign(n + 1, 0);
   for (int j : lists_.index) ++column_offset_[static_cast<std::size_t>(j) + 1];
   for (std::size_t j = 0; j < n; ++j) column_offset_[j + 1] += column_offset_[j];
-  column_entry_.resize(lists_.index.size());
-  column_row_.resize(lists_.index.size());
+  const std::size_t entries = lists_.index.size();
+  column_row_.resize(entries), s_column_.resize(entries), norm_column_.resize(entries), g_column_.resize(entries);
   std::vector<std::size_t> fill(column_offset_.begin(), column_offset_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) {
       const std::size_t at = fill[static_cast<std::size_t>(lists_.index[k])]++;
-      column_entry_[at] = k, column_row_[at] = static_cast<int>(i);
+      column_row_[at] = static_cast<int>(i);
+      s_column_[at] = s_[k], g_column_[at] = g_[k], norm_column_[at] = gradient_norm_[k];
     }
 }
 
@@ -106,33 +107,42 @@ void SpgKernel::scatter(std::span<const Vec3> force, std::span<Vec3> scattered) 
     const auto k = static_cast<std::size_t>(p);
     Vec3 sum = Vec3::Zero();
     for (std::size_t c = column_offset_[k]; c < column_offset_[k + 1]; ++c)
-      sum += s_[column_entry_[c]] * force[static_cast<std::size_t>(column_row_[c])];
+      sum += s_column_[c] * force[static_cast<std::size_t>(column_row_[c])];
     scattered[k] = sum;
   }
+}
+
+// sum_J (a_J - a_I) (x) G_IJ over the row of particle I.
+Mat3 SpgKernel::row_gradient(std::span<const Vec3> field, std::size_t i) const {
+  Mat3 sum = Mat3::Zero();
+  for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+    sum += (field[static_cast<std::size_t>(lists_.index[k])] - field[i]) * g_[k].transpose();
+  return sum;
 }
 
 void SpgKernel::deformation_gradient(std::span<const Vec3> displacement, std::span<Mat3> f) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
+  for (std::ptrdiff_t p = 0; p < n; ++p) f[static_cast<std::size_t>(p)] = Mat3::Identity() + row_gradient(displacement, static_cast<std::size_t>(p));
+}
+
+// The row's indices and gradients are read once from memory for both (the second pass hits cache).
+void SpgKernel::gradients(std::span<const Vec3> displacement, std::span<const Vec3> smoothed, std::span<Mat3> f,
+                          std::span<Mat3> reference_velocity_gradient) const {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto i = static_cast<std::size_t>(p);
-    Mat3 sum = Mat3::Identity();
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
-      sum += (displacement[static_cast<std::size_t>(lists_.index[k])] - displacement[i]) * g_[k].transpose();
-    f[i] = sum;
+    f[i] = Mat3::Identity() + row_gradient(displacement, i);
+    reference_velocity_gradient[i] = row_gradient(smoothed, i);
   }
 }
 
 void SpgKernel::velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
-  for (std::ptrdiff_t p = 0; p < n; ++p) {
-    const auto i = static_cast<std::size_t>(p);
-    Mat3 L = Mat3::Zero();
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
-      L += (smoothed[static_cast<std::size_t>(lists_.index[k])] - smoothed[i]) * g_[k].transpose();
-    gradient[i] = L * f_inverse[i];
-  }
+  for (std::ptrdiff_t p = 0; p < n; ++p)
+    gradient[static_cast<std::size_t>(p)] = row_gradient(smoothed, static_cast<std::size_t>(p)) * f_inverse[static_cast<std::size_t>(p)];
 }
 
 void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span<Vec3> force) const {
@@ -142,7 +152,7 @@ void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span
     const auto j = static_cast<std::size_t>(p);
     Vec3 sum = Vec3::Zero();
     for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
-      sum += weighted_stress[static_cast<std::size_t>(column_row_[c])] * g_[column_entry_[c]];
+      sum += weighted_stress[static_cast<std::size_t>(column_row_[c])] * g_column_[c];
     force[j] = sum;
   }
 }
@@ -158,7 +168,7 @@ void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double
     double sum = 0.0;
     for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c) {
       const auto i = static_cast<std::size_t>(column_row_[c]);
-      sum += volume[i] * gradient_sum_[i] * gradient_norm_[column_entry_[c]];
+      sum += volume[i] * gradient_sum_[i] * norm_column_[c];
     }
     stiffness_row_[j] = sum * smoothing_gain_[j];
   }
@@ -167,7 +177,7 @@ void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double
     const auto j = static_cast<std::size_t>(p);
     double sum = 0.0;
     for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
-      sum += std::abs(s_[column_entry_[c]]) * stiffness_row_[static_cast<std::size_t>(column_row_[c])];
+      sum += std::abs(s_column_[c]) * stiffness_row_[static_cast<std::size_t>(column_row_[c])];
     bound[j] = sum;
   }
 }

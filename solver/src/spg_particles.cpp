@@ -168,6 +168,12 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
     scale[i] = sum / static_cast<double>(std::max<std::size_t>(candidates.count(i), 1));
   }
   kernel_.build(x, candidates, weight, scale, shared_);
+  // The stiffness bound is linear in the volumes and otherwise a property of the kernel: taken
+  // here, and scaled by the largest volume growth since (stable_time_step()).
+  bound_.resize(n);
+  kernel_.stiffness_bound(volume_, bound_);
+  bound_volume_ = volume_;
+  volume_growth_ = 1.0;
   reference_.assign(x.begin(), x.end());
   steps_since_update_ = 0;
   ++kernel_updates_;
@@ -209,33 +215,36 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
     const auto node = static_cast<std::size_t>(node_[p]);
     scratch_x_[p] = x[node], scratch_v_[p] = v[node], scratch_u_[p] = x[node] - reference_[p];
   }
-  kernel_.deformation_gradient(scratch_u_, f_);
+  kernel_.gradients(scratch_u_, scratch_v_, f_, gradient_);
   struct Sums {
-    double energy = 0.0, deformation = 0.0, strain = 0.0;
-    std::size_t failed = std::numeric_limits<std::size_t>::max();
+    double energy = 0.0, deformation = 0.0, strain = 0.0, growth = 0.0;
+    std::size_t inverted = std::numeric_limits<std::size_t>::max(), failed = inverted;
     Sums& operator+=(const Sums& o) {
       energy += o.energy, deformation = std::max(deformation, o.deformation), strain = std::max(strain, o.strain);
-      failed = std::min(failed, o.failed);
+      growth = std::max(growth, o.growth);
+      inverted = std::min(inverted, o.inverted), failed = std::min(failed, o.failed);
       return *this;
     }
   };
+  // Every f is checked before any stress changes: an inverted particle leaves the state as it was.
   const Sums inverted = block_reduce<Sums>(n, [&](std::size_t p, Sums& sum) {
-    if (!(f_[p].determinant() > 0.0)) sum.failed = std::min(sum.failed, p);
+    if (!(f_[p].determinant() > 0.0)) sum.inverted = std::min(sum.inverted, p);
     else f_inverse_[p] = f_[p].inverse();
     sum.deformation = std::max(sum.deformation, (f_[p] - Mat3::Identity()).norm());
   });
-  if (inverted.failed < n) {
-    result.failed = static_cast<int>(inverted.failed);
-    result.reason = "inverted (det f " + std::to_string(f_[inverted.failed].determinant()) + ")";
+  if (inverted.inverted < n) {
+    result.failed = static_cast<int>(inverted.inverted);
+    result.reason = "inverted (det f " + std::to_string(f_[inverted.inverted].determinant()) + ")";
     return result;
   }
-  kernel_.velocity_gradient(scratch_v_, f_inverse_, gradient_);
   const Sums sums = block_reduce<Sums>(n, [&](std::size_t p, Sums& sum) {
+    gradient_[p] = gradient_[p] * f_inverse_[p];  // the velocity gradient at x
     SolidPointState& s = state_[p];
     const double work = jaumann_update(laws_[static_cast<std::size_t>(law_[p])], gradient_[p], dt, s);
     density_[p] *= 1.0 - dt * gradient_[p].trace();  // continuity (Eq. 8), then V = m / rho (Eq. 9)
     volume_[p] = own_mass_[p] / density_[p];
     sum.energy += volume_[p] * work;
+    sum.growth = std::max(sum.growth, volume_[p] / bound_volume_[p]);
     if (!(density_[p] > 0.0) || !std::isfinite(s.stress[0] + s.stress[1] + s.stress[2] + s.stress[3] + s.stress[4] + s.stress[5]))
       sum.failed = std::min(sum.failed, p);
     sum.strain = std::max(sum.strain, s.plastic_strain);
@@ -245,6 +254,7 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
     result.reason = !(density_[sums.failed] > 0.0) ? "was compressed to a non-positive density" : "produced a non-finite stress";
     return result;
   }
+  volume_growth_ = sums.growth;
   result.internal_energy = sums.energy;
   ++steps_since_update_;
   largest_plastic_strain_ = sums.strain;
@@ -302,16 +312,14 @@ double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, in
       return *this;
     }
   };
-  std::vector<double>& bound = scratch_bound_;
-  bound.resize(size());
-  kernel_.stiffness_bound(volume_, bound);
+  const double growth = std::max(volume_growth_, 1.0);
   const Smallest smallest = block_reduce<Smallest>(size(), [&](std::size_t i, Smallest& m) {
     const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
     const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
     // Stiffnesses at a node add: so do the squared frequencies of the particle and of the other
     // elements at its node (2 / their step).
     const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
-    const double omega_squared = modulus * bound[i] / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
+    const double omega_squared = modulus * growth * bound_[i] / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
     const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
     if (step < m.dt) m = {step, static_cast<int>(i)};
   });

@@ -4,6 +4,7 @@
 #   build/bin/bench_numbers              (Google Benchmark: parse_real / parse_integer)
 #   build/bin/bench_shell_crush          (52,000-shell tube crush, 1 and 2 threads, cost split)
 #   build/bin/bench_hex_block            (64,000 one-point hexahedra compressed, 1 and 2 threads)
+#   build/bin/bench_spg_block            (29,791 MC-SPG particles compressed, 1 and 2 threads)
 if(NOT TWOSCALE_BENCHMARKS)
   return()
 endif()
@@ -16,6 +17,9 @@ target_link_libraries(bench_shell_crush PRIVATE solver)
 
 add_executable(bench_hex_block bench_hex_block.cpp)
 target_link_libraries(bench_hex_block PRIVATE solver)
+
+add_executable(bench_spg_block bench_spg_block.cpp)
+target_link_libraries(bench_spg_block PRIVATE solver)
 
 add_executable(bench_numbers bench_numbers.cpp)
 target_link_libraries(bench_numbers PRIVATE keyword benchmark::benchmark)
@@ -33,3 +37,7 @@ set_tests_properties(bench_shell_crush_smoke PROPERTIES LABELS fast TIMEOUT 120)
 # The hexahedron benchmark on a small block: it keeps building and running.
 add_test(NAME bench_hex_block_smoke COMMAND bench_hex_block --n 6 --cycles 20)
 set_tests_properties(bench_hex_block_smoke PROPERTIES LABELS fast TIMEOUT 120)
+
+# The particle benchmark on a small block: it keeps building and running.
+add_test(NAME bench_spg_block_smoke COMMAND bench_spg_block --n 6 --cycles 20)
+set_tests_properties(bench_spg_block_smoke PROPERTIES LABELS fast TIMEOUT 120)

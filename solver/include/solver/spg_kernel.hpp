@@ -62,6 +62,11 @@ class SpgKernel {
   void smooth(std::span<const Vec3> v, std::span<Vec3> smoothed) const;
   void scatter(std::span<const Vec3> force, std::span<Vec3> scattered) const;
   void deformation_gradient(std::span<const Vec3> displacement, std::span<Mat3> f) const;
+  /// Both gradients in one pass over the neighbours (what a cycle needs): f as above and
+  /// H_I = sum_J (v_J - v_I) (x) G_IJ, the velocity gradient with respect to the reference
+  /// positions (the one at x is L_I = H_I f_I^-1).
+  void gradients(std::span<const Vec3> displacement, std::span<const Vec3> smoothed, std::span<Mat3> f,
+                 std::span<Mat3> reference_velocity_gradient) const;
   void velocity_gradient(std::span<const Vec3> smoothed, std::span<const Mat3> f_inverse, std::span<Mat3> gradient) const;
   /// f_J = sum_I P_I G_IJ with P_I = V_I sigma_I f_I^-T given (internal forces: M a = f_ext - f).
   void internal_forces(std::span<const Mat3> weighted_stress, std::span<Vec3> force) const;
@@ -74,15 +79,20 @@ class SpgKernel {
   void stiffness_bound(std::span<const double> volume, std::span<double> bound) const;
 
  private:
+  [[nodiscard]] Mat3 row_gradient(std::span<const Vec3> field, std::size_t i) const;
+
   NeighbourLists lists_;
   std::vector<double> s_;  // S_IJ in the order of lists_.index
   std::vector<Vec3> g_;    // G_IJ likewise
   std::vector<double> gradient_norm_, gradient_sum_;  // |G_IJ|, and sum_J |G_IJ| per particle I
   std::vector<double> smoothing_gain_;  // largest sum_J |S_KJ| over K within two neighbourhoods of I
   mutable std::vector<double> stiffness_row_;  // scratch of stiffness_bound()
-  // Columns: for particle J, the entries k (into s_, g_) with lists_.index[k] == J, and their rows.
-  std::vector<std::size_t> column_offset_, column_entry_;
+  // Columns: for particle J, the entries with lists_.index[k] == J, their rows and copies of their
+  // S_IJ, G_IJ and |G_IJ| in column order (the scatter, the forces and the bound read them there).
+  std::vector<std::size_t> column_offset_;
   std::vector<int> column_row_;
+  std::vector<double> s_column_, norm_column_;
+  std::vector<Vec3> g_column_;
   std::vector<unsigned char> regular_;
   std::size_t n_singular_ = 0;
 };

@@ -133,7 +133,10 @@ class SpgParticles {
   // Scratch, one entry per particle.
   std::vector<Vec3> scratch_x_, scratch_u_, scratch_v_, scratch_force_;
   std::vector<Mat3> f_, f_inverse_, gradient_, weighted_stress_;
-  mutable std::vector<double> scratch_bound_;  // stable_time_step()
+  // The stiffness bound at the last kernel update, the volumes it was taken with, and the largest
+  // V / V_bound since (the bound is linear in the volumes).
+  std::vector<double> bound_, bound_volume_;
+  double volume_growth_ = 1.0;
 };
 
 }  // namespace solver
