@@ -35,6 +35,10 @@ add_test(NAME twoscale_field_output_thickness
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fields.cmake)
 set_tests_properties(twoscale_field_output_thickness PROPERTIES LABELS fast)
 
+add_executable(solid_verification_tests test_solid_verification.cpp)
+target_link_libraries(solid_verification_tests PRIVATE solver GTest::gtest_main)
+gtest_discover_tests(solid_verification_tests PROPERTIES LABELS sanitize)
+
 add_executable(spg_verification_tests test_spg_verification.cpp)
 target_link_libraries(spg_verification_tests PRIVATE solver GTest::gtest_main)
 gtest_discover_tests(spg_verification_tests PROPERTIES LABELS sanitize)

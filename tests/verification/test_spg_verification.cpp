@@ -223,7 +223,7 @@ SqueezeResult squeeze(double sign) {
     if (failure) return r;
     const GlobalState& g = domain.global();
     if (g.external_work > 1.0) {  // past the first steps, where the balance is a ratio of small numbers
-      r.energy_ratio = (g.kinetic + g.internal + g.hourglass) / g.external_work;
+      r.energy_ratio = (g.kinetic + g.internal) / g.external_work;  // the hourglass energy is in the internal
       r.worst_energy_ratio = std::fabs(r.energy_ratio - 1.0) > std::fabs(r.worst_energy_ratio - 1.0) ? r.energy_ratio : r.worst_energy_ratio;
     }
   }
@@ -243,7 +243,7 @@ TEST(SpgRun, CompressionPastFsBreaksNoBondAndTensionBreaksThemWithTheEnergyKept)
   EXPECT_GT(compression.largest_plastic_strain, 10 * 0.01);
   EXPECT_EQ(compression.broken_bonds, 0u);
   EXPECT_GT(tension.broken_bonds, 100u);  // 338 break, and the block is in two by 0.03 ms
-  // External work against kinetic, internal and hourglass energy, through the whole run: within
+  // External work against kinetic and internal energy, through the whole run: within
   // 1 %. Measured: compression within 2e-4; tension 0.998 before the bonds break and 0.994 after
   // (0.4 % of the work goes in the 0.01 ms of the separation).
   EXPECT_NEAR(compression.worst_energy_ratio, 1.0, 0.01);

@@ -19,7 +19,9 @@ namespace solver {
 /// Totals over the domain at one instant (energies in force x length).
 struct GlobalState {
   double time = 0.0, dt = 0.0;
-  double kinetic = 0.0, internal = 0.0, hourglass = 0.0, external_work = 0.0;
+  double kinetic = 0.0, external_work = 0.0;
+  double internal = 0.0;   ///< work of the stresses, plastic work, bulk viscosity and hourglass included
+  double hourglass = 0.0;  ///< the hourglass part of `internal`, reported on its own
   double contact = 0.0;  ///< energy taken by contact: stored in the penalty springs plus friction
   Vec3 momentum = Vec3::Zero(), angular_momentum = Vec3::Zero();  ///< angular: about the origin
 };
