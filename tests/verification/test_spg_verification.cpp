@@ -5,7 +5,9 @@
 //  - a uniaxial-strain column of particles carries the compression wave at the dilatational speed
 //    with sigma = rho c v behind it (3 %);
 //  - a block squeezed far past FS breaks no bond; pulled the same way, it breaks apart, and the
-//    energy balance holds through the separation.
+//    energy balance holds through the separation;
+//  - particles attached to a rigid body (*CONSTRAINED_EXTRA_NODES_SET) follow it exactly while
+//    it pulls the block.
 
 #include <gtest/gtest.h>
 
@@ -248,4 +250,63 @@ TEST(SpgRun, CompressionPastFsBreaksNoBondAndTensionBreaksThemWithTheEnergyKept)
   // (0.4 % of the work goes in the 0.01 ms of the separation).
   EXPECT_NEAR(compression.worst_energy_ratio, 1.0, 0.01);
   EXPECT_NEAR(tension.worst_energy_ratio, 1.0, 0.01);
+}
+
+// A 4 x 4 x 4 mm particle block whose top layer is attached to a rigid plate (one *MAT_RIGID
+// hexahedron above it) by *CONSTRAINED_EXTRA_NODES_SET, the bottom layer held; the plate is
+// driven up at 2 mm/ms and turned about z at 0.05 rad/ms for 0.1 ms. The attached particles move
+// with the plate to round-off (their distance to a plate corner keeps), the block stretches
+// under them, and every particle stays regular.
+TEST(SpgRun, ParticlesAttachedToARigidBodyFollowIt) {
+  const Block block{4, 4, 4, 1.0};
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
+  const int plate = block.nodes();  // the plate's nodes follow the block's: 1 mm above it, 4 x 4 mm
+  d += "*NODE\n";
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 4; ++c)
+      d += ifield(plate + 4 * k + c + 1, 8) + field(c == 1 || c == 2 ? 4.0 : 0.0, 16) + field(c >= 2 ? 4.0 : 0.0, 16) +
+           field(5.0 + k, 16) + "\n";
+  d += "*ELEMENT_SOLID\n" + ifield(1000, 8) + ifield(2, 8);
+  for (int c = 1; c <= 8; ++c) d += ifield(plate + c, 8);
+  d += "\n" + part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 0.5) + steel(1, 200.0, 2000.0);
+  d += part(2, 2, 2) + "*SECTION_SOLID\n" + ifield(2) + ifield(1) + "\n*MAT_RIGID\n" + ifield(2) + field(rho) + field(E) + field(nu) + "\n";
+  std::string bottom, top;
+  int count = 0;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i, ++count) {
+      const std::string sep = count % 8 == 7 ? "\n" : "";
+      bottom += ifield(block.node(i, j, 0)) + sep, top += ifield(block.node(i, j, 4)) + sep;
+    }
+  d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(2) + "\n" + top + "\n";
+  d += "*BOUNDARY_SPC_SET\n" + ifield(1) + ifield(0) + ifield(1) + ifield(1) + ifield(1) + "\n";
+  d += "*CONSTRAINED_EXTRA_NODES_SET\n" + ifield(2) + ifield(2) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(2.0) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n" + ifield(2) + ifield(7) + ifield(0) + ifield(1) + field(0.05) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(1.0, 20) + "\n" + field(10.0, 20) + field(1.0, 20) + "\n*END\n";
+  const Model model = build(d);
+  ASSERT_EQ(model.rigid_bodies.size(), 1u);
+  ASSERT_EQ(model.rigid_bodies[0].nodes.size(), 8u + 25u);
+  Domain domain(model);
+  ASSERT_EQ(domain.particles().size(), 125u);
+  const auto& x = domain.positions();
+  std::vector<double> reach;  // each attached particle's distance to the plate's first corner
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) reach.push_back((x[static_cast<std::size_t>(block.node(i, j, 4) - 1)] - x[static_cast<std::size_t>(plate)]).norm());
+  while (domain.time() < 0.1 - 1e-12) {
+    const auto failure = domain.step(std::min(domain.stable_time_step(), 0.1 - domain.time()));
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+  }
+  std::size_t k = 0;
+  double top_z = 0.0, middle_z = 0.0;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i, ++k) {
+      const Vec3& at = x[static_cast<std::size_t>(block.node(i, j, 4) - 1)];
+      EXPECT_NEAR((at - x[static_cast<std::size_t>(plate)]).norm(), reach[k], 1e-9) << "particle at node " << block.node(i, j, 4);
+      top_z += at.z() / 25.0;
+      middle_z += x[static_cast<std::size_t>(block.node(i, j, 2) - 1)].z() / 25.0;
+    }
+  EXPECT_NEAR(top_z, 4.0 + 0.2, 1e-9);  // 2 mm/ms for 0.1 ms
+  EXPECT_GT(middle_z, 2.0 + 0.05);      // the block stretches under the plate
+  EXPECT_LT(middle_z, 2.0 + 0.15);
+  EXPECT_EQ(domain.particles().n_failed(), 0u);
 }
