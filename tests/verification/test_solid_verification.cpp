@@ -21,6 +21,7 @@
 #include "solver/domain.hpp"
 #include "solver/model_builder.hpp"
 #include "../support/deck_text.hpp"
+#include "../support/hex_block.hpp"
 #include "../support/wave_front.hpp"
 
 using namespace solver;
@@ -43,34 +44,19 @@ struct TaylorResult {
 // initial velocity), MAT_PLASTIC_KINEMATIC with a 200 MPa yield, `hourglass` the *HOURGLASS
 // card's IHQ with QM = 0.1; 0.04 ms (about fifteen wave transits of the bar's length).
 TaylorResult taylor_bar(int hourglass) {
-  const int nx = 2, nz = 8;
-  const double h = 2.0, v0 = 100.0;
-  auto id = [&](int i, int j, int k) { return (k * (nx + 1) + j) * (nx + 1) + i + 1; };
-  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(0.04) + "\n*NODE\n";
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= nx; ++j)
-      for (int i = 0; i <= nx; ++i) d += ifield(id(i, j, k), 8) + field(i * h, 16) + field(j * h, 16) + field(k * h, 16) + "\n";
-  d += "*ELEMENT_SOLID\n";
-  int e = 1;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < nx; ++j)
-      for (int i = 0; i < nx; ++i) {
-        d += ifield(e++, 8) + ifield(1, 8);
-        for (int face = 0; face < 2; ++face)
-          d += ifield(id(i, j, k + face), 8) + ifield(id(i + 1, j, k + face), 8) + ifield(id(i + 1, j + 1, k + face), 8) +
-               ifield(id(i, j + 1, k + face), 8);
-        d += "\n";
-      }
+  const test_support::Block bar{2, 2, 8, 2.0};
+  const double v0 = 100.0;
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(0.04) + "\n" + bar.mesh([](int, int, int) { return 1; });
   d += "*PART\nbar\n" + ifield(1) + ifield(1) + ifield(1) + ifield(0) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
   d += "*HOURGLASS\n" + ifield(1) + ifield(hourglass) + field(0.1) + "\n";
   d += "*MAT_PLASTIC_KINEMATIC\n" + ifield(1) + field(7.85e-3) + field(210000.0) + field(0.3) + field(200.0) + field(2000.0) + "\n";
   d += "*INITIAL_VELOCITY_NODE\n";
   std::string bottom;
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= nx; ++j)
-      for (int i = 0; i <= nx; ++i)
-        if (k == 0) bottom += ifield(id(i, j, k));
-        else d += ifield(id(i, j, k)) + field(0.0) + field(0.0) + field(-v0) + "\n";
+  for (int k = 0; k <= bar.nz; ++k)
+    for (int j = 0; j <= bar.ny; ++j)
+      for (int i = 0; i <= bar.nx; ++i)
+        if (k == 0) bottom += ifield(bar.node(i, j, k));
+        else d += ifield(bar.node(i, j, k)) + field(0.0) + field(0.0) + field(-v0) + "\n";
   d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom.substr(0, 80) + "\n" + bottom.substr(80) + "\n";
   d += "*BOUNDARY_SPC_SET\n" + ifield(1) + ifield(0) + ifield(0) + ifield(0) + ifield(1) + "\n*END\n";
   const Model model = build(d);
