@@ -38,7 +38,7 @@ add_test(NAME example_tension_coupon_render
 set_tests_properties(example_tension_coupon_particles PROPERTIES FIXTURES_SETUP coupon_results)
 set_tests_properties(example_tension_coupon_render PROPERTIES LABELS fast FIXTURES_REQUIRED coupon_results)
 # The same coupon with its particles moved by up to 10 % of the spacing, run to separation
-# (about 2.5 minutes on two cores, slow label).
+# (about a minute on two cores, slow label).
 add_test(NAME example_tension_coupon_perturbed
          COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DTWOSCALE=$<TARGET_FILE:twoscale>
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon_perturbed

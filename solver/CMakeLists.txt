@@ -20,7 +20,6 @@ add_library(solver
   src/simulation.cpp
   src/solid_hex.cpp
   src/spg_kernel.cpp
-  src/spg_integration_correction.cpp
   src/spg_particles.cpp
 )
 target_include_directories(solver PUBLIC include)

@@ -289,14 +289,10 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
                  "contact thickness reduced to half their shortest edge\n",
                  c + 1, static_cast<long long>(domain.contacts()[c].n_searches()), domain.contacts()[c].n_candidates(),
                  domain.contacts()[c].n_active(), domain.contacts()[c].n_thinned());
-  if (const SpgParticles& particles = domain.particles(); !particles.empty()) {
+  if (!domain.particles().empty())
     std::fprintf(log.get(), "  SPG: %lld kernel updates, %zu bonds broken, %zu particles failed (free mass points), %.1f neighbours on average\n",
-                 static_cast<long long>(particles.kernel_updates()), particles.broken_bonds(), particles.n_failed(),
-                 particles.mean_neighbours());
-    std::fprintf(log.get(), "  SPG integration correction: %.1f iterations per kernel update, largest constraint error left %.3g (area)\n",
-                 static_cast<double>(particles.correction_iterations()) / static_cast<double>(std::max<std::int64_t>(particles.kernel_updates(), 1)),
-                 particles.largest_integration_error());
-  }
+                 static_cast<long long>(domain.particles().kernel_updates()), domain.particles().broken_bonds(),
+                 domain.particles().n_failed(), domain.particles().mean_neighbours());
   if (model.mass_scaling_step != 0.0)
     std::fprintf(log.get(), "  mass scaling (DT2MS %.6g): added mass %.6g, %.3g %% of the physical mass %.6g\n",
                  model.mass_scaling_step, domain.added_mass(), 100.0 * domain.added_mass() / (domain.total_mass() - domain.added_mass()),

@@ -36,7 +36,12 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
       for (std::size_t k = 0; k < m; ++k) s_[first + k] = lists_.index[first + k] == static_cast<int>(i) ? 1.0 : 0.0;
   });
   n_singular_ = singular;
-  weight_.swap(kept_weight);
+  // |G_IJ| and its row sums, for the stiffness bound the time step asks for every cycle.
+  gradient_norm_.resize(g_.size());
+  gradient_sum_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
+      gradient_norm_[k] = g_[k].norm(), gradient_sum_[i] += gradient_norm_[k];
   // The smoothing's gain for the stiffness bound: the absolute row sums r_K of S, and for each
   // particle the largest r_K within two neighbourhoods (the reach of one row of S^T K S).
   std::vector<double> row_sum(n, 0.0), near(n, 0.0);
@@ -57,27 +62,14 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
   for (int j : lists_.index) ++column_offset_[static_cast<std::size_t>(j) + 1];
   for (std::size_t j = 0; j < n; ++j) column_offset_[j + 1] += column_offset_[j];
   const std::size_t entries = lists_.index.size();
-  column_row_.resize(entries), column_entry_.resize(entries), s_column_.resize(entries);
+  column_row_.resize(entries), s_column_.resize(entries), norm_column_.resize(entries), g_column_.resize(entries);
   std::vector<std::size_t> fill(column_offset_.begin(), column_offset_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k) {
       const std::size_t at = fill[static_cast<std::size_t>(lists_.index[k])]++;
-      column_row_[at] = static_cast<int>(i), column_entry_[at] = k;
-      s_column_[at] = s_[k];
+      column_row_[at] = static_cast<int>(i);
+      s_column_[at] = s_[k], g_column_[at] = g_[k], norm_column_[at] = gradient_norm_[k];
     }
-  gradients_changed();
-}
-
-void SpgKernel::gradients_changed() {
-  // |G_IJ| and its row sums, for the stiffness bound; the column copies of G and |G|.
-  const std::size_t n = size(), entries = g_.size();
-  gradient_norm_.resize(entries);
-  gradient_sum_.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = lists_.offset[i]; k < lists_.offset[i + 1]; ++k)
-      gradient_norm_[k] = g_[k].norm(), gradient_sum_[i] += gradient_norm_[k];
-  g_column_.resize(entries), norm_column_.resize(entries);
-  for (std::size_t c = 0; c < entries; ++c) g_column_[c] = g_[column_entry_[c]], norm_column_[c] = gradient_norm_[column_entry_[c]];
 }
 
 void SpgKernel::build(std::span<const Vec3> x, std::span<const Vec3> support, std::span<const double> volume, KernelShape shape) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 
 #include <Eigen/LU>
 
@@ -23,12 +22,6 @@ constexpr double largest_deformation_between_updates = 0.2;
 // bonds within a layer lengthen by 1e-4 while everything is in compression; e_IJ > 1 alone
 // would break them.
 constexpr double stretched = 1e-4;
-
-// Conjugate-gradient iterations of the integration correction at most: from the cold start a
-// regular lattice needs 80 (9^3 particles) to 240 (17 x 17 x 9); at each kernel update the solve
-// goes on from the last one (the shape changes little in SMSTEP cycles), a bounded number of
-// iterations, so that the correction tracks the shape over updates at a bounded cost.
-constexpr int first_correction_iterations = 300, correction_iterations_per_update = 20;
 
 std::uint64_t pair_key(std::size_t i, std::size_t j) {
   const auto a = static_cast<std::uint64_t>(std::min(i, j)), b = static_cast<std::uint64_t>(std::max(i, j));
@@ -129,29 +122,6 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
     if (at == member_part_.end()) member_part_.push_back(part_[p]), members_.emplace_back(), at = member_part_.end() - 1;
     members_[static_cast<std::size_t>(at - member_part_.begin())].push_back(static_cast<int>(p));
   }
-  // The boundary faces of each SPG part (faces of its elements that no other element of the part
-  // shares), outward, for the integration constraint of the kernel.
-  static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  std::map<std::array<int, 5>, std::pair<int, std::array<int, 4>>> face_count;  // (part, sorted nodes) -> uses, face
-  for (std::size_t e = 0; e < model.n_solids(); ++e) {
-    const int part = model.solid_part[e];
-    if (model.parts[static_cast<std::size_t>(part)].spg_section < 0) continue;
-    for (const auto& f : faces) {
-      std::array<int, 4> corners;
-      for (std::size_t c = 0; c < 4; ++c) corners[c] = model.solid_nodes[e][static_cast<std::size_t>(f[c])];
-      std::array<int, 4> sorted = corners;
-      std::sort(sorted.begin(), sorted.end());
-      auto& entry = face_count[{part, sorted[0], sorted[1], sorted[2], sorted[3]}];
-      ++entry.first, entry.second = corners;
-    }
-  }
-  for (const auto& [key, entry] : face_count) {
-    if (entry.first != 1) continue;
-    std::array<int, 4> corners;
-    for (std::size_t c = 0; c < 4; ++c) corners[c] = particle_of_node_[static_cast<std::size_t>(entry.second[c])];
-    boundary_faces_.push_back(corners);
-  }
-  correction_.assign(n, Vec3::Zero());
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
 }
@@ -198,22 +168,6 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
     scale[i] = sum / static_cast<double>(std::max<std::size_t>(candidates.count(i), 1));
   }
   kernel_.build(x, candidates, weight, scale, shared_);
-  // The integration constraint: the boundary's area vectors at x (a quarter of each boundary
-  // face's at its corners); particles with a broken bond lie on a crack whose faces are not
-  // known, and take no constraint.
-  std::vector<Vec3> area(n, Vec3::Zero());
-  for (const auto& face : boundary_faces_) {
-    const Vec3 a = 0.25 * 0.5 * (x[static_cast<std::size_t>(face[2])] - x[static_cast<std::size_t>(face[0])])
-                                    .cross(x[static_cast<std::size_t>(face[3])] - x[static_cast<std::size_t>(face[1])]);
-    for (int p : face) area[static_cast<std::size_t>(p)] += a;
-  }
-  std::vector<unsigned char> cracked(n, 0);
-  for (std::uint64_t key : broken_) cracked[static_cast<std::size_t>(key >> 32)] = cracked[static_cast<std::size_t>(key & 0xffffffffu)] = 1;
-  const SpgKernel::IntegrationCorrection fit =
-      kernel_.correct_integration(x, volume_, area, cracked, correction_,
-                                  kernel_updates_ == 0 ? first_correction_iterations : correction_iterations_per_update);
-  correction_iterations_ += fit.iterations;
-  largest_integration_error_ = std::max(largest_integration_error_, fit.error_after);
   // The stiffness bound is linear in the volumes and otherwise a property of the kernel: taken
   // here, and scaled by the largest volume growth since (stable_time_step()).
   bound_.resize(n);

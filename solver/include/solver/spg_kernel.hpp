@@ -19,10 +19,6 @@
 // block went wavy by 1 % of the spacing near its surfaces. The RK functions themselves, with their
 // transpose for the forces, are the gather/scatter pair with the same conservation.
 //
-// Direct nodal integration alone fails the integration constraint at boundaries (a uniform
-// stress is not in equilibrium there); correct_integration() mends the gradients without losing
-// any of the properties above (spg_integration_correction.cpp).
-//
 // A particle whose moment matrix is singular (too few neighbours off one plane) keeps itself as
 // its only neighbour and has no gradient: it moves as a free mass point and carries no stress
 // force (counted by n_singular(); momentum stays conserved).
@@ -82,40 +78,18 @@ class SpgKernel {
   /// one-sided neighbourhood the smoothing raises the stiffness rather than lowering it.
   void stiffness_bound(std::span<const double> volume, std::span<double> bound) const;
 
-  /// Corrects the gradients so that direct nodal integration meets the integration constraint
-  /// sum_I V_I G_IJ = a_J, the boundary area vector of particle J (zero inside): a uniform stress
-  /// is then in equilibrium, at free surfaces and at interfaces with other elements too. The
-  /// correction G_IJ += w_IJ (xi_J - fit_I(xi)(x_J)), with fit_I the w-weighted linear fit of xi
-  /// over I's neighbours, keeps every row's sum zero and its linear reproduction exact, so momentum,
-  /// angular momentum and the power conjugacy stay as they were. xi solves the constraint by
-  /// preconditioned conjugate gradients (slightly regularised: the constraint is only as consistent
-  /// as the volumes and areas given), from the `xi` given (a warm start) and written back.
-  /// Particles flagged in `unconstrained` (where the true boundary is not known: next to broken
-  /// bonds) and singular ones take no constraint. Preconditions: spans of size(); `x` the
-  /// positions the kernel was built at. Returns the iterations and the largest constraint error
-  /// |sum_I V_I G_IJ - a_J| before and after.
-  struct IntegrationCorrection {
-    int iterations = 0;
-    double error_before = 0.0, error_after = 0.0;
-  };
-  IntegrationCorrection correct_integration(std::span<const Vec3> x, std::span<const double> volume,
-                                            std::span<const Vec3> boundary_area, std::span<const unsigned char> unconstrained,
-                                            std::span<Vec3> xi, int max_iterations);
-
  private:
   [[nodiscard]] Mat3 row_gradient(std::span<const Vec3> field, std::size_t i) const;
-  void gradients_changed();  // refreshes what is derived from g_
 
   NeighbourLists lists_;
   std::vector<double> s_;  // S_IJ in the order of lists_.index
-  std::vector<double> weight_;  // the kernel weights w_IJ the functions were built from, likewise
   std::vector<Vec3> g_;    // G_IJ likewise
   std::vector<double> gradient_norm_, gradient_sum_;  // |G_IJ|, and sum_J |G_IJ| per particle I
   std::vector<double> smoothing_gain_;  // largest sum_J |S_KJ| over K within two neighbourhoods of I
   mutable std::vector<double> stiffness_row_;  // scratch of stiffness_bound()
   // Columns: for particle J, the entries with lists_.index[k] == J, their rows and copies of their
   // S_IJ, G_IJ and |G_IJ| in column order (the scatter, the forces and the bound read them there).
-  std::vector<std::size_t> column_offset_, column_entry_;  // column_entry_: the entry in row order
+  std::vector<std::size_t> column_offset_;
   std::vector<int> column_row_;
   std::vector<double> s_column_, norm_column_;
   std::vector<Vec3> g_column_;

@@ -14,12 +14,6 @@
 //    use: a broken bond can make a neighbourhood one-sided and its particles ten times stiffer,
 //    and one step at the old size then threw them off (energy_ratio 1.13 at separation).
 //
-// At every kernel update the gradients are corrected for the integration constraint (see
-// SpgKernel::correct_integration) with the area vectors of the SPG parts' boundary faces at that
-// moment; particles with a broken bond lie on a crack whose faces are not known and are left out.
-// The correction goes on from the last one, at most 20 conjugate-gradient iterations per update
-// (300 at the start).
-//
 // Particles that share their node with other elements (the hexahedra around an SPG zone,
 // shells, a rigid body) are not smoothed (S_IJ = delta_IJ in their row): the other elements'
 // forces act on them as on any node. Smoothed through their one-sided neighbourhood (|S| row sums
@@ -45,7 +39,6 @@
 // Units: the model's. Ownership: owns the particle state; points into the Model's SPG sections
 // (the Model must outlive it).
 
-#include <array>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -110,10 +103,6 @@ class SpgParticles {
   [[nodiscard]] std::int64_t kernel_updates() const { return kernel_updates_; }
   [[nodiscard]] int part(std::size_t p) const { return part_[p]; }
   [[nodiscard]] double mean_neighbours() const;
-  /// The integration correction (SpgKernel::correct_integration): iterations over the run, and
-  /// the largest constraint error left after any update (area units).
-  [[nodiscard]] std::int64_t correction_iterations() const { return correction_iterations_; }
-  [[nodiscard]] double largest_integration_error() const { return largest_integration_error_; }
 
  private:
   void build_kernel(std::span<const Vec3> x);
@@ -132,10 +121,6 @@ class SpgParticles {
   std::vector<SolidPointState> state_;
   std::vector<Vec3> v_hat_, v_hat_old_;
   NeighbourLists bonds_;             // Lagrangian: the neighbours of the start
-  std::vector<std::array<int, 4>> boundary_faces_;  // the SPG parts' boundary faces (particles), outward
-  std::vector<Vec3> correction_;     // xi of the integration correction, the next update's warm start
-  std::int64_t correction_iterations_ = 0;
-  double largest_integration_error_ = 0.0;  // |sum V G - a| after the correction, over the run
   std::vector<std::uint64_t> broken_;  // broken pairs (min << 32 | max), sorted
   SpgKernel kernel_;
   std::int64_t steps_since_update_ = 0, kernel_updates_ = 0;

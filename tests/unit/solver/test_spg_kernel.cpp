@@ -9,9 +9,7 @@
 //   moment of forces and their power (sum v^ . S^T f = sum (S v^) . f);
 // - particles left unsmoothed smooth to themselves and keep their exact gradients;
 // - the stiffness bound bounds the highest frequency of the smoothed DNI system, found by power
-//   iteration, also where a cut leaves one-sided neighbourhoods;
-// - the integration correction puts a uniform stress in equilibrium at the boundary of a lattice
-//   and keeps the gradients' consistency (exact linear gradients, forces without sum or moment).
+//   iteration, also where a cut leaves one-sided neighbourhoods.
 
 #include <gtest/gtest.h>
 
@@ -256,72 +254,4 @@ TEST(SpgKernel, StiffnessBoundHoldsThroughTheSmoothingAlsoAcrossACut) {
     EXPECT_LE(highest, bounded) << (cut ? "cut" : "whole");
     EXPECT_GT(highest, 0.01 * bounded) << (cut ? "cut" : "whole");
   }
-}
-
-TEST(SpgKernel, IntegrationCorrectionPutsAUniformStressInEquilibriumAndKeepsConsistency) {
-  // A 7 x 7 x 7 lattice of spacing 1: the particle volumes and boundary areas of its 6^3 unit
-  // cells lumped to their corners (halved per boundary direction), the areas outward.
-  const int n = 7;
-  std::vector<Vec3> x, support, area;
-  std::vector<double> volume;
-  auto share = [n](int c) { return c == 0 || c == n - 1 ? 0.5 : 1.0; };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) {
-        x.emplace_back(i, j, k), support.push_back(Vec3::Constant(1.5));
-        volume.push_back(share(i) * share(j) * share(k));
-        Vec3 a = Vec3::Zero();
-        const int at[3] = {i, j, k};
-        for (int d = 0; d < 3; ++d) {
-          const double face = share(at[(d + 1) % 3]) * share(at[(d + 2) % 3]);
-          if (at[d] == 0) a[d] -= face;
-          if (at[d] == n - 1) a[d] += face;
-        }
-        area.push_back(a);
-      }
-  const std::size_t count = x.size();
-  SpgKernel kernel;
-  kernel.build(x, support, volume, KernelShape::cubical);
-  auto interior_force = [&] {  // the largest force of a uniform sigma_xx = 1 off the boundary
-    std::vector<Mat3> P(count);
-    for (std::size_t i = 0; i < count; ++i) P[i] = volume[i] * Eigen::Vector3d::UnitX() * Eigen::RowVector3d::UnitX();
-    std::vector<Vec3> f(count);
-    kernel.internal_forces(P, f);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < count; ++i)
-      if (area[i].isZero()) worst = std::max(worst, f[i].norm());
-    return worst;
-  };
-  const double before = interior_force();
-  std::vector<Vec3> xi(count, Vec3::Zero());
-  const SpgKernel::IntegrationCorrection fit = kernel.correct_integration(x, volume, area, {}, xi, 300);
-  // Direct nodal integration leaves 0.32 of a face's force on a particle under the boundary
-  // (constraint error 0.56); the correction takes both down to 0.0012. Held to a hundredth: the
-  // regularisation (1e-3 of the diagonal) bounds how far the error can fall.
-  EXPECT_GT(before, 0.25);
-  EXPECT_GT(fit.error_before, 0.25);
-  EXPECT_LT(fit.error_after, 0.01 * fit.error_before);
-  EXPECT_LT(interior_force(), 0.01 * before);
-  // Consistency as before: exact gradients of a linear field, forces of arbitrary symmetric
-  // stresses without sum or moment.
-  std::vector<Vec3> u(count), force(count);
-  for (std::size_t i = 0; i < count; ++i) u[i] = some_matrix() * x[i];
-  std::vector<Mat3> f(count), P(count);
-  kernel.deformation_gradient(u, f);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < count; ++i) worst = std::max(worst, (f[i] - Mat3::Identity() - some_matrix()).norm());
-  EXPECT_LT(worst, 1e-12);
-  test_support::FixedRandom random(17u);
-  for (std::size_t i = 0; i < count; ++i) {
-    Mat3 s;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) s(r, c) = 100.0 * random.symmetric();
-    P[i] = volume[i] * 0.5 * (s + s.transpose());
-  }
-  kernel.internal_forces(P, force);
-  Vec3 total = Vec3::Zero(), moment = Vec3::Zero();
-  double scale = 0.0;
-  for (std::size_t i = 0; i < count; ++i) total += force[i], moment += x[i].cross(force[i]), scale += force[i].norm();
-  EXPECT_LT(total.norm(), 1e-12 * scale);
-  EXPECT_LT(moment.norm(), 1e-12 * scale * 7.0);
 }
