@@ -7,7 +7,9 @@
 //  - a block squeezed far past FS breaks no bond; pulled the same way, it breaks apart, and the
 //    energy balance holds through the separation;
 //  - particles attached to a rigid body (*CONSTRAINED_EXTRA_NODES_SET) follow it exactly while
-//    it pulls the block.
+//    it pulls the block;
+//  - pulled apart at FS from 0.005 to 0.3 and at 2 and 10 mm/ms, the block keeps its energy
+//    balance through separation.
 
 #include <gtest/gtest.h>
 
@@ -170,14 +172,14 @@ struct SqueezeResult {
   double largest_plastic_strain = 0.0, energy_ratio = 0.0, worst_energy_ratio = 1.0;
 };
 
-// A 4 x 4 x 8 mm particle block (1 mm spacing, FS = 0.01, steel with a 200 MPa yield), its end
-// layers z = 0 and z = 8 driven along z at 2 mm/ms towards each other (`sign` = -1) or apart
-// (+1) for 0.25 ms: 12.5 % of its length, free in x and y everywhere (frictionless platens), so
-// that squeezing is a uniform uniaxial compression.
-SqueezeResult squeeze(double sign) {
+// A 4 x 4 x 8 mm particle block (1 mm spacing, steel with a 200 MPa yield, FS `fs`), its end
+// layers z = 0 and z = 8 driven along z at `speed` towards each other (`sign` = -1) or apart
+// (+1) for 0.25 ms (12.5 % of its length at 2 mm/ms), free in x and y everywhere (frictionless
+// platens), so that squeezing is a uniform uniaxial compression.
+SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0) {
   const Block block{4, 4, 8, 1.0};
   std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
-  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 0.01) + steel(1, 200.0, 2000.0);
+  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, fs) + steel(1, 200.0, 2000.0);
   std::string bottom, top;
   int count = 0;
   for (int j = 0; j <= 4; ++j)
@@ -186,8 +188,8 @@ SqueezeResult squeeze(double sign) {
       bottom += ifield(block.node(i, j, 0)) + sep, top += ifield(block.node(i, j, 8)) + sep;
     }
   d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(2) + "\n" + top + "\n";
-  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(1) + ifield(3) + ifield(0) + ifield(1) + field(-2.0 * sign) + "\n";
-  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(2.0 * sign) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(1) + ifield(3) + ifield(0) + ifield(1) + field(-speed * sign) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(speed * sign) + "\n";
   // The speed ramps up over 0.02 ms: a sudden start would leave its O(dt) error of the reaction's
   // work in the energy balance.
   d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
@@ -285,4 +287,19 @@ TEST(SpgRun, ParticlesAttachedToARigidBodyFollowIt) {
   EXPECT_GT(middle_z, 2.0 + 0.05);      // the block stretches under the plate
   EXPECT_LT(middle_z, 2.0 + 0.15);
   EXPECT_EQ(domain.particles().n_failed(), 0u);
+}
+
+// Numerical stability through failure: the block pulled apart with FS from nearly brittle to
+// ductile and at 2 and 10 mm/ms. Every run ends without a numerical failure, and the energy
+// balance stays within 3 % through separation (measured: 0.988 to 1.023, the worst at FS 0.3 and
+// 10 mm/ms, where 61 particles end as free mass points).
+TEST(SpgRun, PulledApartAtAnyFsAndSpeedTheBlockKeepsItsEnergyBalance) {
+  for (const double fs : {0.005, 0.05, 0.3})
+    for (const double speed : {2.0, 10.0}) {
+      const SqueezeResult r = squeeze(1.0, fs, speed);
+      EXPECT_NEAR(r.worst_energy_ratio, 1.0, 0.03) << "FS " << fs << ", " << speed << " mm/ms";
+      if (fs < 0.1) {
+        EXPECT_GT(r.broken_bonds, 100u) << "FS " << fs << ", " << speed << " mm/ms";  // it separates
+      }
+    }
 }
