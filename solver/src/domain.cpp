@@ -162,10 +162,9 @@ void Domain::advance_rigid_bodies(double t_half, double t_next, double dt_averag
     }
     for (int k = 0; k < 3; ++k)
       if (definition.fixed & (1u << k)) force[k] = 0.0, body.velocity[k] = 0.0;
-    if ((definition.fixed & 0x38) == 0x38) torque.setZero(), body.angular_momentum.setZero();
     kick(body, force, torque, dt_average);
-    for (int k = 0; k < 3; ++k)  // some rotations fixed: those components of w held at zero
-      if ((definition.fixed & 0x38) != 0x38 && (definition.fixed & (8u << k))) set_angular_velocity(body, k, 0.0);
+    for (int k = 0; k < 3; ++k)  // fixed rotations: those components of w held at zero (all three: L = 0)
+      if (definition.fixed & (8u << k)) set_angular_velocity(body, k, 0.0);
     prescribe_rigid_motion(r, t_half, t_next, dt_average, dt);
     drift(body, dt);
     const Vec3 w = angular_velocity(body);

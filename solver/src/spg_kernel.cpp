@@ -36,7 +36,7 @@ void SpgKernel::build(std::span<const Vec3> x, const NeighbourLists& candidates,
       for (std::size_t k = 0; k < m; ++k) s_[first + k] = lists_.index[first + k] == static_cast<int>(i) ? 1.0 : 0.0;
   });
   n_singular_ = singular;
-  // |G_IJ| and its row sums, for the stiffness bound the time step asks for every cycle.
+  // |G_IJ| and its row sums, for the stiffness bound of the time step.
   gradient_norm_.resize(g_.size());
   gradient_sum_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)

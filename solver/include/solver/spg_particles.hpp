@@ -83,7 +83,8 @@ class SpgParticles {
 
   /// The largest stable step without TSSFAC, 2 / omega_max with omega_max^2 bounded per particle
   /// by Gershgorin's row sums of the DNI stiffness, (lambda + 2 mu) k_J / m_J (see SpgKernel::
-  /// stiffness_bound): about 0.6 of spacing / c on a regular lattice, shorter where broken bonds
+  /// stiffness_bound, taken at each kernel update and scaled by the largest volume growth since:
+  /// the bound is linear in the volumes): about 0.6 of spacing / c on a regular lattice, shorter where broken bonds
   /// leave one-sided neighbourhoods (spacing / c there is not stable). `step_elsewhere[p]`
   /// (empty: none) is the smallest stable step of the other elements at particle p's node
   /// (infinite where there are none): their squared frequency adds to the particle's. The

@@ -68,11 +68,13 @@ TEST(CubicSpline, IsTwiceContinuousAndVanishesAtOne) {
 
 class RkReproduction : public ::testing::TestWithParam<KernelShape> {};
 
+// DX = 1.5 for the box, 1.8 for the ball (a ball of radius 1.5 leaves a corner particle with too
+// few neighbours off its own plane).
+Cloud cloud_for(KernelShape shape) { return perturbed_cloud(shape == KernelShape::cubical ? 1.5 : 1.8); }
+
 TEST_P(RkReproduction, ConstantsLinearFieldsAndGradientsAreExact) {
-  // DX = 1.5 for the box, 1.8 for the ball (a ball of radius 1.5 leaves a corner particle with
-  // too few neighbours off its own plane).
   const KernelShape shape = GetParam();
-  const Cloud cloud = perturbed_cloud(shape == KernelShape::cubical ? 1.5 : 1.8);
+  const Cloud cloud = cloud_for(shape);
   const std::size_t interior = (3 * 7 + 3) * 7 + 3, face = (0 * 7 + 3) * 7 + 3, corner = 0;
   for (std::size_t at : {interior, face, corner}) {
     const Shape s = evaluate(cloud, cloud.x[at], shape);
@@ -87,7 +89,7 @@ TEST_P(RkReproduction, GradientIsTheDerivativeOfTheFunctions) {
   // Central differences of Psi_I with h = 1e-6 agree with the exact gradient to O(h^2) plus
   // round-off over h, about 1e-9.
   const KernelShape shape = GetParam();
-  const Cloud cloud = perturbed_cloud(shape == KernelShape::cubical ? 1.5 : 1.8);
+  const Cloud cloud = cloud_for(shape);
   const Vec3 at(3.1, 2.7, 3.3);
   const Shape s = evaluate(cloud, at, shape);
   ASSERT_TRUE(s.point.regular);
@@ -106,7 +108,7 @@ TEST_P(RkReproduction, SynchronizedGradientFromWeightsReproducesTooAndSharesTheF
   // The weighted form (what a Lagrangian kernel uses): the same Psi as the direct construction,
   // and its synchronized gradient reproduces constant and linear gradients to 1e-12 as well.
   const KernelShape shape = GetParam();
-  const Cloud cloud = perturbed_cloud(shape == KernelShape::cubical ? 1.5 : 1.8);
+  const Cloud cloud = cloud_for(shape);
   const std::size_t interior = (3 * 7 + 3) * 7 + 3, face = (0 * 7 + 3) * 7 + 3, corner = 0;
   for (std::size_t at : {interior, face, corner}) {
     const Shape direct = evaluate(cloud, cloud.x[at], shape);

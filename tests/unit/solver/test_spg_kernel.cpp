@@ -38,6 +38,19 @@ Mat3 some_matrix() {
   return G;
 }
 
+// Kernel weights phi(|X_I - X_J| / a_J) V_J of the block's candidate pairs on a box support;
+// pairs for which `dropped(i, j)` holds get zero (as broken bonds do).
+template <typename Dropped>
+std::vector<double> box_weights(const Block& b, const NeighbourLists& candidates, Dropped dropped) {
+  std::vector<double> weight(candidates.index.size());
+  for (std::size_t i = 0; i < b.x.size(); ++i)
+    for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(candidates.index[k]);
+      weight[k] = dropped(i, j) ? 0.0 : kernel_value(b.x[i] - b.x[j], b.support[j], KernelShape::cubical) * b.volume[j];
+    }
+  return weight;
+}
+
 }  // namespace
 
 TEST(SpgKernel, LinearFieldsHaveTheirExactGradients) {
@@ -163,12 +176,8 @@ TEST(SpgKernel, UnsmoothedParticlesSmoothToThemselvesAndKeepTheirGradients) {
   const Block b = perturbed_block();
   const std::size_t n = b.x.size();
   const NeighbourLists candidates = find_neighbours(b.x, b.support, KernelShape::cubical);
-  std::vector<double> weight(candidates.index.size()), scale(n, 1.6);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(candidates.index[k]);
-      weight[k] = kernel_value(b.x[i] - b.x[j], b.support[j], KernelShape::cubical) * b.volume[j];
-    }
+  const std::vector<double> weight = box_weights(b, candidates, [](std::size_t, std::size_t) { return false; });
+  const std::vector<double> scale(n, 1.6);
   std::vector<unsigned char> unsmoothed(n, 0);
   for (std::size_t i = 0; i < n; i += 5) unsmoothed[i] = 1;  // interior and surface particles
   SpgKernel kernel;
@@ -234,13 +243,9 @@ TEST(SpgKernel, StiffnessBoundHoldsThroughTheSmoothingAlsoAcrossACut) {
   for (std::size_t i = 0; i < n; ++i) mass[i] = b.volume[i] * (1.0 + 0.2 * std::sin(static_cast<double>(i)));
   const NeighbourLists candidates = find_neighbours(b.x, b.support, KernelShape::cubical);
   for (const bool cut : {false, true}) {
-    std::vector<double> weight(candidates.index.size()), scale(n, 1.6);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
-        const auto j = static_cast<std::size_t>(candidates.index[k]);
-        const bool across = (b.x[i].x() < 2.5) != (b.x[j].x() < 2.5);
-        weight[k] = cut && across ? 0.0 : kernel_value(b.x[i] - b.x[j], b.support[j], KernelShape::cubical) * b.volume[j];
-      }
+    const std::vector<double> weight =
+        box_weights(b, candidates, [&](std::size_t i, std::size_t j) { return cut && (b.x[i].x() < 2.5) != (b.x[j].x() < 2.5); });
+    const std::vector<double> scale(n, 1.6);
     SpgKernel kernel;
     kernel.build(b.x, candidates, weight, scale);
     ASSERT_EQ(kernel.n_singular(), 0u);
