@@ -72,11 +72,13 @@ class RkReproduction : public ::testing::TestWithParam<KernelShape> {};
 // few neighbours off its own plane).
 Cloud cloud_for(KernelShape shape) { return perturbed_cloud(shape == KernelShape::cubical ? 1.5 : 1.8); }
 
+// Particles of the 7^3 cloud to check at: one inside, one in the middle of a face, a corner.
+constexpr std::size_t probes[] = {(3 * 7 + 3) * 7 + 3, (0 * 7 + 3) * 7 + 3, 0};
+
 TEST_P(RkReproduction, ConstantsLinearFieldsAndGradientsAreExact) {
   const KernelShape shape = GetParam();
   const Cloud cloud = cloud_for(shape);
-  const std::size_t interior = (3 * 7 + 3) * 7 + 3, face = (0 * 7 + 3) * 7 + 3, corner = 0;
-  for (std::size_t at : {interior, face, corner}) {
+  for (std::size_t at : probes) {
     const Shape s = evaluate(cloud, cloud.x[at], shape);
     ASSERT_TRUE(s.point.regular) << "particle " << at;
     expect_reproduction(cloud, at, s.psi, s.gradient);
@@ -109,8 +111,7 @@ TEST_P(RkReproduction, SynchronizedGradientFromWeightsReproducesTooAndSharesTheF
   // and its synchronized gradient reproduces constant and linear gradients to 1e-12 as well.
   const KernelShape shape = GetParam();
   const Cloud cloud = cloud_for(shape);
-  const std::size_t interior = (3 * 7 + 3) * 7 + 3, face = (0 * 7 + 3) * 7 + 3, corner = 0;
-  for (std::size_t at : {interior, face, corner}) {
+  for (std::size_t at : probes) {
     const Shape direct = evaluate(cloud, cloud.x[at], shape);
     std::vector<double> weight(cloud.x.size()), psi(cloud.x.size());
     std::vector<Vec3> gradient(cloud.x.size());
