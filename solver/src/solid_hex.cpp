@@ -129,9 +129,11 @@ Eigen::Matrix3d symmetric_tensor(const std::array<double, 6>& s) {
 double jaumann_update(const MaterialLaw& law, const Eigen::Matrix3d& L, double dt, SolidPointState& p) {
   const Tensor D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
   // Jaumann: the stress and back stress turn with the material's spin over the step.
+  // W s - s W = W s + (W s)^T for a symmetric s and an antisymmetric W: one product each.
   const Tensor sigma = symmetric_tensor(p.stress), alpha = symmetric_tensor(p.back_stress);
-  p.stress = voigt(sigma + dt * (W * sigma - sigma * W));
-  p.back_stress = voigt(alpha + dt * (W * alpha - alpha * W));
+  const Tensor spun_stress = W * sigma, spun_back_stress = W * alpha;
+  p.stress = voigt(sigma + dt * (spun_stress + spun_stress.transpose()));
+  p.back_stress = voigt(alpha + dt * (spun_back_stress + spun_back_stress.transpose()));
   const std::array<double, 6> before = p.stress;
   const std::array<double, 6> increment = voigt(dt * D);
   update_solid(law, increment, p);
@@ -162,9 +164,9 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
   // is dissipated (counted in the internal energy, as LS-DYNA does).
   const double rate = L.trace();
   state.volumetric_rate = rate;
+  const double l = std::cbrt(volume);  // the element's length for the bulk viscosity and the hourglass scale
   double q = 0.0;
   if (rate < 0.0) {
-    const double l = std::cbrt(volume);
     q = law.density * l * (section.bulk_quadratic * l * rate * rate - section.bulk_linear * law.dilatational_wave_speed * rate);
     out.internal_power -= q * rate * volume * dt;
   }
@@ -175,7 +177,7 @@ void hex_forces(const HexNodes& nodes, double dt, const MaterialLaw& law, const 
   const auto gamma = hourglass_vectors(nodes.x, b, volume);
   double power = 0.0;
   if (hourglass.form == HourglassForm::viscous) {
-    const double a = 0.25 * hourglass.qm * law.density * law.dilatational_wave_speed * std::cbrt(volume * volume);
+    const double a = 0.25 * hourglass.qm * law.density * law.dilatational_wave_speed * l * l;
     for (std::size_t m = 0; m < 4; ++m) {
       Vec3 mode_rate = Vec3::Zero();
       for (std::size_t i = 0; i < 8; ++i) mode_rate += gamma[m][i] * nodes.v[i];
