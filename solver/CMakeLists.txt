@@ -10,6 +10,10 @@ add_library(solver
   src/model_builder/parts.cpp
   src/model_builder/rigid_bodies.cpp
   src/model_builder/sections.cpp
+  src/model_builder/two_scale.cpp
+  src/two_scale_model.cpp
+  src/shell_coupling.cpp
+  src/two_scale_system.cpp
   src/neighbour_search.cpp
   src/rigid_body.cpp
   src/rk_shape.cpp

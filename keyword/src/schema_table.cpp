@@ -178,6 +178,14 @@ std::vector<KeywordSchema> builtin_schemas() {
        optional_card("igap:i=1 ignore:i=0 dprfac:r=0 dtstif:r=0 edgek:r=0 unused:r flangl:r=0 cid_rcf:i=0"),
        optional_card("q2tri:i=0 dtpchk:r=0 sfnbr:r=0 fnlscl:r=0 dnlscl:r=0 tcso:i=0 tiedid:i=0 shledg:i=0")}));
 
+  // The project's two-scale keywords (LS-DYNA has none for this; docs/keywords.md documents
+  // every field): meso domains, their immersed coupling to shells, and the subcycling control.
+  k.push_back(keyword("TWOSCALE_MESO_DOMAIN", {title_option()}, {card("did:i psid:i tssfm:r=0 rank:i=0")}));
+  k.push_back(keyword("TWOSCALE_COUPLING_SHELL", {title_option()},
+                      {card("cid:i did:i ssid:i nsid:i=0 tol:r=0 irot:i=1 ithk:i=1"),
+                       optional_card("start:r=0 end:r=1e20")}));
+  k.push_back(keyword("CONTROL_TWOSCALE", {}, {card("tssfm:r=0 nsmax:i=1000 nsfix:i=0 dist:i=0")}));
+
   k.push_back(keyword("DATABASE_BINARY_D3PLOT", {},
                       {card("dt:r=0 lcdt:i=0 beam:i=0 npltc:i=0 psetid:i=0"),
                        optional_card("ioopt:i=0 rate:r cutoff:r window:r type:i=0 pset:i=0")}));

@@ -92,6 +92,7 @@ Domain::Domain(const Model& model) : model_(model) {
   reactions_.resize(model.prescribed.size() + 1);
   for (std::size_t p = 0; p < model.prescribed.size(); ++p) reactions_[p] = {"prescribed", model.prescribed[p].set_id, Vec3::Zero(), Vec3::Zero()};
   reactions_.back() = {"spc", 0, Vec3::Zero(), Vec3::Zero()};
+  impulse_.assign(n, Vec3::Zero()), moment_impulse_.assign(n, Vec3::Zero()), has_impulse_.assign(n, 0);
   particles_.emplace(model, mass_, laws_);
   // Rigid bodies: mass and inertia of their nodes' lumped masses, velocity and angular momentum
   // of their nodes' initial velocities; each node remembers where it sits in the body.
@@ -115,6 +116,35 @@ Domain::Domain(const Model& model) : model_(model) {
     bodies_.push_back(body);
     body_offsets_.push_back(std::move(offsets));
   }
+}
+
+std::vector<double> Domain::drive_nodes(std::vector<int> nodes) {
+  driven_ = std::move(nodes);
+  std::vector<double> masses;
+  for (int node : driven_) {
+    const auto n = static_cast<std::size_t>(node);
+    masses.push_back(mass_[n]);
+    mass_[n] = 0.0, inertia_[n] = 0.0;
+  }
+  driven_velocity_.resize(driven_.size());
+  for (std::size_t k = 0; k < driven_.size(); ++k) driven_velocity_[k] = v_[static_cast<std::size_t>(driven_[k])];
+  driven_impulse_.assign(driven_.size(), Vec3::Zero());
+  return masses;
+}
+
+void Domain::set_driven_velocities(std::span<const Vec3> velocities) {
+  std::copy(velocities.begin(), velocities.end(), driven_velocity_.begin());
+}
+
+void Domain::add_nodal_mass(int node, double mass, double inertia) {
+  mass_[static_cast<std::size_t>(node)] += mass;
+  inertia_[static_cast<std::size_t>(node)] += inertia;
+}
+
+void Domain::add_impulse(int node, const Vec3& impulse, const Vec3& moment_impulse) {
+  const auto n = static_cast<std::size_t>(node);
+  if (!has_impulse_[n]) has_impulse_[n] = 1, impulse_node_.push_back(node);
+  impulse_[n] += impulse, moment_impulse_[n] += moment_impulse;
 }
 
 // Rigid bodies take the forces and moments on their nodes, move, and carry the nodes: each node's
@@ -486,11 +516,30 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     if (mass_[n] > 0.0) v_[n] -= (dt_average / mass_[n]) * force_[n];
     if (inertia_[n] > 0.0) w_[n] -= (dt_average / inertia_[n]) * moment_[n];
   }
+  for (int node : impulse_node_) {  // the coupling's impulses, gathered from the meso domains
+    const auto n = static_cast<std::size_t>(node);
+    if (mass_[n] > 0.0) v_[n] += impulse_[n] / mass_[n];
+    if (inertia_[n] > 0.0) w_[n] += moment_impulse_[n] / inertia_[n];
+  }
   // Particles: the unsmoothed velocities from the scattered accelerations, constrained like any
   // node, then smoothed into the velocities they move with.
   const bool particles = !particles_->empty();
   if (particles) particles_->kick(force_, dt_average, v_);
   apply_constraints(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
+  // Coupling: impulses in count as external forces; driven nodes are massless here, so what
+  // holds them is the force of the elements on them, which the other domain takes as an impulse.
+  for (int node : impulse_node_) {
+    const auto n = static_cast<std::size_t>(node);
+    if (dt_average > 0.0) reaction_force_[n] += impulse_[n] / dt_average, reaction_moment_[n] += moment_impulse_[n] / dt_average;
+    impulse_[n].setZero(), moment_impulse_[n].setZero(), has_impulse_[n] = 0;
+  }
+  impulse_node_.clear();
+  for (std::size_t k = 0; k < driven_.size(); ++k) {
+    const auto n = static_cast<std::size_t>(driven_[k]);
+    v_[n] = driven_velocity_[k];
+    reaction_force_[n] += force_[n];
+    driven_impulse_[k] = -dt_average * force_[n];
+  }
   if (!bodies_.empty()) advance_rigid_bodies(global_.time + 0.5 * dt, global_.time + dt, dt_average, dt);
   if (particles) particles_->smooth(v_);
 

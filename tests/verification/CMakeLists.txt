@@ -42,3 +42,7 @@ gtest_discover_tests(solid_verification_tests PROPERTIES LABELS sanitize)
 add_executable(spg_verification_tests test_spg_verification.cpp)
 target_link_libraries(spg_verification_tests PRIVATE solver GTest::gtest_main)
 gtest_discover_tests(spg_verification_tests PROPERTIES LABELS sanitize)
+
+add_executable(coupling_verification_tests test_coupling_verification.cpp)
+target_link_libraries(coupling_verification_tests PRIVATE solver GTest::gtest_main)
+gtest_discover_tests(coupling_verification_tests PROPERTIES LABELS sanitize)

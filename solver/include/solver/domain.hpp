@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,27 @@ class Domain {
   /// (one entry for all of them), from the last step.
   [[nodiscard]] const std::vector<Reaction>& reactions() const { return reactions_; }
 
+  // --- two-scale coupling (shell_coupling.hpp, two_scale_system.hpp) --------------------------
+  /// Meso side, at set-up: the nodes another domain moves (coupling points). Their mass leaves
+  /// this domain (the coupling moves it to the host shell nodes; returned here per node); from
+  /// then on every step takes their velocities from set_driven_velocities() and reports the
+  /// impulse this domain's elements put on them (driven_impulses()). Precondition: none of them
+  /// is an SPG particle, a rigid body node or otherwise constrained; called once, before any step.
+  std::vector<double> drive_nodes(std::vector<int> nodes);
+  /// Before each step: v^{n+1/2} of the driven nodes, in drive_nodes() order.
+  void set_driven_velocities(std::span<const Vec3> velocities);
+  /// After a step: per driven node, the impulse (force x time) this domain put on it in the
+  /// step's velocity update, f dt_average with f the net force of its elements at the node.
+  [[nodiscard]] const std::vector<Vec3>& driven_impulses() const { return driven_impulse_; }
+  /// Macro side, at set-up: mass and rotary inertia moved here from coupling points.
+  void add_nodal_mass(int node, double mass, double inertia);
+  /// Before a step: an impulse and a moment impulse for the next velocity update at `node` (the
+  /// coupling's gathered impulses); counted in the external work; cleared by step().
+  void add_impulse(int node, const Vec3& impulse, const Vec3& moment_impulse);
+  /// Shells' current thickness (ISTUPD) per element.
+  [[nodiscard]] double shell_thickness(std::size_t element) const { return elements_[element].thickness; }
+  [[nodiscard]] const std::vector<Vec3>& angular_velocities() const { return w_; }
+
  private:
   void compute_forces(double dt_previous, std::optional<NumericalFailure>& failure);
   void apply_constraints(double t_half, double t_next, double dt_average, double dt);
@@ -120,6 +142,11 @@ class Domain {
   double dt_previous_ = 0.0;
   std::vector<Vec3> x_previous_, v_old_, w_old_;
   std::vector<Vec3> rotation_increment_;  // w^{n-1/2} dt of the last step, for external work of moments
+  std::vector<int> driven_;                // coupling points this domain does not move itself
+  std::vector<Vec3> driven_velocity_, driven_impulse_;
+  std::vector<int> impulse_node_;          // where add_impulse() put something for the next step
+  std::vector<Vec3> impulse_, moment_impulse_;  // per node, for the next step
+  std::vector<unsigned char> has_impulse_;      // per node: listed in impulse_node_
 };
 
 }  // namespace solver

@@ -66,6 +66,35 @@ struct RigidBodyDefinition {
   std::uint8_t fixed = 0;  ///< *MAT_RIGID CMO = 1: bits 0..2 translations, 3..5 rotations (global)
 };
 
+/// *TWOSCALE_MESO_DOMAIN: the parts of one meso-scale model (a joint, a coupon's centre),
+/// advanced at its own time step between the synchronisation points of the macro model.
+struct MesoDomainDefinition {
+  std::int64_t id = 0;
+  std::vector<int> parts;        ///< part indices (solid, SPG and rigid parts)
+  double time_step_scale = 0.0;  ///< TSSFM for this domain; 0: *CONTROL_TWOSCALE's, else TSSFAC
+  int rank = 0;                  ///< MPI rank asked for (0: automatic)
+};
+
+/// *TWOSCALE_COUPLING_SHELL: a meso domain immersed in shells (paper Eqs. 29-33). Each coupling
+/// point follows the mid-surface point of its host shell plus its offset along the director.
+struct ShellCouplingDefinition {
+  std::int64_t id = 0;
+  int domain = -1;                ///< index into Model::meso_domains
+  std::vector<int> shell_parts;   ///< part indices of the host shells
+  std::vector<int> nodes;         ///< node indices of the coupling points; empty: found automatically
+  double tolerance = 0.0;         ///< largest distance of a point from its host outside half the thickness (length); 0: 0.1 x thickness
+  bool offsets = true;            ///< IROT = 1: offsets along the director that turns with the shell (Eqs. 31-32)
+  bool follow_thickness = true;   ///< ITHK = 1: offsets scale with the host's thickness (plane stress in both scales)
+};
+
+/// *CONTROL_TWOSCALE: subcycling of the meso domains.
+struct TwoScaleControl {
+  double meso_time_step_scale = 0.0;  ///< TSSFM; 0: the deck's TSSFAC
+  int most_substeps = 1000;           ///< NSMAX: the macro step is at most this many meso steps
+  int fixed_substeps = 0;             ///< NSFIX > 0: exactly this many substeps per macro step
+  int distribution = 0;               ///< DIST: 0 by cost, 1 round robin over the ranks
+};
+
 struct OutputRequests {
   double glstat = 0.0, nodout = 0.0, bndout = 0.0, d3plot = 0.0;  ///< intervals; 0 = not asked
   std::vector<int> history_nodes;                                 ///< node indices for nodout.csv
@@ -101,6 +130,10 @@ struct Model {
   std::vector<RigidBodyDefinition> rigid_bodies;
   std::vector<PrescribedMotion> prescribed;
   std::vector<ContactDefinition> contacts;
+  // Two scales (empty for a single-scale deck).
+  std::vector<MesoDomainDefinition> meso_domains;
+  std::vector<ShellCouplingDefinition> shell_couplings;
+  TwoScaleControl two_scale;
   // Controls.
   double end_time = 0.0;
   std::int64_t end_cycle = 0;   ///< 0: none

@@ -10,6 +10,7 @@
 //   model_builder/rigid_bodies.cpp  rigid bodies: *MAT_RIGID parts, *CONSTRAINED_* nodes
 //   model_builder/contacts.cpp    *CONTACT_AUTOMATIC_SINGLE_SURFACE
 //   model_builder/controls.cpp    *CONTROL_* settings and the *DATABASE_HISTORY nodes
+//   model_builder/two_scale.cpp   *TWOSCALE_MESO_DOMAIN, *TWOSCALE_COUPLING_SHELL, *CONTROL_TWOSCALE
 
 #include <cstdint>
 #include <string>
@@ -110,6 +111,10 @@ class Builder {
   void timestep(const KeywordBlock& b);
   void history(const KeywordBlock& b, bool sets);
 
+  // --- two scales (two_scale.cpp) ------------------------------------------------------------
+  void control_two_scale(const KeywordBlock& b);
+  void link_two_scale();
+
   // --- state ----------------------------------------------------------------------------------
   struct PendingYieldCurve {
     std::size_t material;
@@ -141,6 +146,7 @@ class Builder {
   std::vector<PendingPart> pending_parts_;
   std::vector<PendingYieldCurve> pending_yield_curves_;
   std::vector<const KeywordBlock*> pending_contacts_;
+  std::vector<const KeywordBlock*> pending_meso_domains_, pending_couplings_;
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;
   Hourglass default_hourglass_;  // LS-DYNA's: IHQ = 1 (viscous), QM = 0.1

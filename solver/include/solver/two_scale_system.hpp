@@ -1,0 +1,75 @@
+#pragma once
+// The two-scale model advanced in one process (paper Fig. 4): the macro domain takes its step;
+// then each meso domain takes as many substeps as its own stable step needs to reach the same
+// time exactly, its coupling points driven by their host shells, and accumulates the impulses it
+// put on them (the paper's coupling momentum P_c and its moment); they enter the macro domain's
+// next velocity update. Momentum is kept exactly, the impulse being in transit for one macro step;
+// the one-step lag at the interface is what the energy balance shows of the coupling.
+//
+// Ownership: the system owns the split models, the domains and the couplings; it borrows
+// nothing from the whole model after construction.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "solver/domain.hpp"
+#include "solver/shell_coupling.hpp"
+#include "solver/two_scale_model.hpp"
+
+namespace solver {
+
+/// What one meso domain did so far.
+struct MesoDomainStatistics {
+  std::int64_t id = 0;
+  std::int64_t substeps = 0;     ///< meso steps taken
+  int largest_ratio = 0, smallest_ratio = 0;  ///< substeps per macro step, over the run
+  double seconds = 0.0;          ///< wall time in the domain's steps
+  double last_step = 0.0;        ///< its last substep
+};
+
+class TwoScaleSystem {
+ public:
+  /// Splits `whole` into its domains and sets up the couplings (projection, mass moved to the
+  /// host nodes). Precondition: `whole` was built without errors and has meso domains. Throws
+  /// CouplingSetupError for a coupling that cannot be set up (an input error).
+  explicit TwoScaleSystem(const Model& whole);
+  TwoScaleSystem(const TwoScaleSystem&) = delete;  // the domains hold references into split_
+  TwoScaleSystem& operator=(const TwoScaleSystem&) = delete;
+
+  /// The macro step: the macro domain's stable step, at most NSMAX (or exactly NSFIX) times the
+  /// smallest meso domain's stable step. `controlling` as Domain::stable_time_step, of the macro
+  /// model; -1 when a meso domain's step limits it.
+  double stable_time_step(int* controlling = nullptr);
+
+  /// Advances every domain from t to t + dt. A meso domain's failure is returned with its id.
+  std::optional<NumericalFailure> step(double dt);
+
+  /// Totals over all domains: energies and momenta of the macro domain (with the coupling
+  /// points' mass) and of the meso domains (without it), their external work including the
+  /// exchange at the interfaces.
+  [[nodiscard]] GlobalState global() const;
+  [[nodiscard]] double time() const { return macro_.time(); }
+  [[nodiscard]] std::int64_t cycle() const { return macro_.cycle(); }
+  [[nodiscard]] const TwoScaleModel& split() const { return split_; }
+  [[nodiscard]] const Domain& macro() const { return macro_; }
+  [[nodiscard]] const std::vector<Domain>& meso() const { return meso_; }
+  [[nodiscard]] const std::vector<ShellCoupling>& couplings() const { return couplings_; }
+  [[nodiscard]] const std::vector<MesoDomainStatistics>& statistics() const { return statistics_; }
+  [[nodiscard]] double macro_seconds() const { return macro_seconds_; }
+  /// Position and velocity of a node of the whole model, wherever it lives.
+  [[nodiscard]] const Vec3& position(int whole_node) const;
+  [[nodiscard]] const Vec3& velocity(int whole_node) const;
+
+ private:
+  TwoScaleModel split_;
+  const TwoScaleControl control_;
+  Domain macro_;
+  std::vector<Domain> meso_;
+  std::vector<ShellCoupling> couplings_;
+  std::vector<std::vector<Vec3>> velocity_, impulse_;  // per coupling, per point
+  std::vector<MesoDomainStatistics> statistics_;
+  double macro_seconds_ = 0.0;
+};
+
+}  // namespace solver

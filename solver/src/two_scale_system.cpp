@@ -1,0 +1,149 @@
+#include "solver/two_scale_system.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace solver {
+namespace {
+
+// The meso model's step scale: the domain's TSSFM, else *CONTROL_TWOSCALE's, else TSSFAC.
+double meso_scale(const Model& whole, const MesoDomainDefinition& d) {
+  if (d.time_step_scale > 0.0) return d.time_step_scale;
+  if (whole.two_scale.meso_time_step_scale > 0.0) return whole.two_scale.meso_time_step_scale;
+  return whole.time_step_scale;
+}
+
+}  // namespace
+
+TwoScaleSystem::TwoScaleSystem(const Model& whole)
+    : split_(split_two_scale(whole)), control_(whole.two_scale), macro_(split_.macro.model) {
+  for (std::size_t d = 0; d < split_.meso.size(); ++d)
+    split_.meso[d].model.time_step_scale = meso_scale(whole, whole.meso_domains[d]);
+  meso_.reserve(split_.meso.size());  // no reallocation: the run loop keeps references
+  for (const DomainModel& m : split_.meso) meso_.emplace_back(m.model);
+  for (const MesoDomainDefinition& d : whole.meso_domains) statistics_.push_back({d.id, 0, 0, 0, 0.0, 0.0});
+  // Each meso domain's driven nodes: the points of all its couplings, in coupling order.
+  std::vector<std::vector<int>> driven(meso_.size());
+  for (const ShellCouplingDefinition& definition : whole.shell_couplings) {
+    couplings_.emplace_back(definition, split_);
+    const ShellCoupling& c = couplings_.back();
+    for (int node : c.meso_nodes()) {
+      std::vector<int>& list = driven[static_cast<std::size_t>(c.domain())];
+      if (std::find(list.begin(), list.end(), node) != list.end())
+        throw CouplingSetupError("*TWOSCALE_COUPLING_SHELL " + std::to_string(c.id()) + ": node " +
+                                 std::to_string(split_.meso[static_cast<std::size_t>(c.domain())].model.node_id[static_cast<std::size_t>(node)]) +
+                                 " is a point of two couplings");
+      list.push_back(node);
+    }
+    velocity_.emplace_back(c.points().size(), Vec3::Zero());
+    impulse_.emplace_back(c.points().size(), Vec3::Zero());
+  }
+  for (std::size_t d = 0; d < meso_.size(); ++d) {
+    const Model& m = split_.meso[d].model;
+    for (int node : driven[d]) {
+      const auto n = static_cast<std::size_t>(node);
+      const std::string name = "node " + std::to_string(m.node_id[n]);
+      if (meso_[d].particles().particle_of(n) >= 0)
+        throw CouplingSetupError(name + " of meso domain " + std::to_string(statistics_[d].id) +
+                                 " is an SPG particle: coupling points must be nodes of hexahedra");
+      for (const RigidBodyDefinition& body : m.rigid_bodies)
+        if (std::binary_search(body.nodes.begin(), body.nodes.end(), node))
+          throw CouplingSetupError(name + " of meso domain " + std::to_string(statistics_[d].id) + " belongs to a rigid body");
+    }
+    const std::vector<double> masses = meso_[d].drive_nodes(driven[d]);
+    std::size_t at = 0;
+    for (const ShellCoupling& c : couplings_) {
+      if (static_cast<std::size_t>(c.domain()) != d) continue;
+      c.move_mass(std::span<const double>(masses).subspan(at, c.points().size()), macro_);
+      at += c.points().size();
+    }
+  }
+}
+
+double TwoScaleSystem::stable_time_step(int* controlling) {
+  double dt = macro_.stable_time_step(controlling);
+  for (Domain& m : meso_) {
+    const double meso = m.stable_time_step();
+    const int ratio = control_.fixed_substeps > 0 ? control_.fixed_substeps : control_.most_substeps;
+    if (ratio * meso < dt) {
+      dt = ratio * meso;
+      if (controlling) *controlling = -1;
+    }
+  }
+  return dt;
+}
+
+std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  if (auto failure = macro_.step(dt)) return failure;
+  macro_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+  // The window [t^n, t^{n+1}]: the macro domain is at its end; the meso domains catch up.
+  const double t_end = macro_.time();
+  for (std::size_t d = 0; d < meso_.size(); ++d) {
+    const auto window_start = Clock::now();
+    Domain& meso = meso_[d];
+    std::vector<Vec3> velocities;
+    for (std::size_t c = 0; c < couplings_.size(); ++c) {
+      if (static_cast<std::size_t>(couplings_[c].domain()) != d) continue;
+      couplings_[c].drive(macro_, dt, meso.positions(), velocity_[c]);
+      velocities.insert(velocities.end(), velocity_[c].begin(), velocity_[c].end());
+      std::fill(impulse_[c].begin(), impulse_[c].end(), Vec3::Zero());
+    }
+    meso.set_driven_velocities(velocities);
+    int substeps = 0;
+    while (meso.time() < t_end - 1e-12 * dt) {
+      const double remaining = t_end - meso.time();
+      // Equal substeps to the window's end: as many as the stable step asks (or NSFIX).
+      const int left = control_.fixed_substeps > 0
+                           ? control_.fixed_substeps - substeps
+                           : std::max(1, static_cast<int>(std::ceil(remaining / meso.stable_time_step() * (1.0 - 1e-12))));
+      const double sub = left > 1 ? remaining / left : remaining;
+      if (auto failure = meso.step(sub))
+        return NumericalFailure{"meso domain " + std::to_string(statistics_[d].id) + ": " + failure->message};
+      ++substeps;
+      std::size_t at = 0;
+      for (std::size_t c = 0; c < couplings_.size(); ++c) {
+        if (static_cast<std::size_t>(couplings_[c].domain()) != d) continue;
+        for (Vec3& j : impulse_[c]) j += meso.driven_impulses()[at++];
+      }
+      statistics_[d].last_step = sub;
+    }
+    MesoDomainStatistics& s = statistics_[d];
+    s.substeps += substeps;
+    s.largest_ratio = std::max(s.largest_ratio, substeps);
+    s.smallest_ratio = s.smallest_ratio == 0 ? substeps : std::min(s.smallest_ratio, substeps);
+    s.seconds += std::chrono::duration<double>(Clock::now() - window_start).count();
+  }
+  for (std::size_t c = 0; c < couplings_.size(); ++c) couplings_[c].gather(impulse_[c], macro_);
+  return std::nullopt;
+}
+
+GlobalState TwoScaleSystem::global() const {
+  GlobalState g = macro_.global();
+  for (const Domain& m : meso_) {
+    const GlobalState& s = m.global();
+    g.kinetic += s.kinetic, g.internal += s.internal, g.hourglass += s.hourglass, g.contact += s.contact;
+    g.external_work += s.external_work;
+    g.momentum += s.momentum, g.angular_momentum += s.angular_momentum;
+  }
+  return g;
+}
+
+const Vec3& TwoScaleSystem::position(int whole_node) const {
+  const auto n = static_cast<std::size_t>(whole_node);
+  const int d = split_.domain_of_node[n];
+  const auto local = static_cast<std::size_t>(split_.local_node[n]);
+  return d < 0 ? macro_.positions()[local] : meso_[static_cast<std::size_t>(d)].positions()[local];
+}
+
+const Vec3& TwoScaleSystem::velocity(int whole_node) const {
+  const auto n = static_cast<std::size_t>(whole_node);
+  const int d = split_.domain_of_node[n];
+  const auto local = static_cast<std::size_t>(split_.local_node[n]);
+  return d < 0 ? macro_.velocities()[local] : meso_[static_cast<std::size_t>(d)].velocities()[local];
+}
+
+}  // namespace solver
