@@ -129,6 +129,7 @@ std::vector<double> Domain::drive_nodes(std::vector<int> nodes) {
   driven_velocity_.resize(driven_.size());
   for (std::size_t k = 0; k < driven_.size(); ++k) driven_velocity_[k] = v_[static_cast<std::size_t>(driven_[k])];
   driven_impulse_.assign(driven_.size(), Vec3::Zero());
+  driven_force_.assign(driven_.size(), Vec3::Zero());
   return masses;
 }
 
@@ -486,7 +487,8 @@ void Domain::apply_constraints(double t_half, double t_next, double dt_average, 
   }
 }
 
-std::optional<NumericalFailure> Domain::step(double dt) {
+std::optional<NumericalFailure> Domain::prepare() {
+  if (prepared_cycle_ == cycle_) return std::nullopt;
   std::optional<NumericalFailure> failure;
   global_.time = time_;
   // Internal forces at x^n from the velocities of the last half step.
@@ -495,17 +497,24 @@ std::optional<NumericalFailure> Domain::step(double dt) {
   const auto t1 = std::chrono::steady_clock::now();
   element_seconds_ += std::chrono::duration<double>(t1 - t0).count();
   if (failure) return failure;
-  const double dt_average = cycle_ == 0 ? 0.5 * dt : 0.5 * (dt_previous_ + dt);
   if (!contacts_.empty()) {
     std::fill(contact_force_.begin(), contact_force_.end(), Vec3::Zero());
     // The penalty follows the stable step, not a last step cut short to meet the end time.
-    const double stiffness_step = stable_step_ > 0.0 ? stable_step_ : dt;
+    const double stiffness_step = stable_step_ > 0.0 ? stable_step_ : stable_time_step();
     for (ShellContact& contact : contacts_) contact.add_forces(time_, x_, v_, mass_, stiffness_step, contact_force_);
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(static_cast<std::ptrdiff_t>(x_.size())))
     for (std::ptrdiff_t n = 0; n < static_cast<std::ptrdiff_t>(x_.size()); ++n)
       force_[static_cast<std::size_t>(n)] -= contact_force_[static_cast<std::size_t>(n)];  // force_ holds internal forces
     contact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
+  for (std::size_t k = 0; k < driven_.size(); ++k) driven_force_[k] = -force_[static_cast<std::size_t>(driven_[k])];
+  prepared_cycle_ = cycle_;
+  return std::nullopt;
+}
+
+std::optional<NumericalFailure> Domain::step(double dt) {
+  if (auto failure = prepare()) return failure;
+  const double dt_average = cycle_ == 0 ? 0.5 * dt : 0.5 * (dt_previous_ + dt);
   const std::vector<Vec3>& v_old = v_old_;  // buffers reused from step to step: no allocation
   const std::vector<Vec3>& w_old = w_old_;
   const auto n_nodes = static_cast<std::ptrdiff_t>(x_.size());

@@ -206,6 +206,26 @@ ShellCoupling::ShellCoupling(const ShellCouplingDefinition& definition, const Tw
   }
   previous_offset_ = offset_;
   last_thickness_ = host_thickness_;
+  // Each point's stiffness from the hexahedra around it.
+  std::vector<int> point_of_node(meso.n_nodes(), -1);
+  for (std::size_t k = 0; k < points_.size(); ++k) point_of_node[static_cast<std::size_t>(points_[k].node)] = static_cast<int>(k);
+  point_stiffness_.assign(points_.size(), 0.0);
+  for (std::size_t e = 0; e < meso.n_solids(); ++e) {
+    const Part& part = meso.parts[static_cast<std::size_t>(meso.solid_part[e])];
+    if (part.spg_section >= 0 || meso.material_rigid[static_cast<std::size_t>(part.material)]) continue;
+    std::array<Vec3, 8> x;
+    for (std::size_t c = 0; c < 8; ++c) x[c] = meso.position[static_cast<std::size_t>(meso.solid_nodes[e][c])];
+    const Material& material = meso.materials[static_cast<std::size_t>(part.material)];
+    const double step = hex_time_step(x, material_law(material)), mass = density(material) * hex_volume(x);
+    for (int n : meso.solid_nodes[e])
+      if (const int k = point_of_node[static_cast<std::size_t>(n)]; k >= 0)
+        point_stiffness_[static_cast<std::size_t>(k)] += mass / 8.0 * 4.0 / (step * step);
+  }
+}
+
+void ShellCoupling::add_host_stiffness(std::vector<double>& stiffness) const {
+  for (std::size_t k = 0; k < points_.size(); ++k)
+    for (std::size_t a = 0; a < 4; ++a) stiffness[static_cast<std::size_t>(host_nodes_[k][a])] += points_[k].weight[a] * point_stiffness_[k];
 }
 
 std::vector<int> ShellCoupling::meso_nodes() const {
@@ -254,9 +274,7 @@ void ShellCoupling::drive(const Domain& macro, double window, std::span<const Ve
 
 void ShellCoupling::gather(std::span<const Vec3> point_impulse, Domain& macro) const {
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    // The offset over the window: its mean, the arm the impulse acted on.
-    const Vec3 arm = 0.5 * (offset_[k] + previous_offset_[k]);
-    const Vec3 moment = offsets_ ? Vec3(arm.cross(point_impulse[k])) : Vec3::Zero();
+    const Vec3 moment = offsets_ ? Vec3(offset_[k].cross(point_impulse[k])) : Vec3::Zero();
     for (std::size_t a = 0; a < 4; ++a) macro.add_impulse(host_nodes_[k][a], points_[k].weight[a] * point_impulse[k], points_[k].weight[a] * moment);
   }
 }

@@ -39,6 +39,7 @@ TwoScaleSystem::TwoScaleSystem(const Model& whole)
     }
     velocity_.emplace_back(c.points().size(), Vec3::Zero());
     impulse_.emplace_back(c.points().size(), Vec3::Zero());
+    bank_.emplace_back(c.points().size(), Vec3::Zero());
   }
   for (std::size_t d = 0; d < meso_.size(); ++d) {
     const Model& m = split_.meso[d].model;
@@ -60,10 +61,21 @@ TwoScaleSystem::TwoScaleSystem(const Model& whole)
       at += c.points().size();
     }
   }
+  // The host nodes carry the meso stiffness of their points with their own mass (the points'
+  // included): a frequency the macro step must resolve, 2 sqrt(M_a / K_a).
+  std::vector<double> stiffness(split_.macro.model.n_nodes(), 0.0);
+  for (const ShellCoupling& c : couplings_) c.add_host_stiffness(stiffness);
+  for (std::size_t n = 0; n < stiffness.size(); ++n)
+    if (stiffness[n] > 0.0) coupling_step_ = std::min(coupling_step_, 2.0 * std::sqrt(macro_.masses()[n] / stiffness[n]));
 }
 
 double TwoScaleSystem::stable_time_step(int* controlling) {
   double dt = macro_.stable_time_step(controlling);
+  // The shells' and the coupling's frequencies add at a host node (their squares do).
+  if (coupling_step_ < std::numeric_limits<double>::infinity()) {
+    const double coupling = split_.macro.model.time_step_scale * coupling_step_;
+    dt = 1.0 / std::sqrt(1.0 / (dt * dt) + 1.0 / (coupling * coupling));
+  }
   for (Domain& m : meso_) {
     const double meso = m.stable_time_step();
     const int ratio = control_.fixed_substeps > 0 ? control_.fixed_substeps : control_.most_substeps;
@@ -77,9 +89,33 @@ double TwoScaleSystem::stable_time_step(int* controlling) {
 
 std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
   using Clock = std::chrono::steady_clock;
+  // The exchange at t^n: the meso domains' forces on their coupling points now (each domain is
+  // at t^n, its forces computed once for the cycle), times the macro step's velocity-update
+  // interval, plus what is in the bank: the difference between the impulses the meso domains
+  // actually put on the points over the last window and what the macro domain was given for
+  // it. Synchronous forces keep the exchange a central difference (a lagged one would feed
+  // energy in at every step); the bank keeps the momentum exact.
+  const double dt_average = macro_.cycle() == 0 ? 0.5 * dt : 0.5 * (macro_dt_previous_ + dt);
+  for (std::size_t d = 0; d < meso_.size(); ++d)
+    if (auto failure = meso_[d].prepare())
+      return NumericalFailure{"meso domain " + std::to_string(statistics_[d].id) + ": " + failure->message};
+  {
+    std::vector<std::size_t> at(meso_.size(), 0);
+    for (std::size_t c = 0; c < couplings_.size(); ++c) {
+      const auto d = static_cast<std::size_t>(couplings_[c].domain());
+      const std::vector<Vec3>& forces = meso_[d].driven_forces();
+      for (std::size_t k = 0; k < couplings_[c].points().size(); ++k) {
+        const Vec3 now = dt_average * forces[at[d]++];
+        impulse_[c][k] = now + bank_[c][k];
+        bank_[c][k] = -now;
+      }
+      couplings_[c].gather(impulse_[c], macro_);
+    }
+  }
   const auto start = Clock::now();
   if (auto failure = macro_.step(dt)) return failure;
   macro_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+  macro_dt_previous_ = dt;
   // The window [t^n, t^{n+1}]: the macro domain is at its end; the meso domains catch up.
   const double t_end = macro_.time();
   for (std::size_t d = 0; d < meso_.size(); ++d) {
@@ -90,7 +126,6 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
       if (static_cast<std::size_t>(couplings_[c].domain()) != d) continue;
       couplings_[c].drive(macro_, dt, meso.positions(), velocity_[c]);
       velocities.insert(velocities.end(), velocity_[c].begin(), velocity_[c].end());
-      std::fill(impulse_[c].begin(), impulse_[c].end(), Vec3::Zero());
     }
     meso.set_driven_velocities(velocities);
     int substeps = 0;
@@ -107,7 +142,7 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
       std::size_t at = 0;
       for (std::size_t c = 0; c < couplings_.size(); ++c) {
         if (static_cast<std::size_t>(couplings_[c].domain()) != d) continue;
-        for (Vec3& j : impulse_[c]) j += meso.driven_impulses()[at++];
+        for (Vec3& b : bank_[c]) b += meso.driven_impulses()[at++];
       }
       statistics_[d].last_step = sub;
     }
@@ -117,7 +152,6 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
     s.smallest_ratio = s.smallest_ratio == 0 ? substeps : std::min(s.smallest_ratio, substeps);
     s.seconds += std::chrono::duration<double>(Clock::now() - window_start).count();
   }
-  for (std::size_t c = 0; c < couplings_.size(); ++c) couplings_[c].gather(impulse_[c], macro_);
   return std::nullopt;
 }
 
@@ -130,6 +164,13 @@ GlobalState TwoScaleSystem::global() const {
     g.momentum += s.momentum, g.angular_momentum += s.angular_momentum;
   }
   return g;
+}
+
+Vec3 TwoScaleSystem::impulse_in_transit() const {
+  Vec3 sum = Vec3::Zero();
+  for (const std::vector<Vec3>& owed : bank_)
+    for (const Vec3& b : owed) sum += b;
+  return sum;
 }
 
 const Vec3& TwoScaleSystem::position(int whole_node) const {

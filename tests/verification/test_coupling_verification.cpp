@@ -21,13 +21,13 @@
 
 #include "solver/two_scale_system.hpp"
 #include "../support/deck_text.hpp"
-#include "../support/fixed_random.hpp"
 
 using namespace solver;
 
 namespace {
 
 using test_support::build;
+using test_support::efield;
 using test_support::field;
 using test_support::ifield;
 
@@ -38,10 +38,11 @@ struct Assembly {
   int plate_cells = 6;               // per side
   double cell = 2.0, thickness = 1.0;  // the plate: 12 x 12 mm, mid-surface z = 0
   int block_cells = 10, block_layers = 2;
-  double h = 0.5;                    // the block: 5 x 5 x 1 mm from (3.3, 3.3, -0.5)
+  double h = 0.5, hz = 0.5;          // the block: 5 x 5 x 1 mm from (3.3, 3.3, -0.5)
   Vec3 corner{3.3, 3.3, -0.5};
   double end_time = 0.01;
   int fixed_substeps = 0;            // NSFIX
+  bool turning_offsets = true;       // IROT
   // Initial velocity and angular velocity of a node at x (both scales).
   std::function<Vec3(const Vec3&)> velocity = [](const Vec3&) { return Vec3::Zero(); };
   std::function<Vec3(const Vec3&)> spin = [](const Vec3&) { return Vec3::Zero(); };
@@ -50,7 +51,7 @@ struct Assembly {
   [[nodiscard]] int plate_node(int i, int j) const { return j * (plate_cells + 1) + i + 1; }
   [[nodiscard]] Vec3 plate_x(int i, int j) const { return {i * cell, j * cell, 0.0}; }
   [[nodiscard]] int block_node(int i, int j, int k) const { return 10001 + (k * (block_cells + 1) + j) * (block_cells + 1) + i; }
-  [[nodiscard]] Vec3 block_x(int i, int j, int k) const { return corner + Vec3(i * h, j * h, k * h); }
+  [[nodiscard]] Vec3 block_x(int i, int j, int k) const { return corner + Vec3(i * h, j * h, k * hz); }
 
   [[nodiscard]] std::string deck() const {
     std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(end_time) + "\n";
@@ -61,7 +62,7 @@ struct Assembly {
     auto node = [&](int id, const Vec3& x) {
       d += ifield(id, 8) + field(x.x(), 16) + field(x.y(), 16) + field(x.z(), 16) + "\n";
       const Vec3 v = velocity(x), w = spin(x);
-      velocities += ifield(id) + field(v.x()) + field(v.y()) + field(v.z()) + field(w.x()) + field(w.y()) + field(w.z()) + "\n";
+      velocities += ifield(id) + efield(v.x()) + efield(v.y()) + efield(v.z()) + efield(w.x()) + efield(w.y()) + efield(w.z()) + "\n";
     };
     for (int j = 0; j <= plate_cells; ++j)
       for (int i = 0; i <= plate_cells; ++i) node(plate_node(i, j), plate_x(i, j));
@@ -93,7 +94,7 @@ struct Assembly {
     d += "*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
     d += "*SET_PART_LIST\n" + ifield(1) + "\n" + ifield(1) + "\n*SET_PART_LIST\n" + ifield(2) + "\n" + ifield(2) + "\n";
     d += "*TWOSCALE_MESO_DOMAIN\n" + ifield(1) + ifield(2) + "\n";
-    d += "*TWOSCALE_COUPLING_SHELL\n" + ifield(1) + ifield(1) + ifield(1) + ifield(0) + "\n";
+    d += "*TWOSCALE_COUPLING_SHELL\n" + ifield(1) + ifield(1) + ifield(1) + ifield(0) + field(0.0) + ifield(turning_offsets) + "\n";
     d += loads + "*END\n";
     return d;
   }
@@ -171,4 +172,100 @@ TEST(ShellCoupling, MembraneStretchGivesTheShellStressInEveryHexahedron) {
   // rim following the thickness, sigma_zz rings at rho c dv, 1e-3 of sigma.)
   EXPECT_LT(worst, 1e-5) << "largest relative deviation of a hexahedron's stress from " << expected << " MPa";
   std::printf("[ membrane ] sigma expected %.3f MPa, worst hexahedron deviation %.2e\n", expected, worst);
+}
+
+// The whole assembly turning about an in-plane axis through the plate's centre at 0.1 rad/ms for
+// 1 ms (0.1 rad). What a rigid rotation may leave: the centrifugal stress rho w^2 L^2 = 6e-3 MPa,
+// and the central difference's own error, each step moving the nodes on the tangent and
+// stretching the body by (w dt)^2 / 2, at most E n (w dt)^2 / 2 after n steps. And the block must
+// turn with the plate: its nodes no farther from where the rotation carries them than the
+// plate's own nodes are (the scheme's phase error, 1.6e-4 mm here). With fixed offsets
+// (IROT = 0) the block keeps its orientation: its top and bottom are off by at least
+// zeta theta = 0.05 mm (the second run shows it).
+struct RotationResult {
+  double stress = 0.0;         // largest stress component, both scales
+  double stress_bound = 0.0;   // E n (w dt)^2 / 2
+  double off = 0.0;            // largest distance of a block node from its rotated place
+  double plate_off = 0.0;      // the same for the plate's nodes
+};
+
+RotationResult rotate_assembly(bool turning_offsets) {
+  const Vec3 omega(0.1, 0.0, 0.0), centre(6.0, 6.0, 0.0);
+  Assembly a;
+  a.end_time = 1.0;
+  a.turning_offsets = turning_offsets;
+  a.velocity = [&](const Vec3& x) { return Vec3(omega.cross(x - centre)); };
+  a.spin = [&](const Vec3&) { return omega; };
+  const Model model = build(a.deck());
+  TwoScaleSystem system(model);
+  RotationResult r;
+  double drift = 0.0;  // sum of (w dt)^2 / 2 over the steps
+  if (!run_to_end(system, a.end_time, [&] {
+        const double turn = omega.norm() * system.macro().global().dt;
+        drift += 0.5 * turn * turn;
+      }))
+    return r;
+  for (const HexState& s : system.meso()[0].solid_states())
+    for (double c : s.point.stress) r.stress = std::max(r.stress, std::fabs(c));
+  for (const ShellElementState& s : system.macro().element_states())
+    for (const ShellPointState& p : s.points)
+      for (double c : p.stress) r.stress = std::max(r.stress, std::fabs(c));
+  r.stress_bound = E * drift;
+  const Eigen::AngleAxisd turn(omega.norm() * system.time(), omega.normalized());
+  const Model& block = system.split().meso[0].model;
+  for (std::size_t n = 0; n < block.n_nodes(); ++n)
+    r.off = std::max(r.off, (system.meso()[0].positions()[n] - (centre + turn * (block.position[n] - centre))).norm());
+  const Model& plate = system.split().macro.model;
+  for (std::size_t n = 0; n < plate.n_nodes(); ++n)
+    r.plate_off = std::max(r.plate_off, (system.macro().positions()[n] - (centre + turn * (plate.position[n] - centre))).norm());
+  return r;
+}
+
+TEST(ShellCoupling, RigidRotationStrainsNothing) {
+  const RotationResult turning = rotate_assembly(true);
+  std::printf("[ rotation ] largest stress component %.3f MPa (bound %.3f), block nodes off their place by %.2e mm, "
+              "plate nodes by %.2e mm\n", turning.stress, turning.stress_bound, turning.off, turning.plate_off);
+  EXPECT_LT(turning.stress, turning.stress_bound);
+  EXPECT_LT(turning.off, 2.0 * turning.plate_off);
+  const RotationResult fixed = rotate_assembly(false);
+  std::printf("[ rotation ] with fixed offsets (IROT = 0): block nodes off by %.3f mm\n", fixed.off);
+  EXPECT_GT(fixed.off, 0.5 * 0.1);
+}
+
+// A free-flying assembly, 2,000 macro steps: a drift of 1 mm/ms, a spin about the normal and
+// the plate's first bending mode (1 mm/ms at the centre, the block moving with it), no support.
+// The linear momentum of the macro domain (with the points' mass), the meso domain (without it)
+// and the impulse in transit between them is kept to round-off. The energy is not exactly kept:
+// the exchange puts the window's impulse difference a step ahead, which damps the interface
+// (first order in the macro step); the test prints it and bounds it.
+TEST(ShellCoupling, FreeFlyingAssemblyKeepsItsMomentum) {
+  Assembly a;
+  const double k = M_PI / 12.0;
+  a.velocity = [&](const Vec3& x) {
+    return Vec3(1.0 - 0.1 * (x.y() - 6.0), 0.1 * (x.x() - 6.0), std::sin(k * x.x()) * std::sin(k * x.y()));
+  };
+  a.spin = [&](const Vec3& x) {
+    return x.z() == 0.0 ? Vec3(k * std::sin(k * x.x()) * std::cos(k * x.y()), -k * std::cos(k * x.x()) * std::sin(k * x.y()), 0.1)
+                        : Vec3::Zero();
+  };
+  const Model model = build(a.deck());
+  TwoScaleSystem system(model);
+  auto momentum = [&] {
+    Vec3 p = system.impulse_in_transit();
+    for (const Domain* d : {&system.macro(), &system.meso()[0]})
+      for (std::size_t n = 0; n < d->velocities().size(); ++n) p += d->masses()[n] * d->velocities()[n];
+    return p;
+  };
+  const Vec3 start = momentum();
+  double initial_energy = -1.0, worst_energy = 0.0, worst_momentum = 0.0;
+  for (int step = 0; step < 2000; ++step) {
+    if (auto failure = system.step(system.stable_time_step())) FAIL() << failure->message;
+    worst_momentum = std::max(worst_momentum, (momentum() - start).norm() / start.norm());
+    const GlobalState g = system.global();
+    if (initial_energy < 0.0) initial_energy = g.kinetic + g.internal;
+    worst_energy = std::max(worst_energy, std::fabs(g.kinetic + g.internal - initial_energy) / initial_energy);
+  }
+  std::printf("[ free flight ] momentum drift %.2e of |P|, energy drift %.2e of the initial energy\n", worst_momentum, worst_energy);
+  EXPECT_LT(worst_momentum, 1e-12);
+  EXPECT_LT(worst_energy, 0.01);  // measured 0.4 %, all of it the interface's work mismatch
 }

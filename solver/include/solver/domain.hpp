@@ -62,6 +62,10 @@ class Domain {
   /// inverts or a value stops being finite. Energies, momenta and reactions computed on the way
   /// describe the state at t (the start of the step); time() is t + dt afterwards.
   std::optional<NumericalFailure> step(double dt);
+  /// The first half of step(): the forces at the current positions (element stresses advanced
+  /// with the last half step's velocities), once per cycle; step() then uses them. Lets another
+  /// domain read the forces at a synchronisation point (driven_forces()) before this domain moves.
+  std::optional<NumericalFailure> prepare();
 
   /// Totals at the start of the last step (see step()).
   [[nodiscard]] const GlobalState& global() const { return global_; }
@@ -92,6 +96,8 @@ class Domain {
   /// After a step: per driven node, the impulse (force x time) this domain put on it in the
   /// step's velocity update, f dt_average with f the net force of its elements at the node.
   [[nodiscard]] const std::vector<Vec3>& driven_impulses() const { return driven_impulse_; }
+  /// After prepare(): per driven node, the net force of this domain's elements on it now.
+  [[nodiscard]] const std::vector<Vec3>& driven_forces() const { return driven_force_; }
   /// Macro side, at set-up: mass and rotary inertia moved here from coupling points.
   void add_nodal_mass(int node, double mass, double inertia);
   /// Before a step: an impulse and a moment impulse for the next velocity update at `node` (the
@@ -143,7 +149,8 @@ class Domain {
   std::vector<Vec3> x_previous_, v_old_, w_old_;
   std::vector<Vec3> rotation_increment_;  // w^{n-1/2} dt of the last step, for external work of moments
   std::vector<int> driven_;                // coupling points this domain does not move itself
-  std::vector<Vec3> driven_velocity_, driven_impulse_;
+  std::vector<Vec3> driven_velocity_, driven_impulse_, driven_force_;
+  std::int64_t prepared_cycle_ = -1;       // the cycle whose forces prepare() computed
   std::vector<int> impulse_node_;          // where add_impulse() put something for the next step
   std::vector<Vec3> impulse_, moment_impulse_;  // per node, for the next step
   std::vector<unsigned char> has_impulse_;      // per node: listed in impulse_node_

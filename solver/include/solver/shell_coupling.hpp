@@ -58,6 +58,12 @@ class ShellCoupling {
   /// The points' nodes in the meso model, in points() order (for Domain::drive_nodes).
   [[nodiscard]] std::vector<int> meso_nodes() const;
 
+  /// The stiffness the points bring to their host nodes (a Gershgorin bound, force per length):
+  /// each point's k_p = sum over its hexahedra of (m_e / 8) (2 / dt_e)^2, the stiffness that makes
+  /// a node of the element critical at the element's step, spread as N_a k_p. Added to
+  /// `stiffness`, per node of the macro model.
+  void add_host_stiffness(std::vector<double>& stiffness) const;
+
   /// At set-up: moves the points' masses (`point_mass`, in points() order, as drive_nodes
   /// returned them) to the host nodes of `macro`, with the rotary inertia of their offsets.
   void move_mass(std::span<const double> point_mass, Domain& macro) const;
@@ -80,6 +86,7 @@ class ShellCoupling {
   std::vector<std::array<int, 4>> host_nodes_;  // per point: its host's nodes in the macro model
   std::vector<double> host_thickness_;          // per point: its host's thickness at set-up
   std::vector<CouplingPoint> points_;
+  std::vector<double> point_stiffness_;         // per point: k_p
   std::vector<Vec3> offset_, previous_offset_;   // per point: d_p at the window's end and start
   std::vector<double> last_thickness_;           // per point: its host's thickness at the last window's start
   double last_window_ = 0.0;

@@ -2,14 +2,19 @@
 // The two-scale model advanced in one process (paper Fig. 4): the macro domain takes its step;
 // then each meso domain takes as many substeps as its own stable step needs to reach the same
 // time exactly, its coupling points driven by their host shells, and accumulates the impulses it
-// put on them (the paper's coupling momentum P_c and its moment); they enter the macro domain's
-// next velocity update. Momentum is kept exactly, the impulse being in transit for one macro step;
-// the one-step lag at the interface is what the energy balance shows of the coupling.
+// put on them (the paper's coupling momentum P_c and its moment). The macro domain's velocity
+// update at each synchronisation point takes the meso domains' forces on the points at that
+// instant (a central difference across the scales: with one substep per step the scheme is the
+// single-domain one) plus the difference between the window's accumulated impulses and what it
+// was given for them, so that momentum is kept exactly. Sending the accumulated impulse alone, a
+// window late, would act as negative damping at the interface (measured: the assembly of the
+// coupling tests blows up within 300 steps).
 //
 // Ownership: the system owns the split models, the domains and the couplings; it borrows
 // nothing from the whole model after construction.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -37,7 +42,8 @@ class TwoScaleSystem {
   TwoScaleSystem(const TwoScaleSystem&) = delete;  // the domains hold references into split_
   TwoScaleSystem& operator=(const TwoScaleSystem&) = delete;
 
-  /// The macro step: the macro domain's stable step, at most NSMAX (or exactly NSFIX) times the
+  /// The macro step: the macro domain's stable step, combined with the step the coupling
+  /// points' stiffness asks of their host nodes, at most NSMAX (or exactly NSFIX) times the
   /// smallest meso domain's stable step. `controlling` as Domain::stable_time_step, of the macro
   /// model; -1 when a meso domain's step limits it.
   double stable_time_step(int* controlling = nullptr);
@@ -57,6 +63,9 @@ class TwoScaleSystem {
   [[nodiscard]] const std::vector<ShellCoupling>& couplings() const { return couplings_; }
   [[nodiscard]] const std::vector<MesoDomainStatistics>& statistics() const { return statistics_; }
   [[nodiscard]] double macro_seconds() const { return macro_seconds_; }
+  /// The impulse the meso domains put on the coupling points that the macro domain has not been
+  /// given yet (negative where it was given ahead): part of the momentum between two steps.
+  [[nodiscard]] Vec3 impulse_in_transit() const;
   /// Position and velocity of a node of the whole model, wherever it lives.
   [[nodiscard]] const Vec3& position(int whole_node) const;
   [[nodiscard]] const Vec3& velocity(int whole_node) const;
@@ -67,7 +76,10 @@ class TwoScaleSystem {
   Domain macro_;
   std::vector<Domain> meso_;
   std::vector<ShellCoupling> couplings_;
-  std::vector<std::vector<Vec3>> velocity_, impulse_;  // per coupling, per point
+  std::vector<std::vector<Vec3>> velocity_, impulse_;  // per coupling, per point: driven velocity, impulse given
+  std::vector<std::vector<Vec3>> bank_;  // per coupling, per point: impulse the meso put on it, less what the macro got
+  double macro_dt_previous_ = 0.0;
+  double coupling_step_ = std::numeric_limits<double>::infinity();  // the host nodes' step with the points' stiffness (no TSSFAC)
   std::vector<MesoDomainStatistics> statistics_;
   double macro_seconds_ = 0.0;
 };
