@@ -117,6 +117,20 @@ std::string plate_driven(const Assembly& a, const std::function<Vec3(const Vec3&
   return d;
 }
 
+// Every plate node moving with the velocity v(x) and turning with w(x) (all six components
+// prescribed, a constant curve scaled per node).
+std::string plate_moved(const Assembly& a, const std::function<Vec3(const Vec3&)>& v, const std::function<Vec3(const Vec3&)>& w) {
+  std::string d = "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(1.0, 20) + "\n" + field(1.0, 20) + field(1.0, 20) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_NODE\n";
+  for (int j = 0; j <= a.plate_cells; ++j)
+    for (int i = 0; i <= a.plate_cells; ++i)
+      for (int c = 0; c < 6; ++c) {
+        const Vec3 x = a.plate_x(i, j);
+        d += ifield(a.plate_node(i, j)) + ifield(c < 3 ? c + 1 : c + 2) + ifield(0) + ifield(1) + efield(c < 3 ? v(x)[c] : w(x)[c - 3]) + "\n";
+      }
+  return d;
+}
+
 // Runs the system to the deck's end time; a numerical failure fails the test.
 bool run_to_end(TwoScaleSystem& system, double end_time, const std::function<void()>& after_step = {}) {
   while (system.time() < end_time * (1 - 1e-12)) {
@@ -172,6 +186,53 @@ TEST(ShellCoupling, MembraneStretchGivesTheShellStressInEveryHexahedron) {
   // rim following the thickness, sigma_zz rings at rho c dv, 1e-3 of sigma.)
   EXPECT_LT(worst, 1e-5) << "largest relative deviation of a hexahedron's stress from " << expected << " MPa";
   std::printf("[ membrane ] sigma expected %.3f MPa, worst hexahedron deviation %.2e\n", expected, worst);
+}
+
+// Cylindrical bending of the plate at a curvature rate of 0.01 /mm/ms to 1e-3 /mm (every plate
+// node moved: w = kappa x^2 / 2 about the centre line x = 6, the fibres turned by -kappa x): the
+// shells carry sigma_xx = -E kappa z / (1 - nu^2), and the block, driven only at its rim, takes
+// the same slope through its four layers of hexahedra. Compared: each hexahedron's sigma_xx
+// against that slope at its centre's height, three cells (1.5 thicknesses) in from the rim. At
+// the rim the offsets follow the shells' mean thickness but not the Poisson thinning that
+// varies with z in bending, so the fibres there cannot thin: a boundary layer that decays over
+// about a thickness (measured 15 %, 4.6 %, 2.4 %, 1.5 %, 0.9 % of the surface stress at 0 to 4
+// cells in; the same with the rate ten times lower or higher, and with QM 0.1 to 0.001, so it
+// is neither dynamics nor hourglass control).
+TEST(ShellCoupling, PureBendingGivesTheShellSlopeThroughTheBlock) {
+  const double rate = 0.01, centre = 6.0;
+  Assembly a;
+  a.end_time = 0.1;
+  a.block_layers = 4, a.hz = 0.25;
+  a.velocity = [&](const Vec3& x) { const double s = x.x() - centre; return Vec3(-rate * s * x.z(), 0.0, 0.5 * rate * s * s); };
+  a.spin = [&](const Vec3& x) { return Vec3(0.0, -rate * (x.x() - centre), 0.0); };
+  a.loads = plate_moved(a, a.velocity, a.spin);
+  const Model model = build(a.deck());
+  TwoScaleSystem system(model);
+  ASSERT_TRUE(run_to_end(system, a.end_time));
+  const double slope = -E * rate * system.meso()[0].global().time / (1.0 - nu * nu);  // d sigma_xx / dz
+  // The shells' own slope, from their thickness points (zeta in [-1, 1] over t = 1).
+  const ThicknessPoints points = thickness_points(5, ThicknessRule::gauss);
+  const ShellElementState& shell = system.macro().element_states()[14];
+  double fit = 0.0, norm = 0.0;
+  for (std::size_t k = 0; k < points.zeta.size(); ++k) {
+    const double z = 0.5 * points.zeta[k];
+    fit += shell.points[k].stress[0] * z, norm += z * z;
+  }
+  const double shell_slope = fit / norm;
+  EXPECT_NEAR(shell_slope, -E * rate * system.macro().global().time / (1.0 - nu * nu), 1e-3 * std::fabs(slope));
+  double worst = 0.0;
+  const int inset = 3;  // cells from the rim
+  const auto& hexes = system.meso()[0].solid_states();
+  for (int k = 0; k < a.block_layers; ++k)
+    for (int j = inset; j < a.block_cells - inset; ++j)
+      for (int i = inset; i < a.block_cells - inset; ++i) {
+        const double z = a.corner.z() + (k + 0.5) * a.hz;
+        const double sigma = hexes[static_cast<std::size_t>((k * a.block_cells + j) * a.block_cells + i)].point.stress[0];
+        worst = std::max(worst, std::fabs(sigma - slope * z) / std::fabs(slope * 0.5));
+      }
+  std::printf("[ bending ] slope %.1f MPa/mm (shells %.1f), worst hexahedron deviation %.2e of the surface stress\n", slope,
+              shell_slope, worst);
+  EXPECT_LT(worst, 0.02);
 }
 
 // The whole assembly turning about an in-plane axis through the plate's centre at 0.1 rad/ms for
