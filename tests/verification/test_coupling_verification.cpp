@@ -330,3 +330,79 @@ TEST(ShellCoupling, FreeFlyingAssemblyKeepsItsMomentum) {
   EXPECT_LT(worst_momentum, 1e-12);
   EXPECT_LT(worst_energy, 0.01);  // measured 0.4 %, all of it the interface's work mismatch
 }
+
+// A 24 mm plate of 4 mm shells, held at one edge and pulled at the other (ramped to 1 mm/ms in
+// 2 microseconds), with a block of 0.25 mm hexahedra (20 x 20 x 4) in its middle: the meso step
+// is a twentieth of the shells'. Run with 1, 2, 5 and 10 substeps per macro step (NSFIX) to
+// 0.02 ms (the wave crosses the plate four times); the coupling's own bound caps the macro step
+// at about five meso steps here, so ratio 10 takes ten substeps of half the meso step. Measured
+// per run: the held edge's reaction history (the SPC reactions every macro step, compared on a
+// common time grid) and the energy ratio.
+struct SweepRun {
+  std::vector<double> time, reaction;
+  double worst_ratio = 0.0;  // largest |energy_ratio - 1| after the first microsecond
+  double macro_step = 0.0;  // the largest
+};
+
+SweepRun pulled_plate(int substeps) {
+  Assembly a;
+  a.plate_cells = 6, a.cell = 4.0;
+  a.block_cells = 20, a.block_layers = 4, a.h = 0.25, a.hz = 0.25;
+  a.corner = Vec3(9.3, 9.3, -0.5);
+  a.end_time = 0.02;
+  a.fixed_substeps = substeps;
+  std::string d = "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.002, 20) + field(1.0, 20) + "\n" +
+                  field(1.0, 20) + field(1.0, 20) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_NODE\n";
+  for (int j = 0; j <= a.plate_cells; ++j) d += ifield(a.plate_node(a.plate_cells, j)) + ifield(1) + ifield(0) + ifield(1) + field(1.0) + "\n";
+  d += "*BOUNDARY_SPC_NODE\n";
+  for (int j = 0; j <= a.plate_cells; ++j) d += ifield(a.plate_node(0, j)) + ifield(0) + ifield(1) + ifield(1) + ifield(1) + ifield(1) + ifield(1) + ifield(1) + "\n";
+  a.loads = d;
+  const Model model = build(a.deck());
+  TwoScaleSystem system(model);
+  SweepRun r;
+  double initial = -1.0;
+  run_to_end(system, a.end_time, [&] {
+    const GlobalState g = system.global();
+    if (initial < 0.0) initial = g.kinetic + g.internal;
+    const double ratio = (g.kinetic + g.internal + g.contact) / (initial + g.external_work);
+    if (g.time > 1e-3) r.worst_ratio = std::max(r.worst_ratio, std::fabs(ratio - 1.0));
+    r.time.push_back(g.time);
+    r.reaction.push_back(system.macro().reactions().back().force.x());
+    r.macro_step = std::max(r.macro_step, g.dt);
+  });
+  return r;
+}
+
+TEST(ShellCoupling, SubcycleRatiosConvergeToTheSingleStepAnswer) {
+  const SweepRun reference = pulled_plate(1);
+  double peak = 0.0;
+  for (double f : reference.reaction) peak = std::max(peak, std::fabs(f));
+  auto at = [](const SweepRun& run, double t) {  // linear in time between the run's samples
+    auto it = std::lower_bound(run.time.begin(), run.time.end(), t);
+    if (it == run.time.begin()) return run.reaction.front();
+    if (it == run.time.end()) return run.reaction.back();
+    const auto k = static_cast<std::size_t>(it - run.time.begin());
+    const double s = (t - run.time[k - 1]) / (run.time[k] - run.time[k - 1]);
+    return run.reaction[k - 1] + s * (run.reaction[k] - run.reaction[k - 1]);
+  };
+  std::printf("[ sweep ] ratio 1: macro step %.3g, energy ratio within %.2e of 1, peak reaction %.1f N\n", reference.macro_step,
+              reference.worst_ratio, peak);
+  EXPECT_LT(reference.worst_ratio, 0.01);
+  double previous = 0.0;
+  for (int substeps : {2, 5, 10}) {
+    const SweepRun run = pulled_plate(substeps);
+    double sum = 0.0, norm = 0.0;
+    for (double t = 2e-3; t <= 0.0199; t += 1e-4) {
+      const double d = at(run, t) - at(reference, t);
+      sum += d * d, norm += at(reference, t) * at(reference, t);
+    }
+    const double error = std::sqrt(sum / norm);
+    std::printf("[ sweep ] ratio %d: macro step %.3g, energy ratio within %.2e of 1, reaction history off by %.2e (L2)\n", substeps,
+                run.macro_step, run.worst_ratio, error);
+    EXPECT_LT(run.worst_ratio, 0.01);
+    EXPECT_LT(error, 0.01);      // the ratio-N answer is the ratio-1 answer to 1 %
+    EXPECT_GT(error, previous);  // and closer the fewer the substeps
+    previous = error;
+  }
+}
