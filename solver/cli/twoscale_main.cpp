@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
     case solver::RunStatus::output_failure:
       std::cerr << "error: " << result.message << '\n';
       return 1;
+    case solver::RunStatus::input_error:
+      std::cerr << deck_path << ": error: " << result.message << " (nothing was run)\n";
+      return kInputError;
   }
   return 1;
 }

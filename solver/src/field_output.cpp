@@ -61,6 +61,7 @@ void write_solid_points(hid_t group, const std::string& prefix, std::size_t coun
 
 struct FieldOutput::Impl {
   std::filesystem::path folder;
+  std::string name;  // of the two files: name.h5, name.xdmf
   const Model* model = nullptr;
   std::size_t n_particles = 0;
   hid_t file = -1;
@@ -73,7 +74,7 @@ struct FieldOutput::Impl {
       std::string dims = std::to_string(rows);
       if (columns > 1) dims.append(" ").append(std::to_string(columns));
       std::string out = "<DataItem Format=\"HDF\" NumberType=\"";
-      out.append(type).append("\" Precision=\"8\" Dimensions=\"").append(dims).append("\">fields.h5:").append(path);
+      out.append(type).append("\" Precision=\"8\" Dimensions=\"").append(dims).append("\">").append(name).append(".h5:").append(path);
       return out.append("</DataItem>");
     };
     // One temporal collection per element family (ParaView shows each as a block), sharing the
@@ -138,7 +139,7 @@ struct FieldOutput::Impl {
                  attribute("failed", "Cell", frame + "/particle_failed", e, 1, "Int");
                });
     x += " </Domain>\n</Xdmf>\n";
-    const auto target = folder / "fields.xdmf", temporary = folder / ".fields.xdmf.tmp";
+    const auto target = folder / (name + ".xdmf"), temporary = folder / ("." + name + ".xdmf.tmp");
     {
       std::ofstream out(temporary);
       out << x;
@@ -148,13 +149,14 @@ struct FieldOutput::Impl {
   }
 };
 
-FieldOutput::FieldOutput(const std::string& folder, const Model& model, const SpgParticles& particles)
+FieldOutput::FieldOutput(const std::string& folder, const Model& model, const SpgParticles& particles, const std::string& name)
     : impl_(std::make_unique<Impl>()) {
   impl_->folder = folder;
+  impl_->name = name;
   impl_->model = &model;
   impl_->n_particles = particles.size();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are reported by exceptions, not printed
-  const auto path = (std::filesystem::path(folder) / "fields.h5").string();
+  const auto path = (std::filesystem::path(folder) / (name + ".h5")).string();
   impl_->file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (impl_->file < 0) throw std::runtime_error("cannot create " + path);
   const hid_t mesh = H5Gcreate2(impl_->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);

@@ -89,10 +89,16 @@ class HostGrid {
   std::unordered_map<std::int64_t, std::vector<int>> cells_;  // hashed cells: a collision only adds candidates
 };
 
-// Nodes of the meso hexahedra's boundary faces (faces no other hexahedron of the domain shares),
-// each with the outward normals of its faces: the candidates of an automatic coupling. SPG and
-// rigid parts take no part: coupling points are nodes of ordinary solids.
-std::map<int, std::vector<Vec3>> boundary_nodes(const Model& meso) {
+// The boundary faces of the meso hexahedra (faces no other hexahedron of the domain shares):
+// the candidates of an automatic coupling. SPG and rigid parts take no part: coupling points are
+// nodes of ordinary solids.
+struct BoundaryFace {
+  std::array<int, 4> nodes;
+  Vec3 centre, normal;  // outward
+  double size = 0.0;    // the square root of its area
+};
+
+std::vector<BoundaryFace> boundary_faces(const Model& meso) {
   static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> count;
   for (std::size_t e = 0; e < meso.n_solids(); ++e) {
@@ -107,15 +113,15 @@ std::map<int, std::vector<Vec3>> boundary_nodes(const Model& meso) {
       ++entry.first, entry.second = corners;
     }
   }
-  std::map<int, std::vector<Vec3>> nodes;
+  std::vector<BoundaryFace> out;
   for (const auto& [key, entry] : count) {
     if (entry.first != 1) continue;
     std::array<Vec3, 4> x;
     for (std::size_t c = 0; c < 4; ++c) x[c] = meso.position[static_cast<std::size_t>(entry.second[c])];
-    const Vec3 normal = shell_normal(x);  // outward: the face order above runs anticlockwise seen from outside
-    for (int n : entry.second) nodes[n].push_back(normal);
+    const Vec3 area = 0.5 * (x[2] - x[0]).cross(x[3] - x[1]);  // outward: the order above runs anticlockwise seen from outside
+    out.push_back({entry.second, 0.25 * (x[0] + x[1] + x[2] + x[3]), area.normalized(), std::sqrt(area.norm())});
   }
-  return nodes;
+  return out;
 }
 
 // Rotation of v by the rotation vector theta (Rodrigues).
@@ -175,18 +181,30 @@ ShellCoupling::ShellCoupling(const ShellCouplingDefinition& definition, const Tw
   if (!definition.nodes.empty()) {
     for (int n : definition.nodes) add(split.local_node[static_cast<std::size_t>(n)], true);
   } else {
-    // Automatic: boundary nodes on a face that stands across its host (|n_face . n_shell| < 1/2):
-    // the meso patch's rim, not its top and bottom, which lie in the shell's faces.
-    for (const auto& [node, normals] : boundary_nodes(meso)) {
-      CouplingPoint point;
-      point.node = node;
-      if (meso.fixed[static_cast<std::size_t>(node)] != 0 || !find_host(meso.position[static_cast<std::size_t>(node)], point)) continue;
+    // Automatic: the nodes of the boundary faces that stand across their host (|n_face . n_shell|
+    // < 1/2) and face more shell (a point half a face out along the normal still has a host):
+    // the rim of a patch in a sheet or the cut ends of a strip, not its top and bottom (in the
+    // shell's faces) nor its sides along a free edge of the shells (free in both scales).
+    std::vector<unsigned char> taken(meso.n_nodes(), 0);
+    for (const BoundaryFace& face : boundary_faces(meso)) {
+      CouplingPoint probe;
+      if (!find_host(face.centre, probe)) continue;
       std::array<Vec3, 4> x;
-      for (std::size_t k = 0; k < 4; ++k) x[k] = macro.position[static_cast<std::size_t>(macro.shell_nodes[static_cast<std::size_t>(point.host)][k])];
-      const Vec3 normal = shell_normal(x);
-      if (std::any_of(normals.begin(), normals.end(), [&](const Vec3& n) { return std::fabs(n.dot(normal)) < 0.5; }))
+      for (std::size_t k = 0; k < 4; ++k) x[k] = macro.position[static_cast<std::size_t>(macro.shell_nodes[static_cast<std::size_t>(probe.host)][k])];
+      if (std::fabs(face.normal.dot(shell_normal(x))) >= 0.5) continue;
+      CouplingPoint beyond;
+      if (!find_host(face.centre + 0.5 * face.size * face.normal, beyond)) continue;
+      for (int node : face.nodes) {
+        CouplingPoint point;
+        point.node = node;
+        if (taken[static_cast<std::size_t>(node)] || meso.fixed[static_cast<std::size_t>(node)] != 0 ||
+            !find_host(meso.position[static_cast<std::size_t>(node)], point))
+          continue;
+        taken[static_cast<std::size_t>(node)] = 1;
         points_.push_back(point);
+      }
     }
+    std::sort(points_.begin(), points_.end(), [](const CouplingPoint& a, const CouplingPoint& b) { return a.node < b.node; });
     if (points_.empty())
       throw CouplingSetupError("*TWOSCALE_COUPLING_SHELL " + std::to_string(id_) +
                                ": no node of the meso domain's boundary lies within the thickness of a host shell (automatic search)");

@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 #include "solver/field_output.hpp"
-#include "solver/domain.hpp"
+#include "solver/two_scale_system.hpp"
 
 namespace solver {
 namespace {
@@ -58,14 +58,14 @@ std::string duration(double seconds) {
 
 // "shell 12 (part 3)", "solid 7 (part 2)" or "particle at node 40 (part 5)" for an element in
 // the numbering of Domain::stable_time_step: shells first, then solids, then particles.
-std::string describe_element(const Model& model, const SpgParticles& particles, int element) {
+std::string describe_element(const Model& model, const SpgParticles* particles, int element) {
   const auto e = static_cast<std::size_t>(std::max(element, 0));
   const std::size_t elements = model.n_shells() + model.n_solids();
   if (e >= elements) {
     const std::size_t p = e - elements;
-    if (p >= particles.size()) return "no element";
-    return "particle at node " + std::to_string(model.node_id[static_cast<std::size_t>(particles.nodes()[p])]) + " (part " +
-           std::to_string(model.parts[static_cast<std::size_t>(particles.part(p))].id) + ")";
+    if (!particles || p >= particles->size()) return "no element";
+    return "particle at node " + std::to_string(model.node_id[static_cast<std::size_t>(particles->nodes()[p])]) + " (part " +
+           std::to_string(model.parts[static_cast<std::size_t>(particles->part(p))].id) + ")";
   }
   const bool shell = e < model.n_shells();
   const std::size_t i = shell ? e : e - model.n_shells();
@@ -74,23 +74,59 @@ std::string describe_element(const Model& model, const SpgParticles& particles, 
          std::to_string(part.id) + ")";
 }
 
-void write_summary(std::FILE* log, const Model& model, Domain& domain) {
+// A meso domain by its id and size, its couplings and their points.
+// What set the step: an element of the macro model, or the subcycle ratio allowed to a meso domain.
+std::string describe_controlling(const TwoScaleSystem& system, int controlling) {
+  if (controlling < 0) return "a meso domain's stable step times the subcycle ratio allowed (NSMAX / NSFIX)";
+  return describe_element(system.macro_model(), &system.macro().particles(), controlling);
+}
+
+void write_meso_summary(std::FILE* log, TwoScaleSystem& system) {
+  const TwoScaleModel& split = system.split();
+  for (std::size_t d = 0; d < system.meso().size(); ++d) {
+    const Model& m = split.meso[d].model;
+    Domain& domain = system.meso_domain(d);  // its stable step is computed, not stored
+    std::fprintf(log, "  meso domain %lld: %zu nodes, %zu solids, %zu particles, mass %.6g, stable step %.6g (TSSFM %.3g applied)\n",
+                 static_cast<long long>(system.statistics()[d].id), m.n_nodes(), m.n_solids(), domain.particles().size(),
+                 domain.total_mass(), domain.stable_time_step(), m.time_step_scale);
+  }
+  for (const ShellCoupling& c : system.couplings())
+    std::fprintf(log, "  coupling %lld: meso domain %lld, %zu points slaved to shells, their mass moved to the host nodes\n",
+                 static_cast<long long>(c.id()), static_cast<long long>(system.statistics()[static_cast<std::size_t>(c.domain())].id),
+                 c.points().size());
+  if (system.coupling_step() < std::numeric_limits<double>::infinity())
+    std::fprintf(log, "  macro step bound from the coupling points' stiffness at their host nodes: %.6g (before TSSFAC)\n",
+                 system.coupling_step());
+}
+
+void write_particles_summary(std::FILE* log, const Model& model, const SpgParticles& particles) {
+  if (particles.empty()) return;
+  int particle = -1;
+  const double step = particles.stable_time_step({}, &particle);
+  std::fprintf(log, "  SPG particles %zu (MC-SPG), %.1f neighbours on average, %zu without a regular moment matrix;"
+               " smallest particle step %.6g (before TSSFAC, particles alone), %s\n",
+               particles.size(), particles.mean_neighbours(), particles.n_failed(), step,
+               describe_element(model, &particles, static_cast<int>(model.n_shells() + model.n_solids()) + particle).c_str());
+}
+
+void write_summary(std::FILE* log, const Model& model, TwoScaleSystem& system) {
+  const Domain& domain = system.macro();
   std::fprintf(log, "model: %s\n", model.title.c_str());
   std::fprintf(log, "  nodes %zu, shells %zu, solids %zu, parts %zu, materials %zu, prescribed motions %zu\n",
                model.n_nodes(), model.n_shells(), model.n_solids(), model.parts.size(), model.materials.size(),
                model.prescribed.size());
-  std::fprintf(log, "  total mass %.6g\n", domain.total_mass());
+  std::fprintf(log, "  total mass %.6g\n", system.total_mass());
   for (std::size_t c = 0; c < model.contacts.size(); ++c)
     std::fprintf(log, "  contact %zu (automatic single surface): %zu parts, friction %.3g/%.3g\n", c + 1,
                  model.contacts[c].parts.size(), model.contacts[c].static_friction, model.contacts[c].dynamic_friction);
   for (std::size_t p = 0; p < model.parts.size(); ++p)
     std::fprintf(log, "  part %lld '%s': mass %.6g\n", static_cast<long long>(model.parts[p].id),
-                 model.parts[p].heading.c_str(), domain.part_mass(static_cast<int>(p)));
+                 model.parts[p].heading.c_str(), system.part_mass(static_cast<int>(p)));
+  write_meso_summary(log, system);
   int controlling = -1;
-  const double dt = domain.stable_time_step(&controlling);
-  if (controlling >= 0)
-    std::fprintf(log, "  initial time step %.6g (TSSFAC %.3g applied), set by %s\n", dt, model.time_step_scale,
-                 describe_element(model, domain.particles(), controlling).c_str());
+  const double dt = system.stable_time_step(&controlling);
+  std::fprintf(log, "  initial time step %.6g (TSSFAC %.3g applied), set by %s\n", dt, model.time_step_scale,
+               describe_controlling(system, controlling).c_str());
   // The smallest element steps: where a mesh would gain most from a coarser element.
   std::vector<std::pair<double, std::size_t>> steps;
   std::vector<MaterialLaw> laws;
@@ -121,35 +157,100 @@ void write_summary(std::FILE* log, const Model& model, Domain& domain) {
     if (per_part[p].first == std::numeric_limits<double>::infinity()) continue;
     const bool rigid = model.material_rigid[static_cast<std::size_t>(model.parts[p].material)];
     std::fprintf(log, "  part %lld: smallest element step %.6g (before TSSFAC), %s%s\n", static_cast<long long>(model.parts[p].id),
-                 per_part[p].first, describe_element(model, domain.particles(), static_cast<int>(per_part[p].second)).c_str(),
+                 per_part[p].first, describe_element(model, nullptr, static_cast<int>(per_part[p].second)).c_str(),
                  rigid ? "; rigid, does not limit the step" : "");
   }
-  const SpgParticles& particles = domain.particles();
-  if (!particles.empty()) {
-    int particle = -1;
-    const double step = particles.stable_time_step({}, &particle);
-    std::fprintf(log, "  SPG particles %zu (MC-SPG), %.1f neighbours on average, %zu without a regular moment matrix;"
-                 " smallest particle step %.6g (before TSSFAC, particles alone), %s\n",
-                 particles.size(), particles.mean_neighbours(), particles.n_failed(), step,
-                 describe_element(model, particles, static_cast<int>(model.n_shells() + model.n_solids()) + particle).c_str());
-  }
+  write_particles_summary(log, system.macro_model(), domain.particles());
+  for (std::size_t d = 0; d < system.meso().size(); ++d) write_particles_summary(log, system.split().meso[d].model, system.meso()[d].particles());
   const std::size_t shown = std::min<std::size_t>(5, steps.size());
   std::partial_sort(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(shown), steps.end());
   for (std::size_t i = 0; i < shown; ++i)
     std::fprintf(log, "  element step %.6g (before TSSFAC): %s\n", steps[i].first,
-                 describe_element(model, domain.particles(), static_cast<int>(steps[i].second)).c_str());
+                 describe_element(model, nullptr, static_cast<int>(steps[i].second)).c_str());
   std::fflush(log);
+}
+
+// Field output per domain: fields.xdmf for the macro domain (the whole model in a single-scale
+// run), fields_meso_<id>.xdmf for each meso domain.
+class Fields {
+ public:
+  Fields(const std::string& folder, const TwoScaleSystem& system) : system_(system) {
+    outputs_.push_back(std::make_unique<FieldOutput>(folder, system.macro_model(), system.macro().particles()));
+    for (std::size_t d = 0; d < system.meso().size(); ++d)
+      outputs_.push_back(std::make_unique<FieldOutput>(folder, system.split().meso[d].model, system.meso()[d].particles(),
+                                                       "fields_meso_" + std::to_string(system.statistics()[d].id)));
+  }
+  void write(double time) {
+    outputs_[0]->write_frame(time, system_.macro());
+    for (std::size_t d = 0; d < system_.meso().size(); ++d) outputs_[d + 1]->write_frame(time, system_.meso()[d]);
+  }
+
+ private:
+  const TwoScaleSystem& system_;
+  std::vector<std::unique_ptr<FieldOutput>> outputs_;
+};
+
+void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& system, const RunResult& result) {
+  const Domain& macro = system.macro();
+  std::fprintf(log, "%s\n", result.status == RunStatus::normal              ? "normal termination"
+                            : result.status == RunStatus::numerical_failure ? ("numerical failure: " + result.message).c_str()
+                                                                             : ("output failure: " + result.message).c_str());
+  for (std::size_t c = 0; c < macro.contacts().size(); ++c)
+    std::fprintf(log,
+                 "  contact %zu: %lld searches, %zu candidate pairs, %zu in contact at the end, %zu segments with the "
+                 "contact thickness reduced to half their shortest edge\n",
+                 c + 1, static_cast<long long>(macro.contacts()[c].n_searches()), macro.contacts()[c].n_candidates(),
+                 macro.contacts()[c].n_active(), macro.contacts()[c].n_thinned());
+  std::vector<const Domain*> domains{&macro};
+  for (const Domain& d : system.meso()) domains.push_back(&d);
+  for (const Domain* d : domains)
+    if (!d->particles().empty())
+      std::fprintf(log, "  SPG: %lld kernel updates, %zu bonds broken, %zu particles failed (free mass points), %.1f neighbours on average\n",
+                   static_cast<long long>(d->particles().kernel_updates()), d->particles().broken_bonds(), d->particles().n_failed(),
+                   d->particles().mean_neighbours());
+  if (model.mass_scaling_step != 0.0)
+    std::fprintf(log, "  mass scaling (DT2MS %.6g): added mass %.6g, %.3g %% of the physical mass %.6g\n", model.mass_scaling_step,
+                 system.added_mass(), 100.0 * system.added_mass() / (system.total_mass() - system.added_mass()),
+                 system.total_mass() - system.added_mass());
+  // Cost per element-cycle: each domain's elements times its own cycles.
+  const Model& macro_model = system.macro_model();
+  double element_cycles = static_cast<double>(macro_model.n_shells() + macro_model.n_solids()) * static_cast<double>(std::max<std::int64_t>(result.cycles, 1));
+  double meso_seconds = 0.0;
+  for (std::size_t d = 0; d < system.meso().size(); ++d) {
+    const Model& m = system.split().meso[d].model;
+    const MesoDomainStatistics& s = system.statistics()[d];
+    element_cycles += static_cast<double>(m.n_solids()) * static_cast<double>(s.substeps);
+    meso_seconds += s.seconds;
+    std::fprintf(log, "  meso domain %lld: %lld substeps, %d to %d per macro step, last substep %.6g, wall %.3f s\n",
+                 static_cast<long long>(s.id), static_cast<long long>(s.substeps), s.smallest_ratio, s.largest_ratio, s.last_step, s.seconds);
+  }
+  std::fprintf(log, "  cycles %lld, end time %.6g, wall %.3f s, %.3f us per element-cycle\n", static_cast<long long>(result.cycles),
+               result.end_time, result.seconds, 1e6 * result.seconds / element_cycles);
+  if (!system.meso().empty())
+    std::fprintf(log, "  wall time: macro domain %.3f s, meso domains %.3f s, coupling and the rest %.3f s\n", system.macro_seconds(),
+                 meso_seconds, result.seconds - system.macro_seconds() - meso_seconds);
+  double elements = 0.0, contact = 0.0;
+  for (const Domain* d : domains) elements += d->element_seconds(), contact += d->contact_seconds();
+  std::fprintf(log, "  per element-cycle: element forces %.3f us, contact %.3f us, the rest %.3f us (%d threads)\n",
+               1e6 * elements / element_cycles, 1e6 * contact / element_cycles, 1e6 * (result.seconds - elements - contact) / element_cycles,
+               omp_get_max_threads());
 }
 
 }  // namespace
 
 RunResult run_simulation(const Model& model, const RunOptions& options, std::ostream& progress) {
   RunResult result;
-  Domain domain(model);
+  std::unique_ptr<TwoScaleSystem> built;
+  try {
+    built = std::make_unique<TwoScaleSystem>(model);
+  } catch (const CouplingSetupError& e) {
+    return {RunStatus::input_error, e.what(), 0, 0.0, 0.0};
+  }
+  TwoScaleSystem& system = *built;
   const std::string& folder = options.output_folder;
   File log(std::fopen((std::filesystem::path(folder) / "messages.log").c_str(), "w"));
   if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/messages.log", 0, 0.0, 0.0};
-  write_summary(log.get(), model, domain);
+  write_summary(log.get(), model, system);
   if (!options.warnings.empty()) {
     std::fprintf(log.get(), "warnings (%zu):\n", options.warnings.size());
     for (const std::string& w : options.warnings) std::fprintf(log.get(), "  %s\n", w.c_str());
@@ -166,11 +267,11 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   if (model.output.bndout > 0) bndout = open_csv(folder, "bndout.csv", "time,kind,set,fx,fy,fz,mx,my,mz");
   Schedule glstat_at{model.output.glstat}, nodout_at{model.output.nodout}, bndout_at{model.output.bndout};
   Schedule fields_at{model.output.d3plot};
-  std::unique_ptr<FieldOutput> fields;
+  std::unique_ptr<Fields> fields;
   try {
     if (model.output.d3plot > 0) {
-      fields = std::make_unique<FieldOutput>(folder, model, domain.particles());
-      fields->write_frame(0.0, domain);
+      fields = std::make_unique<Fields>(folder, system);
+      fields->write(0.0);
       fields_at.due(0.0);
     }
   } catch (const std::exception& e) {
@@ -181,28 +282,28 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   const auto start = Clock::now();
   auto last_progress = start;
   double initial_energy = -1.0;
-  const double first_dt = domain.stable_time_step();
+  const double first_dt = system.stable_time_step();
   while (true) {
-    const double t = domain.time();
-    if (model.end_cycle > 0 && domain.cycle() >= model.end_cycle) break;
+    const double t = system.time();
+    if (model.end_cycle > 0 && system.cycle() >= model.end_cycle) break;
     if (model.end_time > 0 && t >= model.end_time * (1.0 - 1e-12)) break;
     int controlling = -1;
-    double dt = domain.stable_time_step(&controlling);
+    double dt = system.stable_time_step(&controlling);
     if (!(dt > 1e-6 * first_dt)) {
       result.status = RunStatus::numerical_failure;
-      result.message = "time step collapsed to " + std::to_string(dt) + " (initially " + std::to_string(first_dt) +
-                       ") at cycle " + std::to_string(domain.cycle()) + ", set by " + describe_element(model, domain.particles(), controlling);
+      result.message = "time step collapsed to " + std::to_string(dt) + " (initially " + std::to_string(first_dt) + ") at cycle " +
+                       std::to_string(system.cycle()) + ", set by " + describe_controlling(system, controlling);
       break;
     }
     if (model.end_time > 0 && t + dt > model.end_time) dt = model.end_time - t;
-    if (auto failure = domain.step(dt)) {
+    if (auto failure = system.step(dt)) {
       result.status = RunStatus::numerical_failure;
       result.message = failure->message;
       break;
     }
-    if (fields && fields_at.due(domain.time())) {
+    if (fields && fields_at.due(system.time())) {
       try {
-        fields->write_frame(domain.time(), domain);
+        fields->write(system.time());
       } catch (const std::exception& e) {
         result.status = RunStatus::output_failure;
         result.message = e.what();
@@ -210,41 +311,41 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
         break;
       }
     }
-    const GlobalState& g = domain.global();
+    const GlobalState g = system.global();
     if (initial_energy < 0.0) initial_energy = g.kinetic + g.internal;
     // An unstable integration shows as energy from nowhere: more than half again what came in.
     const double reference = initial_energy + g.external_work;  // what came in: initial energy plus work
     if (reference > 0.0 && g.kinetic + g.internal + g.contact > 1.5 * reference) {
       result.status = RunStatus::numerical_failure;
-      result.message = "energy balance broken at cycle " + std::to_string(domain.cycle()) + ", time " +
-                       std::to_string(g.time) + ": kinetic + internal energy " + std::to_string(g.kinetic + g.internal + g.contact) +
-                       " against " + std::to_string(reference) + " put in (unstable: is the time step too large?); the step "
-                       "was set by " + describe_element(model, domain.particles(), controlling);
+      result.message = "energy balance broken at cycle " + std::to_string(system.cycle()) + ", time " + std::to_string(g.time) +
+                       ": kinetic + internal energy " + std::to_string(g.kinetic + g.internal + g.contact) + " against " +
+                       std::to_string(reference) + " put in (unstable: is the time step too large?); the step was set by " +
+                       describe_controlling(system, controlling);
       break;
     }
     if (glstat && glstat_at.due(g.time)) {
       const double total = g.kinetic + g.internal + g.contact;
       const double ratio = reference != 0.0 ? total / reference : 1.0;
       std::fprintf(glstat.get(), "%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu\n", g.time,
-                   g.dt, g.kinetic, g.internal, g.hourglass, g.contact, g.external_work, total, ratio, domain.added_mass(), g.momentum.x(),
-                   g.momentum.y(), g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(), g.angular_momentum.z(),
-                   domain.particles().broken_bonds());
+                   g.dt, g.kinetic, g.internal, g.hourglass, g.contact, g.external_work, total, ratio, system.added_mass(),
+                   g.momentum.x(), g.momentum.y(), g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(),
+                   g.angular_momentum.z(), system.broken_bonds());
       std::fflush(glstat.get());
     }
     if (bndout && bndout_at.due(g.time)) {
-      for (const Reaction& r : domain.reactions())
+      for (const Reaction& r : system.reactions())
         std::fprintf(bndout.get(), "%.9g,%s,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", g.time, r.kind.c_str(),
                      static_cast<long long>(r.set), r.force.x(), r.force.y(), r.force.z(), r.moment.x(), r.moment.y(),
                      r.moment.z());
       std::fflush(bndout.get());
     }
-    if (nodout && nodout_at.due(domain.time())) {
+    if (nodout && nodout_at.due(system.time())) {
       for (int n : model.output.history_nodes) {
         const auto i = static_cast<std::size_t>(n);
-        const Vec3& x = domain.positions()[i];
+        const Vec3& x = system.position(n);
         const Vec3 d = x - model.position[i];
-        const Vec3& v = domain.velocities()[i];
-        std::fprintf(nodout.get(), "%.9g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", domain.time(),
+        const Vec3& v = system.velocity(n);
+        std::fprintf(nodout.get(), "%.9g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", system.time(),
                      static_cast<long long>(model.node_id[i]), x.x(), x.y(), x.z(), d.x(), d.y(), d.z(), v.x(), v.y(), v.z());
       }
       std::fflush(nodout.get());
@@ -253,56 +354,32 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     if (!options.quiet && now - last_progress > std::chrono::milliseconds(terminal ? 250 : 5000)) {
       last_progress = now;
       const double elapsed = std::chrono::duration<double>(now - start).count();
-      const double done = model.end_time > 0 ? domain.time() / model.end_time
-                                             : static_cast<double>(domain.cycle()) / static_cast<double>(model.end_cycle);
+      const double done = model.end_time > 0 ? system.time() / model.end_time
+                                             : static_cast<double>(system.cycle()) / static_cast<double>(model.end_cycle);
       char line[160];
       std::snprintf(line, sizeof line, "cycle %lld  t %.4g  dt %.3g  %5.1f%%  elapsed %s  ETA %s",
-                    static_cast<long long>(domain.cycle()), domain.time(), dt, 100.0 * done, duration(elapsed).c_str(),
+                    static_cast<long long>(system.cycle()), system.time(), dt, 100.0 * done, duration(elapsed).c_str(),
                     done > 0 ? duration(elapsed * (1.0 - done) / done).c_str() : "?");
       progress << (terminal ? "\r" : "") << line << (terminal ? "" : "\n") << std::flush;
     }
   }
   // The last state is always in the field output: the end of the run, or what it was when it
   // failed, unless a value stopped being finite (results never hold NaN; the log says why).
-  if (fields && !domain.all_finite()) {
+  if (fields && !system.all_finite()) {
     std::fprintf(log.get(), "  no final field frame: the state holds values that are not finite\n");
-  } else if (fields && (result.status != RunStatus::normal || fields_at.next - model.output.d3plot < domain.time() * (1 - 1e-12))) {
+  } else if (fields && (result.status != RunStatus::normal || fields_at.next - model.output.d3plot < system.time() * (1 - 1e-12))) {
     try {
-      fields->write_frame(domain.time(), domain);
+      fields->write(system.time());
     } catch (const std::exception& e) {
       result.status = RunStatus::output_failure;
       result.message = e.what();
     }
   }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  result.cycles = domain.cycle();
-  result.end_time = domain.time();
+  result.cycles = system.cycle();
+  result.end_time = system.time();
   if (!options.quiet && terminal) progress << "\n";
-  const double element_cycles =
-      static_cast<double>(model.n_shells() + model.n_solids()) * static_cast<double>(std::max<std::int64_t>(result.cycles, 1));
-  std::fprintf(log.get(), "%s\n", result.status == RunStatus::normal              ? "normal termination"
-                                  : result.status == RunStatus::numerical_failure ? ("numerical failure: " + result.message).c_str()
-                                                                                   : ("output failure: " + result.message).c_str());
-  for (std::size_t c = 0; c < domain.contacts().size(); ++c)
-    std::fprintf(log.get(),
-                 "  contact %zu: %lld searches, %zu candidate pairs, %zu in contact at the end, %zu segments with the "
-                 "contact thickness reduced to half their shortest edge\n",
-                 c + 1, static_cast<long long>(domain.contacts()[c].n_searches()), domain.contacts()[c].n_candidates(),
-                 domain.contacts()[c].n_active(), domain.contacts()[c].n_thinned());
-  if (!domain.particles().empty())
-    std::fprintf(log.get(), "  SPG: %lld kernel updates, %zu bonds broken, %zu particles failed (free mass points), %.1f neighbours on average\n",
-                 static_cast<long long>(domain.particles().kernel_updates()), domain.particles().broken_bonds(),
-                 domain.particles().n_failed(), domain.particles().mean_neighbours());
-  if (model.mass_scaling_step != 0.0)
-    std::fprintf(log.get(), "  mass scaling (DT2MS %.6g): added mass %.6g, %.3g %% of the physical mass %.6g\n",
-                 model.mass_scaling_step, domain.added_mass(), 100.0 * domain.added_mass() / (domain.total_mass() - domain.added_mass()),
-                 domain.total_mass() - domain.added_mass());
-  std::fprintf(log.get(), "  cycles %lld, end time %.6g, wall %.3f s, %.3f us per element-cycle\n",
-               static_cast<long long>(result.cycles), result.end_time, result.seconds, 1e6 * result.seconds / element_cycles);
-  const double elements = domain.element_seconds(), contact = domain.contact_seconds();
-  std::fprintf(log.get(), "  per element-cycle: element forces %.3f us, contact %.3f us, the rest %.3f us (%d threads)\n",
-               1e6 * elements / element_cycles, 1e6 * contact / element_cycles,
-               1e6 * (result.seconds - elements - contact) / element_cycles, omp_get_max_threads());
+  write_end_log(log.get(), model, system, result);
   return result;
 }
 

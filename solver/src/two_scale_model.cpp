@@ -5,8 +5,9 @@
 namespace solver {
 namespace {
 
-// The part of `whole` whose nodes `in_domain` marks: elements whose first node is in it (the
-// builder checked that an element's nodes all are), rigid bodies, motions and history nodes.
+// The part of `whole` in `domain` (-1: macro) by `domain_of_node`: its nodes, the elements whose
+// first node is in it (the builder checked that an element's nodes all are), rigid bodies,
+// motions and history nodes; `local_node` gets the nodes' new indices.
 DomainModel extract(const Model& whole, const std::vector<int>& domain_of_node, int domain, std::vector<int>& local_node) {
   DomainModel out;
   Model& m = out.model;
@@ -80,6 +81,13 @@ TwoScaleModel split_two_scale(const Model& whole) {
   TwoScaleModel split;
   split.domain_of_node.assign(whole.n_nodes(), -1);
   split.local_node.assign(whole.n_nodes(), -1);
+  if (whole.meso_domains.empty()) {  // one domain: the whole model itself, not a copy
+    for (std::size_t n = 0; n < whole.n_nodes(); ++n) split.local_node[n] = static_cast<int>(n);
+    split.macro.node = split.local_node;
+    for (std::size_t p = 0; p < whole.prescribed.size(); ++p) split.macro.prescribed.push_back(static_cast<int>(p));
+    split.macro_is_whole = true;
+    return split;
+  }
   std::vector<int> domain_of_part(whole.parts.size(), -1);
   for (std::size_t d = 0; d < whole.meso_domains.size(); ++d)
     for (int p : whole.meso_domains[d].parts) domain_of_part[static_cast<std::size_t>(p)] = static_cast<int>(d);

@@ -18,12 +18,17 @@ double meso_scale(const Model& whole, const MesoDomainDefinition& d) {
 }  // namespace
 
 TwoScaleSystem::TwoScaleSystem(const Model& whole)
-    : split_(split_two_scale(whole)), control_(whole.two_scale), macro_(split_.macro.model) {
+    : split_(split_two_scale(whole)),
+      control_(whole.two_scale),
+      macro_model_(split_.macro_is_whole ? whole : split_.macro.model),
+      macro_(macro_model_) {
   for (std::size_t d = 0; d < split_.meso.size(); ++d)
     split_.meso[d].model.time_step_scale = meso_scale(whole, whole.meso_domains[d]);
   meso_.reserve(split_.meso.size());  // no reallocation: the run loop keeps references
   for (const DomainModel& m : split_.meso) meso_.emplace_back(m.model);
   for (const MesoDomainDefinition& d : whole.meso_domains) statistics_.push_back({d.id, 0, 0, 0, 0.0, 0.0});
+  for (const PrescribedMotion& motion : whole.prescribed) reaction_names_.push_back({"prescribed", motion.set_id, Vec3::Zero(), Vec3::Zero()});
+  reaction_names_.push_back({"spc", 0, Vec3::Zero(), Vec3::Zero()});
   // Each meso domain's driven nodes: the points of all its couplings, in coupling order.
   std::vector<std::vector<int>> driven(meso_.size());
   for (const ShellCouplingDefinition& definition : whole.shell_couplings) {
@@ -63,7 +68,7 @@ TwoScaleSystem::TwoScaleSystem(const Model& whole)
   }
   // The host nodes carry the meso stiffness of their points with their own mass (the points'
   // included): a frequency the macro step must resolve, 2 sqrt(M_a / K_a).
-  std::vector<double> stiffness(split_.macro.model.n_nodes(), 0.0);
+  std::vector<double> stiffness(macro_model_.n_nodes(), 0.0);
   for (const ShellCoupling& c : couplings_) c.add_host_stiffness(stiffness);
   for (std::size_t n = 0; n < stiffness.size(); ++n)
     if (stiffness[n] > 0.0) coupling_step_ = std::min(coupling_step_, 2.0 * std::sqrt(macro_.masses()[n] / stiffness[n]));
@@ -73,7 +78,7 @@ double TwoScaleSystem::stable_time_step(int* controlling) {
   double dt = macro_.stable_time_step(controlling);
   // The shells' and the coupling's frequencies add at a host node (their squares do).
   if (coupling_step_ < std::numeric_limits<double>::infinity()) {
-    const double coupling = split_.macro.model.time_step_scale * coupling_step_;
+    const double coupling = macro_model_.time_step_scale * coupling_step_;
     dt = 1.0 / std::sqrt(1.0 / (dt * dt) + 1.0 / (coupling * coupling));
   }
   for (Domain& m : meso_) {
@@ -164,6 +169,49 @@ GlobalState TwoScaleSystem::global() const {
     g.momentum += s.momentum, g.angular_momentum += s.angular_momentum;
   }
   return g;
+}
+
+std::vector<Reaction> TwoScaleSystem::reactions() const {
+  if (meso_.empty()) return macro_.reactions();  // the whole model's own order
+  std::vector<Reaction> whole = reaction_names_;
+  auto add = [&](const std::vector<Reaction>& domain, const std::vector<int>& motion) {
+    for (std::size_t k = 0; k < motion.size(); ++k) {  // a domain's motions, then its SPC entry
+      Reaction& r = whole[static_cast<std::size_t>(motion[k])];
+      r.force += domain[k].force, r.moment += domain[k].moment;
+    }
+    whole.back().force += domain.back().force, whole.back().moment += domain.back().moment;
+  };
+  add(macro_.reactions(), split_.macro.prescribed);
+  for (std::size_t d = 0; d < meso_.size(); ++d) add(meso_[d].reactions(), split_.meso[d].prescribed);
+  return whole;
+}
+
+std::size_t TwoScaleSystem::broken_bonds() const {
+  std::size_t sum = macro_.particles().broken_bonds();
+  for (const Domain& m : meso_) sum += m.particles().broken_bonds();
+  return sum;
+}
+
+double TwoScaleSystem::added_mass() const {
+  double sum = macro_.added_mass();
+  for (const Domain& m : meso_) sum += m.added_mass();
+  return sum;
+}
+
+double TwoScaleSystem::total_mass() const {
+  double sum = macro_.total_mass();
+  for (const Domain& m : meso_) sum += m.total_mass();
+  return sum;
+}
+
+double TwoScaleSystem::part_mass(int part) const {
+  double sum = macro_.part_mass(part);
+  for (const Domain& m : meso_) sum += m.part_mass(part);
+  return sum;
+}
+
+bool TwoScaleSystem::all_finite() const {
+  return macro_.all_finite() && std::all_of(meso_.begin(), meso_.end(), [](const Domain& m) { return m.all_finite(); });
 }
 
 Vec3 TwoScaleSystem::impulse_in_transit() const {

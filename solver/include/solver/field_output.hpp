@@ -18,9 +18,10 @@ namespace solver {
 
 class FieldOutput {
  public:
-  /// Creates `folder`/fields.h5 and writes the mesh (initial coordinates, connectivity, ids, parts;
-  /// the particles' nodes). Throws std::runtime_error when the file cannot be created.
-  FieldOutput(const std::string& folder, const Model& model, const SpgParticles& particles);
+  /// Creates `folder`/`name`.h5 (described by `name`.xdmf) and writes the mesh (initial
+  /// coordinates, connectivity, ids, parts; the particles' nodes). Throws std::runtime_error when
+  /// the file cannot be created.
+  FieldOutput(const std::string& folder, const Model& model, const SpgParticles& particles, const std::string& name = "fields");
   ~FieldOutput();
   FieldOutput(const FieldOutput&) = delete;
   FieldOutput& operator=(const FieldOutput&) = delete;

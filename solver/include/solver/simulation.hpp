@@ -17,7 +17,7 @@ struct RunOptions {
   std::vector<std::string> warnings;  ///< from reading and building the model, repeated in messages.log
 };
 
-enum class RunStatus { normal, numerical_failure, output_failure };
+enum class RunStatus { normal, numerical_failure, output_failure, input_error };
 
 struct RunResult {
   RunStatus status = RunStatus::normal;

@@ -19,15 +19,16 @@ struct DomainModel {
 };
 
 struct TwoScaleModel {
-  DomainModel macro;
+  DomainModel macro;              ///< its model left empty when macro_is_whole
+  bool macro_is_whole = false;    ///< no meso domain: the whole model is the macro model
   std::vector<DomainModel> meso;  ///< in Model::meso_domains order
   /// Per node of the whole model: -1 macro, else the meso domain; and its index there.
   std::vector<int> domain_of_node, local_node;
 };
 
 /// Precondition: `whole` was built without errors (build_model checked that the domains share no
-/// node and that every rigid body lies in one domain). A model without meso domains gives a macro
-/// model equal to it and no meso model.
+/// node and that every rigid body lies in one domain). A model without meso domains is not
+/// copied: the maps are the identity and `macro_is_whole` says to use `whole` itself.
 TwoScaleModel split_two_scale(const Model& whole);
 
 }  // namespace solver

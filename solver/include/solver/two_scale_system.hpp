@@ -36,8 +36,9 @@ struct MesoDomainStatistics {
 class TwoScaleSystem {
  public:
   /// Splits `whole` into its domains and sets up the couplings (projection, mass moved to the
-  /// host nodes). Precondition: `whole` was built without errors and has meso domains. Throws
-  /// CouplingSetupError for a coupling that cannot be set up (an input error).
+  /// host nodes); a model without meso domains is the macro domain alone. Precondition: `whole`
+  /// was built without errors and outlives the system. Throws CouplingSetupError for a coupling
+  /// that cannot be set up (an input error).
   explicit TwoScaleSystem(const Model& whole);
   TwoScaleSystem(const TwoScaleSystem&) = delete;  // the domains hold references into split_
   TwoScaleSystem& operator=(const TwoScaleSystem&) = delete;
@@ -58,14 +59,28 @@ class TwoScaleSystem {
   [[nodiscard]] double time() const { return macro_.time(); }
   [[nodiscard]] std::int64_t cycle() const { return macro_.cycle(); }
   [[nodiscard]] const TwoScaleModel& split() const { return split_; }
+  /// The macro domain's model: the whole model itself when it has no meso domain.
+  [[nodiscard]] const Model& macro_model() const { return macro_model_; }
   [[nodiscard]] const Domain& macro() const { return macro_; }
   [[nodiscard]] const std::vector<Domain>& meso() const { return meso_; }
+  [[nodiscard]] Domain& meso_domain(std::size_t d) { return meso_[d]; }
+  /// The host nodes' stable step with the coupling points' stiffness (before TSSFAC; infinite
+  /// without couplings).
+  [[nodiscard]] double coupling_step() const { return coupling_step_; }
   [[nodiscard]] const std::vector<ShellCoupling>& couplings() const { return couplings_; }
   [[nodiscard]] const std::vector<MesoDomainStatistics>& statistics() const { return statistics_; }
   [[nodiscard]] double macro_seconds() const { return macro_seconds_; }
   /// The impulse the meso domains put on the coupling points that the macro domain has not been
   /// given yet (negative where it was given ahead): part of the momentum between two steps.
   [[nodiscard]] Vec3 impulse_in_transit() const;
+  /// The reactions of the whole model's prescribed motions (in Model::prescribed order) and of
+  /// its SPC nodes (one entry last), summed over the domains.
+  [[nodiscard]] std::vector<Reaction> reactions() const;
+  [[nodiscard]] std::size_t broken_bonds() const;
+  [[nodiscard]] double added_mass() const;  ///< by mass scaling, all domains
+  [[nodiscard]] double total_mass() const;
+  [[nodiscard]] double part_mass(int part) const;
+  [[nodiscard]] bool all_finite() const;
   /// Position and velocity of a node of the whole model, wherever it lives.
   [[nodiscard]] const Vec3& position(int whole_node) const;
   [[nodiscard]] const Vec3& velocity(int whole_node) const;
@@ -73,6 +88,7 @@ class TwoScaleSystem {
  private:
   TwoScaleModel split_;
   const TwoScaleControl control_;
+  const Model& macro_model_;  // the whole model, or split_.macro.model
   Domain macro_;
   std::vector<Domain> meso_;
   std::vector<ShellCoupling> couplings_;
@@ -81,6 +97,7 @@ class TwoScaleSystem {
   double macro_dt_previous_ = 0.0;
   double coupling_step_ = std::numeric_limits<double>::infinity();  // the host nodes' step with the points' stiffness (no TSSFAC)
   std::vector<MesoDomainStatistics> statistics_;
+  std::vector<Reaction> reaction_names_;  // the whole model's reactions, zero: kinds and set ids
   double macro_seconds_ = 0.0;
 };
 
