@@ -226,9 +226,12 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
   }
   std::fprintf(log, "  cycles %lld, end time %.6g, wall %.3f s, %.3f us per element-cycle\n", static_cast<long long>(result.cycles),
                result.end_time, result.seconds, 1e6 * result.seconds / element_cycles);
-  if (!system.meso().empty())
-    std::fprintf(log, "  wall time: macro domain %.3f s, meso domains %.3f s, coupling and the rest %.3f s\n", system.macro_seconds(),
-                 meso_seconds, result.seconds - system.macro_seconds() - meso_seconds);
+  if (!system.meso().empty()) {
+    const double macro = system.macro_seconds(), coupling = system.coupling_seconds();
+    const double rest = result.seconds - macro - meso_seconds - coupling;
+    std::fprintf(log, "  wall time: macro domain %.3f s, meso domains %.3f s, coupling %.3f s (%.1f %%), output and the rest %.3f s\n",
+                 macro, meso_seconds, coupling, 100.0 * coupling / result.seconds, rest);
+  }
   double elements = 0.0, contact = 0.0;
   for (const Domain* d : domains) elements += d->element_seconds(), contact += d->contact_seconds();
   std::fprintf(log, "  per element-cycle: element forces %.3f us, contact %.3f us, the rest %.3f us (%d threads)\n",

@@ -75,14 +75,19 @@ TwoScaleSystem::TwoScaleSystem(const Model& whole)
 }
 
 double TwoScaleSystem::stable_time_step(int* controlling) {
+  using Clock = std::chrono::steady_clock;
+  auto start = Clock::now();
   double dt = macro_.stable_time_step(controlling);
+  macro_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
   // The shells' and the coupling's frequencies add at a host node (their squares do).
   if (coupling_step_ < std::numeric_limits<double>::infinity()) {
     const double coupling = macro_model_.time_step_scale * coupling_step_;
     dt = 1.0 / std::sqrt(1.0 / (dt * dt) + 1.0 / (coupling * coupling));
   }
-  for (Domain& m : meso_) {
-    const double meso = m.stable_time_step();
+  for (std::size_t d = 0; d < meso_.size(); ++d) {
+    start = Clock::now();
+    const double meso = meso_[d].stable_time_step();
+    statistics_[d].seconds += std::chrono::duration<double>(Clock::now() - start).count();
     const int ratio = control_.fixed_substeps > 0 ? control_.fixed_substeps : control_.most_substeps;
     if (ratio * meso < dt) {
       dt = ratio * meso;
@@ -101,10 +106,14 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
   // it. Synchronous forces keep the exchange a central difference (a lagged one would feed
   // energy in at every step); the bank keeps the momentum exact.
   const double dt_average = macro_.cycle() == 0 ? 0.5 * dt : 0.5 * (macro_dt_previous_ + dt);
-  for (std::size_t d = 0; d < meso_.size(); ++d)
-    if (auto failure = meso_[d].prepare())
-      return NumericalFailure{"meso domain " + std::to_string(statistics_[d].id) + ": " + failure->message};
+  for (std::size_t d = 0; d < meso_.size(); ++d) {
+    const auto start = Clock::now();
+    auto failure = meso_[d].prepare();
+    statistics_[d].seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    if (failure) return NumericalFailure{"meso domain " + std::to_string(statistics_[d].id) + ": " + failure->message};
+  }
   {
+    const auto start = Clock::now();
     std::vector<std::size_t> at(meso_.size(), 0);
     for (std::size_t c = 0; c < couplings_.size(); ++c) {
       const auto d = static_cast<std::size_t>(couplings_[c].domain());
@@ -116,6 +125,7 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
       }
       couplings_[c].gather(impulse_[c], macro_);
     }
+    coupling_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
   }
   const auto start = Clock::now();
   if (auto failure = macro_.step(dt)) return failure;
@@ -133,6 +143,8 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
       velocities.insert(velocities.end(), velocity_[c].begin(), velocity_[c].end());
     }
     meso.set_driven_velocities(velocities);
+    coupling_seconds_ += std::chrono::duration<double>(Clock::now() - window_start).count();
+    const auto substeps_start = Clock::now();
     int substeps = 0;
     while (meso.time() < t_end - 1e-12 * dt) {
       const double remaining = t_end - meso.time();
@@ -155,7 +167,7 @@ std::optional<NumericalFailure> TwoScaleSystem::step(double dt) {
     s.substeps += substeps;
     s.largest_ratio = std::max(s.largest_ratio, substeps);
     s.smallest_ratio = s.smallest_ratio == 0 ? substeps : std::min(s.smallest_ratio, substeps);
-    s.seconds += std::chrono::duration<double>(Clock::now() - window_start).count();
+    s.seconds += std::chrono::duration<double>(Clock::now() - substeps_start).count();
   }
   return std::nullopt;
 }

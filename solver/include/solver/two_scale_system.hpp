@@ -29,7 +29,7 @@ struct MesoDomainStatistics {
   std::int64_t id = 0;
   std::int64_t substeps = 0;     ///< meso steps taken
   int largest_ratio = 0, smallest_ratio = 0;  ///< substeps per macro step, over the run
-  double seconds = 0.0;          ///< wall time in the domain's steps
+  double seconds = 0.0;          ///< wall time in the domain's steps and stable steps
   double last_step = 0.0;        ///< its last substep
 };
 
@@ -69,7 +69,11 @@ class TwoScaleSystem {
   [[nodiscard]] double coupling_step() const { return coupling_step_; }
   [[nodiscard]] const std::vector<ShellCoupling>& couplings() const { return couplings_; }
   [[nodiscard]] const std::vector<MesoDomainStatistics>& statistics() const { return statistics_; }
+  /// Wall seconds: the macro domain's steps and stable steps; the exchange between the scales
+  /// (projection of the kinematics, gathering of the impulses). Each meso domain's are in its
+  /// statistics.
   [[nodiscard]] double macro_seconds() const { return macro_seconds_; }
+  [[nodiscard]] double coupling_seconds() const { return coupling_seconds_; }
   /// The impulse the meso domains put on the coupling points that the macro domain has not been
   /// given yet (negative where it was given ahead): part of the momentum between two steps.
   [[nodiscard]] Vec3 impulse_in_transit() const;
@@ -98,7 +102,7 @@ class TwoScaleSystem {
   double coupling_step_ = std::numeric_limits<double>::infinity();  // the host nodes' step with the points' stiffness (no TSSFAC)
   std::vector<MesoDomainStatistics> statistics_;
   std::vector<Reaction> reaction_names_;  // the whole model's reactions, zero: kinds and set ids
-  double macro_seconds_ = 0.0;
+  double macro_seconds_ = 0.0, coupling_seconds_ = 0.0;
 };
 
 }  // namespace solver
