@@ -44,3 +44,18 @@ add_test(NAME example_tension_coupon_perturbed
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon_perturbed
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/check_perturbed.cmake)
 set_tests_properties(example_tension_coupon_perturbed PROPERTIES LABELS slow)
+
+# The two-scale coupon (shells outside, the centre a meso domain): its start on every push, and
+# the comparison with the single-scale coupon run to separation (both decks, slow label).
+add_test(NAME example_tension_coupon_two_scale_start
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DTWOSCALE=$<TARGET_FILE:twoscale>
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tension_coupon_two_scale
+                 -DEND_TIME=0.02 -P ${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/check_two_scale_start.cmake)
+set_tests_properties(example_tension_coupon_two_scale_start PROPERTIES LABELS fast)
+# The force curves agree within 5 % up to the peak force (the issue's criterion); the script also
+# prints the difference up to the first broken bond and where each bar separated.
+add_test(NAME example_tension_coupon_compare
+         COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tension_coupon/compare_coupon.py --run --check 5
+                 --twoscale $<TARGET_FILE:twoscale> --single ${CMAKE_CURRENT_BINARY_DIR}/coupon_single
+                 --two ${CMAKE_CURRENT_BINARY_DIR}/coupon_two -o ${CMAKE_CURRENT_BINARY_DIR}/coupon_force.png)
+set_tests_properties(example_tension_coupon_compare PROPERTIES LABELS slow)
