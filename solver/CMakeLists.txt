@@ -14,6 +14,7 @@ add_library(solver
   src/two_scale_model.cpp
   src/shell_coupling.cpp
   src/two_scale_system.cpp
+  src/meso_exchange.cpp
   src/neighbour_search.cpp
   src/rigid_body.cpp
   src/rk_shape.cpp

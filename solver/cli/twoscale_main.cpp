@@ -1,6 +1,7 @@
 // twoscale: the explicit two-scale solver.
 //
 //   twoscale run DECK -o DIR [--threads N] [--end-time T] [--quiet]
+//   mpirun -np N twoscale run DECK -o DIR ...   (rank 0: the macro domain; meso domains spread over the ranks)
 //
 // Exit codes: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
 
@@ -20,10 +21,11 @@
 namespace {
 constexpr int kInputError = 2, kNumericalFailure = 3;
 
-// Prints every diagnostic; keeps the warnings for messages.log. False when there were errors.
-bool report(const keyword::Diagnostics& diagnostics, std::vector<std::string>& warnings) {
+// Prints every diagnostic (on one rank only); keeps the warnings for messages.log. False when
+// there were errors.
+bool report(const keyword::Diagnostics& diagnostics, std::vector<std::string>& warnings, bool print) {
   for (const auto& d : diagnostics.all()) {
-    std::cerr << keyword::to_string(d) << '\n';
+    if (print) std::cerr << keyword::to_string(d) << '\n';
     if (d.severity == keyword::Severity::warning) warnings.push_back(keyword::to_string(d));
   }
   return !diagnostics.has_errors();
@@ -31,6 +33,8 @@ bool report(const keyword::Diagnostics& diagnostics, std::vector<std::string>& w
 }  // namespace
 
 int main(int argc, char** argv) {
+  const solver::MesoExchange exchange(&argc, &argv);  // MPI, when mpirun started this process
+  const bool speaks = exchange.rank() == 0;
   CLI::App app{"twoscale: explicit two-scale crash solver for jointed shell structures"};
   app.require_subcommand(1);
   std::string deck_path, output;
@@ -56,11 +60,11 @@ int main(int argc, char** argv) {
   read_options.keep_mesh_text = false;  // the model needs the arrays, not the text
   const keyword::Deck deck = keyword::read_deck(deck_path, diagnostics, read_options);
   std::vector<std::string> warnings;
-  if (!report(diagnostics, warnings)) return kInputError;
+  if (!report(diagnostics, warnings, speaks)) return kInputError;
   keyword::Diagnostics model_diagnostics;
   solver::Model model = solver::build_model(deck, model_diagnostics);
-  if (!report(model_diagnostics, warnings)) {
-    std::cerr << deck_path << ": " << model_diagnostics.n_errors() << " error(s): nothing was run\n";
+  if (!report(model_diagnostics, warnings, speaks)) {
+    if (speaks) std::cerr << deck_path << ": " << model_diagnostics.n_errors() << " error(s): nothing was run\n";
     return kInputError;
   }
   if (end_time > 0.0) {
@@ -75,8 +79,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: cannot create " << output << ": " << ec.message() << '\n';
     return 1;
   }
-  solver::RunOptions options{output, quiet, std::move(warnings)};
+  solver::RunOptions options{output, quiet || !speaks, std::move(warnings), &exchange};
   const solver::RunResult result = solver::run_simulation(model, options, std::cerr);
+  if (!speaks) return result.status == solver::RunStatus::normal ? 0 : kNumericalFailure;
   switch (result.status) {
     case solver::RunStatus::normal:
       if (!quiet) std::cerr << "normal termination: " << result.cycles << " cycles, t = " << result.end_time << '\n';

@@ -260,7 +260,7 @@ void ShellCoupling::move_mass(std::span<const double> point_mass, Domain& macro)
     }
 }
 
-void ShellCoupling::drive(const Domain& macro, double window, std::span<const Vec3> meso_x, std::span<Vec3> velocity) {
+void ShellCoupling::drive(const Domain& macro, double window, std::span<const Vec3> point_x, std::span<Vec3> velocity) {
   const std::vector<Vec3>& x = macro.positions();
   const std::vector<Vec3>& w = macro.angular_velocities();
   previous_offset_ = offset_;
@@ -285,7 +285,7 @@ void ShellCoupling::drive(const Domain& macro, double window, std::span<const Ve
       }
       offset_[k] = std::fabs(p.zeta) * stretch * p.director;
     }
-    velocity[k] = (foot + offset_[k] - meso_x[static_cast<std::size_t>(p.node)]) / window;
+    velocity[k] = (foot + offset_[k] - point_x[k]) / window;
   }
   last_window_ = window;
 }

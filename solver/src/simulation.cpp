@@ -77,22 +77,29 @@ std::string describe_element(const Model& model, const SpgParticles* particles, 
 // A meso domain by its id and size, its couplings and their points.
 // What set the step: an element of the macro model, or the subcycle ratio allowed to a meso domain.
 std::string describe_controlling(const TwoScaleSystem& system, int controlling) {
-  if (controlling < 0) return "a meso domain's stable step times the subcycle ratio allowed (NSMAX / NSFIX)";
+  if (controlling < 0)
+    return "meso domain " + std::to_string(system.statistics()[static_cast<std::size_t>(-1 - controlling)].id) +
+           "'s stable step times the subcycle ratio allowed (NSMAX / NSFIX)";
   return describe_element(system.macro_model(), &system.macro().particles(), controlling);
 }
 
 void write_meso_summary(std::FILE* log, TwoScaleSystem& system) {
   const TwoScaleModel& split = system.split();
-  for (std::size_t d = 0; d < system.meso().size(); ++d) {
+  const std::vector<MesoDomainStatistics> statistics = system.statistics();
+  for (std::size_t d = 0; d < system.n_meso(); ++d) {
     const Model& m = split.meso[d].model;
-    Domain& domain = system.meso_domain(d);  // its stable step is computed, not stored
-    std::fprintf(log, "  meso domain %lld: %zu nodes, %zu solids, %zu particles, mass %.6g, stable step %.6g (TSSFM %.3g applied)\n",
-                 static_cast<long long>(system.statistics()[d].id), m.n_nodes(), m.n_solids(), domain.particles().size(),
-                 domain.total_mass(), domain.stable_time_step(), m.time_step_scale);
+    std::fprintf(log, "  meso domain %lld: %zu nodes, %zu solids, TSSFM %.3g, on rank %d", static_cast<long long>(statistics[d].id),
+                 m.n_nodes(), m.n_solids(), m.time_step_scale, statistics[d].rank);
+    if (system.local(d)) {
+      Domain& domain = system.meso_domain(d);  // its stable step is computed, not stored
+      std::fprintf(log, ": %zu particles, mass %.6g (coupling points' moved to the shells), stable step %.6g", domain.particles().size(),
+                   domain.total_mass(), domain.stable_time_step());
+    }
+    std::fprintf(log, "\n");
   }
   for (const ShellCoupling& c : system.couplings())
     std::fprintf(log, "  coupling %lld: meso domain %lld, %zu points slaved to shells, their mass moved to the host nodes\n",
-                 static_cast<long long>(c.id()), static_cast<long long>(system.statistics()[static_cast<std::size_t>(c.domain())].id),
+                 static_cast<long long>(c.id()), static_cast<long long>(statistics[static_cast<std::size_t>(c.domain())].id),
                  c.points().size());
   if (system.coupling_step() < std::numeric_limits<double>::infinity())
     std::fprintf(log, "  macro step bound from the coupling points' stiffness at their host nodes: %.6g (before TSSFAC)\n",
@@ -109,8 +116,27 @@ void write_particles_summary(std::FILE* log, const Model& model, const SpgPartic
                describe_element(model, &particles, static_cast<int>(model.n_shells() + model.n_solids()) + particle).c_str());
 }
 
+// Each part's mass at the start, from its elements (rho t A, rho V), whichever domain holds it.
+std::vector<double> part_masses(const Model& model) {
+  std::vector<double> mass(model.parts.size(), 0.0);
+  for (std::size_t e = 0; e < model.n_shells(); ++e) {
+    std::array<Vec3, 4> x;
+    for (std::size_t k = 0; k < 4; ++k) x[k] = model.position[static_cast<std::size_t>(model.shell_nodes[e][k])];
+    const auto p = static_cast<std::size_t>(model.shell_part[e]);
+    mass[p] += density(model.materials[static_cast<std::size_t>(model.parts[p].material)]) * model.shell_thickness[e] * shell_area(x);
+  }
+  for (std::size_t e = 0; e < model.n_solids(); ++e) {
+    std::array<Vec3, 8> x;
+    for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
+    const auto p = static_cast<std::size_t>(model.solid_part[e]);
+    mass[p] += density(model.materials[static_cast<std::size_t>(model.parts[p].material)]) * hex_volume(x);
+  }
+  return mass;
+}
+
 void write_summary(std::FILE* log, const Model& model, TwoScaleSystem& system) {
   const Domain& domain = system.macro();
+  const std::vector<double> part_mass = part_masses(model);
   std::fprintf(log, "model: %s\n", model.title.c_str());
   std::fprintf(log, "  nodes %zu, shells %zu, solids %zu, parts %zu, materials %zu, prescribed motions %zu\n",
                model.n_nodes(), model.n_shells(), model.n_solids(), model.parts.size(), model.materials.size(),
@@ -121,7 +147,7 @@ void write_summary(std::FILE* log, const Model& model, TwoScaleSystem& system) {
                  model.contacts[c].parts.size(), model.contacts[c].static_friction, model.contacts[c].dynamic_friction);
   for (std::size_t p = 0; p < model.parts.size(); ++p)
     std::fprintf(log, "  part %lld '%s': mass %.6g\n", static_cast<long long>(model.parts[p].id),
-                 model.parts[p].heading.c_str(), system.part_mass(static_cast<int>(p)));
+                 model.parts[p].heading.c_str(), part_mass[p]);
   write_meso_summary(log, system);
   int controlling = -1;
   const double dt = system.stable_time_step(&controlling);
@@ -161,7 +187,8 @@ void write_summary(std::FILE* log, const Model& model, TwoScaleSystem& system) {
                  rigid ? "; rigid, does not limit the step" : "");
   }
   write_particles_summary(log, system.macro_model(), domain.particles());
-  for (std::size_t d = 0; d < system.meso().size(); ++d) write_particles_summary(log, system.split().meso[d].model, system.meso()[d].particles());
+  for (std::size_t d = 0; d < system.n_meso(); ++d)
+    if (system.local(d)) write_particles_summary(log, system.split().meso[d].model, system.meso_domain(d).particles());
   const std::size_t shown = std::min<std::size_t>(5, steps.size());
   std::partial_sort(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(shown), steps.end());
   for (std::size_t i = 0; i < shown; ++i)
@@ -170,23 +197,33 @@ void write_summary(std::FILE* log, const Model& model, TwoScaleSystem& system) {
   std::fflush(log);
 }
 
-// Field output per domain: fields.xdmf for the macro domain (the whole model in a single-scale
-// run), fields_meso_<id>.xdmf for each meso domain.
+// Field output per domain this process advances: fields.xdmf for the macro domain (the whole
+// model in a single-scale run, rank 0), fields_meso_<id>.xdmf for each meso domain.
 class Fields {
  public:
-  Fields(const std::string& folder, const TwoScaleSystem& system) : system_(system) {
-    outputs_.push_back(std::make_unique<FieldOutput>(folder, system.macro_model(), system.macro().particles()));
-    for (std::size_t d = 0; d < system.meso().size(); ++d)
-      outputs_.push_back(std::make_unique<FieldOutput>(folder, system.split().meso[d].model, system.meso()[d].particles(),
-                                                       "fields_meso_" + std::to_string(system.statistics()[d].id)));
+  Fields(const std::string& folder, const TwoScaleSystem& system, bool macro) : system_(system), macro_(macro) {
+    if (macro) outputs_.push_back(std::make_unique<FieldOutput>(folder, system.macro_model(), system.macro().particles()));
+    const std::vector<MesoDomainStatistics> statistics = system.statistics();
+    for (std::size_t d = 0; d < system.n_meso(); ++d)
+      if (system.local(d))
+        outputs_.push_back(std::make_unique<FieldOutput>(folder, system.split().meso[d].model, system.meso_domain(d).particles(),
+                                                         "fields_meso_" + std::to_string(statistics[d].id)));
   }
   void write(double time) {
-    outputs_[0]->write_frame(time, system_.macro());
-    for (std::size_t d = 0; d < system_.meso().size(); ++d) outputs_[d + 1]->write_frame(time, system_.meso()[d]);
+    std::size_t k = 0;
+    if (macro_) outputs_[k++]->write_frame(time, system_.macro());
+    for (std::size_t d = 0; d < system_.n_meso(); ++d)
+      if (system_.local(d)) outputs_[k++]->write_frame(time, system_.meso_domain(d));
+  }
+  [[nodiscard]] bool finite() const {
+    for (std::size_t d = 0; d < system_.n_meso(); ++d)
+      if (system_.local(d) && !system_.meso_domain(d).all_finite()) return false;
+    return !macro_ || system_.macro().all_finite();
   }
 
  private:
   const TwoScaleSystem& system_;
+  bool macro_;
   std::vector<std::unique_ptr<FieldOutput>> outputs_;
 };
 
@@ -202,7 +239,8 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
                  c + 1, static_cast<long long>(macro.contacts()[c].n_searches()), macro.contacts()[c].n_candidates(),
                  macro.contacts()[c].n_active(), macro.contacts()[c].n_thinned());
   std::vector<const Domain*> domains{&macro};
-  for (const Domain& d : system.meso()) domains.push_back(&d);
+  for (std::size_t d = 0; d < system.n_meso(); ++d)
+    if (system.local(d)) domains.push_back(&system.meso_domain(d));
   for (const Domain* d : domains)
     if (!d->particles().empty())
       std::fprintf(log, "  SPG: %lld kernel updates, %zu bonds broken, %zu particles failed (free mass points), %.1f neighbours on average\n",
@@ -215,22 +253,26 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
   // Cost per element-cycle: each domain's elements times its own cycles.
   const Model& macro_model = system.macro_model();
   double element_cycles = static_cast<double>(macro_model.n_shells() + macro_model.n_solids()) * static_cast<double>(std::max<std::int64_t>(result.cycles, 1));
-  double meso_seconds = 0.0;
-  for (std::size_t d = 0; d < system.meso().size(); ++d) {
+  double meso_here = 0.0, meso_elsewhere = 0.0;  // wall seconds of the meso domains on rank 0 and on the others
+  const std::vector<MesoDomainStatistics> statistics = system.statistics();
+  for (std::size_t d = 0; d < system.n_meso(); ++d) {
     const Model& m = system.split().meso[d].model;
-    const MesoDomainStatistics& s = system.statistics()[d];
+    const MesoDomainStatistics& s = statistics[d];
     element_cycles += static_cast<double>(m.n_solids()) * static_cast<double>(s.substeps);
-    meso_seconds += s.seconds;
-    std::fprintf(log, "  meso domain %lld: %lld substeps, %d to %d per macro step, last substep %.6g, wall %.3f s\n",
-                 static_cast<long long>(s.id), static_cast<long long>(s.substeps), s.smallest_ratio, s.largest_ratio, s.last_step, s.seconds);
+    (s.rank == 0 ? meso_here : meso_elsewhere) += s.seconds;
+    std::fprintf(log, "  meso domain %lld (rank %d): %lld substeps, %d to %d per macro step, last substep %.6g, wall %.3f s\n",
+                 static_cast<long long>(s.id), s.rank, static_cast<long long>(s.substeps), s.smallest_ratio, s.largest_ratio, s.last_step,
+                 s.seconds);
   }
   std::fprintf(log, "  cycles %lld, end time %.6g, wall %.3f s, %.3f us per element-cycle\n", static_cast<long long>(result.cycles),
                result.end_time, result.seconds, 1e6 * result.seconds / element_cycles);
-  if (!system.meso().empty()) {
-    const double macro = system.macro_seconds(), coupling = system.coupling_seconds();
-    const double rest = result.seconds - macro - meso_seconds - coupling;
+  if (system.n_meso() > 0) {
+    const double macro = system.macro_seconds(), coupling = system.coupling_seconds(), exchange = system.exchange_seconds();
     std::fprintf(log, "  wall time: macro domain %.3f s, meso domains %.3f s, coupling %.3f s (%.1f %%), output and the rest %.3f s\n",
-                 macro, meso_seconds, coupling, 100.0 * coupling / result.seconds, rest);
+                 macro, meso_here, coupling, 100.0 * coupling / result.seconds, result.seconds - macro - meso_here - coupling - exchange);
+    if (meso_elsewhere > 0.0)
+      std::fprintf(log, "  other ranks: meso domains %.3f s alongside; messages to and from them, waiting included, %.3f s (%.1f %%)\n",
+                   meso_elsewhere, exchange, 100.0 * exchange / result.seconds);
   }
   double elements = 0.0, contact = 0.0;
   for (const Domain* d : domains) elements += d->element_seconds(), contact += d->contact_seconds();
@@ -239,18 +281,44 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
                omp_get_max_threads());
 }
 
+// A rank other than 0: its meso domains, window by window as rank 0 orders, and their field
+// output (the frames at the deck's interval and the last state). Rank 0 writes everything else.
+RunResult serve_meso(const Model& model, const RunOptions& options, TwoScaleSystem& system) {
+  RunResult result;
+  std::unique_ptr<Fields> fields;
+  Schedule fields_at{model.output.d3plot};
+  double last = 0.0;
+  try {
+    if (model.output.d3plot > 0) {
+      fields = std::make_unique<Fields>(options.output_folder, system, false);
+      fields->write(0.0);
+      fields_at.due(0.0);
+    }
+    system.serve([&](double time) {
+      last = time;
+      if (fields && fields_at.due(time) && fields->finite()) fields->write(time);
+    });
+    if (fields && fields->finite() && fields_at.next - model.output.d3plot < last * (1 - 1e-12)) fields->write(last);
+  } catch (const std::exception& e) {
+    options.exchange->abort(std::string("field output failed: ") + e.what());
+  }
+  result.end_time = last;
+  return result;
+}
+
 }  // namespace
 
 RunResult run_simulation(const Model& model, const RunOptions& options, std::ostream& progress) {
   RunResult result;
   std::unique_ptr<TwoScaleSystem> built;
   try {
-    built = std::make_unique<TwoScaleSystem>(model);
+    built = std::make_unique<TwoScaleSystem>(model, options.exchange);
   } catch (const CouplingSetupError& e) {
     return {RunStatus::input_error, e.what(), 0, 0.0, 0.0};
   }
   TwoScaleSystem& system = *built;
   const std::string& folder = options.output_folder;
+  if (options.exchange && options.exchange->active() && options.exchange->rank() != 0) return serve_meso(model, options, system);
   File log(std::fopen((std::filesystem::path(folder) / "messages.log").c_str(), "w"));
   if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/messages.log", 0, 0.0, 0.0};
   write_summary(log.get(), model, system);
@@ -273,7 +341,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   std::unique_ptr<Fields> fields;
   try {
     if (model.output.d3plot > 0) {
-      fields = std::make_unique<Fields>(folder, system);
+      fields = std::make_unique<Fields>(folder, system, true);
       fields->write(0.0);
       fields_at.due(0.0);
     }
@@ -382,6 +450,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   result.cycles = system.cycle();
   result.end_time = system.time();
   if (!options.quiet && terminal) progress << "\n";
+  system.stop();  // the other ranks' last frames are theirs to write
   write_end_log(log.get(), model, system, result);
   return result;
 }

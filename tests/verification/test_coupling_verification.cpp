@@ -15,6 +15,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -163,11 +164,12 @@ TEST(ShellCoupling, MembraneStretchGivesTheShellStressInEveryHexahedron) {
   // The rim of the block: 4 sides x 10 cells x 3 node layers (corner columns once).
   EXPECT_EQ(system.couplings()[0].points().size(), 40u * 3u);
   ASSERT_TRUE(run_to_end(system, a.end_time));
-  // Stresses are those of each domain's last force evaluation, at the start of its last step
-  // (Domain::global().time); every node moves at a constant velocity, so the strain then is
-  // ln(1 + rate t).
+  // Stresses are those of each domain's last force evaluation: the macro domain's at the start
+  // of its last step (Domain::global().time), a meso domain's at the end of its window (its
+  // forces there are the next exchange's); every node moves at a constant velocity, so the
+  // strain then is ln(1 + rate t).
   auto sigma = [&](double t) { return E * std::log1p(rate * t) / (1.0 - nu); };
-  const double shell_expected = sigma(system.macro().global().time), expected = sigma(system.meso()[0].global().time);
+  const double shell_expected = sigma(system.macro().global().time), expected = sigma(system.meso_domain(0).time());
   // The elements take each strain increment on the configuration at the step's start: a
   // relative error of about rate dt / 2 = 2e-6 (dt 3e-4 ms); 1e-5 holds it.
   for (const ShellElementState& s : system.macro().element_states())
@@ -176,7 +178,7 @@ TEST(ShellCoupling, MembraneStretchGivesTheShellStressInEveryHexahedron) {
       EXPECT_NEAR(p.stress[1], shell_expected, 1e-5 * shell_expected);
     }
   double worst = 0.0;
-  for (const HexState& s : system.meso()[0].solid_states()) {
+  for (const HexState& s : system.meso_domain(0).solid_states()) {
     worst = std::max({worst, std::fabs(s.point.stress[0] / expected - 1.0), std::fabs(s.point.stress[1] / expected - 1.0),
                       std::fabs(s.point.stress[2] / expected)});
   }
@@ -209,7 +211,7 @@ TEST(ShellCoupling, PureBendingGivesTheShellSlopeThroughTheBlock) {
   const Model model = build(a.deck());
   TwoScaleSystem system(model);
   ASSERT_TRUE(run_to_end(system, a.end_time));
-  const double slope = -E * rate * system.meso()[0].global().time / (1.0 - nu * nu);  // d sigma_xx / dz
+  const double slope = -E * rate * system.meso_domain(0).time() / (1.0 - nu * nu);  // d sigma_xx / dz, at the meso stresses' time
   // The shells' own slope, from their thickness points (zeta in [-1, 1] over t = 1).
   const ThicknessPoints points = thickness_points(5, ThicknessRule::gauss);
   const ShellElementState& shell = system.macro().element_states()[14];
@@ -222,7 +224,7 @@ TEST(ShellCoupling, PureBendingGivesTheShellSlopeThroughTheBlock) {
   EXPECT_NEAR(shell_slope, -E * rate * system.macro().global().time / (1.0 - nu * nu), 1e-3 * std::fabs(slope));
   double worst = 0.0;
   const int inset = 3;  // cells from the rim
-  const auto& hexes = system.meso()[0].solid_states();
+  const auto& hexes = system.meso_domain(0).solid_states();
   for (int k = 0; k < a.block_layers; ++k)
     for (int j = inset; j < a.block_cells - inset; ++j)
       for (int i = inset; i < a.block_cells - inset; ++i) {
@@ -266,7 +268,7 @@ RotationResult rotate_assembly(bool turning_offsets) {
         drift += 0.5 * turn * turn;
       }))
     return r;
-  for (const HexState& s : system.meso()[0].solid_states())
+  for (const HexState& s : system.meso_domain(0).solid_states())
     for (double c : s.point.stress) r.stress = std::max(r.stress, std::fabs(c));
   for (const ShellElementState& s : system.macro().element_states())
     for (const ShellPointState& p : s.points)
@@ -275,7 +277,7 @@ RotationResult rotate_assembly(bool turning_offsets) {
   const Eigen::AngleAxisd turn(omega.norm() * system.time(), omega.normalized());
   const Model& block = system.split().meso[0].model;
   for (std::size_t n = 0; n < block.n_nodes(); ++n)
-    r.off = std::max(r.off, (system.meso()[0].positions()[n] - (centre + turn * (block.position[n] - centre))).norm());
+    r.off = std::max(r.off, (system.meso_domain(0).positions()[n] - (centre + turn * (block.position[n] - centre))).norm());
   const Model& plate = system.split().macro.model;
   for (std::size_t n = 0; n < plate.n_nodes(); ++n)
     r.plate_off = std::max(r.plate_off, (system.macro().positions()[n] - (centre + turn * (plate.position[n] - centre))).norm());
@@ -313,7 +315,7 @@ TEST(ShellCoupling, FreeFlyingAssemblyKeepsItsMomentum) {
   TwoScaleSystem system(model);
   auto momentum = [&] {
     Vec3 p = system.impulse_in_transit();
-    for (const Domain* d : {&system.macro(), &system.meso()[0]})
+    for (const Domain* d : {&system.macro(), &std::as_const(system).meso_domain(0)})
       for (std::size_t n = 0; n < d->velocities().size(); ++n) p += d->masses()[n] * d->velocities()[n];
     return p;
   };

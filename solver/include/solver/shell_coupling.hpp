@@ -70,10 +70,10 @@ class ShellCoupling {
 
   /// At the start of a meso window of length `window`, with the macro domain already at the
   /// window's end (positions x^{n+1}, angular velocities w^{n+1/2}, thickness): turns the
-  /// offsets, and writes for each point the constant velocity that carries it from its meso
-  /// position `meso_x` (the whole meso domain's positions) to its slaved place at the window's
+  /// offsets, and writes for each point the constant velocity that carries it from where the
+  /// meso domain has it now (`point_x`, in points() order) to its slaved place at the window's
   /// end: no drift between the scales, whatever the number of substeps.
-  void drive(const Domain& macro, double window, std::span<const Vec3> meso_x, std::span<Vec3> velocity);
+  void drive(const Domain& macro, double window, std::span<const Vec3> point_x, std::span<Vec3> velocity);
 
   /// At the end of a window: the impulses the meso domain put on the points over it
   /// (`point_impulse`, in points() order), gathered to the host nodes of `macro` for its next step.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/meso_exchange.hpp"
 #include "solver/model.hpp"
 
 namespace solver {
@@ -15,6 +16,7 @@ struct RunOptions {
   std::string output_folder;
   bool quiet = false;  ///< no progress line
   std::vector<std::string> warnings;  ///< from reading and building the model, repeated in messages.log
+  const MesoExchange* exchange = nullptr;  ///< MPI ranks (borrowed); null or inactive: one process
 };
 
 enum class RunStatus { normal, numerical_failure, output_failure, input_error };
@@ -28,7 +30,9 @@ struct RunResult {
 };
 
 /// Runs `model` to its termination time or cycle. Precondition: the model was built without
-/// errors and `options.output_folder` exists and is writable.
+/// errors and `options.output_folder` exists and is writable. Under MPI every rank calls it with
+/// the same model: rank 0 runs the loop and writes the histories, the others advance their meso
+/// domains and write their field output (their result says only where they stopped).
 RunResult run_simulation(const Model& model, const RunOptions& options, std::ostream& progress);
 
 }  // namespace solver
