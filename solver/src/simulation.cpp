@@ -328,7 +328,9 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     std::fflush(log.get());
   }
 
-  File glstat, nodout, bndout;
+  File glstat, nodout, bndout, domains;
+  if (model.output.glstat > 0 && system.n_meso() > 0)
+    domains = open_csv(folder, "domains.csv", "time,domain,rank,substep,substeps,substeps_last_window,wall_seconds");
   if (model.output.glstat > 0)
     glstat = open_csv(folder, "glstat.csv",
                       "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio,added_mass,"
@@ -402,6 +404,12 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
                    g.momentum.x(), g.momentum.y(), g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(),
                    g.angular_momentum.z(), system.broken_bonds());
       std::fflush(glstat.get());
+      if (domains) {  // each meso domain's own step, substeps (in all and in the last window) and cost
+        for (const MesoDomainStatistics& d : system.statistics())
+          std::fprintf(domains.get(), "%.9g,%lld,%d,%.6g,%lld,%d,%.6g\n", g.time, static_cast<long long>(d.id), d.rank, d.last_step,
+                       static_cast<long long>(d.substeps), d.last_ratio, d.seconds);
+        std::fflush(domains.get());
+      }
     }
     if (bndout && bndout_at.due(g.time)) {
       for (const Reaction& r : system.reactions())

@@ -35,8 +35,8 @@ std::vector<double> pack(const MesoReport& r) {
   for (const Reaction& reaction : r.reactions)
     out.insert(out.end(), {reaction.force.x(), reaction.force.y(), reaction.force.z(), reaction.moment.x(), reaction.moment.y(), reaction.moment.z()});
   const MesoDomainStatistics& s = r.statistics;
-  out.insert(out.end(), {static_cast<double>(s.substeps), static_cast<double>(s.largest_ratio), static_cast<double>(s.smallest_ratio), s.seconds,
-                         s.last_step, static_cast<double>(r.failure.size())});
+  out.insert(out.end(), {static_cast<double>(s.substeps), static_cast<double>(s.largest_ratio), static_cast<double>(s.smallest_ratio),
+                         static_cast<double>(s.last_ratio), s.seconds, s.last_step, static_cast<double>(r.failure.size())});
   for (char c : r.failure) out.push_back(static_cast<double>(static_cast<unsigned char>(c)));
   return out;
 }
@@ -65,7 +65,7 @@ MesoReport unpack(const std::vector<double>& in, const MesoReport& shape) {
   for (Reaction& reaction : r.reactions) reaction.force = vec(), reaction.moment = vec();
   MesoDomainStatistics& s = r.statistics;
   s.substeps = static_cast<std::int64_t>(next()), s.largest_ratio = static_cast<int>(next()), s.smallest_ratio = static_cast<int>(next());
-  s.seconds = next(), s.last_step = next();
+  s.last_ratio = static_cast<int>(next()), s.seconds = next(), s.last_step = next();
   r.failure.resize(static_cast<std::size_t>(next()));
   for (char& c : r.failure) c = static_cast<char>(static_cast<unsigned char>(next()));
   return r;
@@ -146,7 +146,8 @@ TwoScaleSystem::TwoScaleSystem(const Model& whole, const MesoExchange* exchange)
   reports_.resize(meso_.size());
   for (std::size_t d = 0; d < meso_.size(); ++d) {
     MesoReport& r = reports_[d];
-    r.statistics = {whole.meso_domains[d].id, owner_[d], 0, 0, 0, 0.0, 0.0};
+    r.statistics = MesoDomainStatistics{};
+    r.statistics.id = whole.meso_domains[d].id, r.statistics.rank = owner_[d];
     for (std::size_t p : split_.meso[d].prescribed) r.reactions.push_back(reaction_names_[p]);
     r.reactions.push_back(reaction_names_.back());
     if (owner_[d] == rank) {
@@ -244,6 +245,7 @@ MesoReport TwoScaleSystem::run_window(std::size_t d, const std::vector<Vec3>& ve
   s.substeps += substeps;
   s.largest_ratio = std::max(s.largest_ratio, substeps);
   s.smallest_ratio = s.smallest_ratio == 0 ? substeps : std::min(s.smallest_ratio, substeps);
+  s.last_ratio = substeps;
   MesoReport out = report(d, &r);
   out.global = totals;
   out.statistics.seconds += seconds_since(start);

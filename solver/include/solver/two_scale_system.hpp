@@ -40,6 +40,7 @@ struct MesoDomainStatistics {
   int rank = 0;                  ///< the MPI rank that advances it
   std::int64_t substeps = 0;     ///< meso steps taken
   int largest_ratio = 0, smallest_ratio = 0;  ///< substeps per macro step, over the run
+  int last_ratio = 0;            ///< substeps in the last window
   double seconds = 0.0;          ///< wall time in the domain's steps and stable steps
   double last_step = 0.0;        ///< its last substep
 };
