@@ -3,7 +3,8 @@
 
 24 x 8 x 4 mm steel coupon (density 7.85e-3 g/mm^3, E = 210 GPa, yield 1 GPa, Et = 1 GPa),
 pulled at 20 mm/ms at both ends. The centre 8 mm are MC-SPG particles (FS = 0.5), the rest
-one-point hexahedra; both share the nodes of one 0.5 mm mesh. Units: mm, ms, g, N, MPa.
+one-point hexahedra; both share the nodes of one 0.5 mm mesh. The width narrows by 0.5 % towards
+the middle of the SPG zone, the neck's trigger. Units: mm, ms, g, N, MPa.
 
 Two-scale: the same solid and SPG mesh for the centre 12 mm only, a meso domain
 (*TWOSCALE_MESO_DOMAIN), and 4 mm thick shells of 1 mm (BT, 5 points through the thickness)
@@ -15,9 +16,14 @@ Usage: make_coupon.py [--spacing H] [--perturb F] [--two-scale] > single_scale.k
 from a fixed seed: the stability check of a disordered particle cloud)
 """
 import argparse
+import math
 import random
 
 LENGTH, WIDTH, THICKNESS, SPG_LENGTH = 24.0, 8.0, 4.0, 8.0
+# The neck's trigger: the width reduced by this fraction at x = 0, smoothly (cos^2) to nothing at
+# the SPG zone's ends. A perfect bar localises wherever round-off or a discretisation boundary
+# weakens it first; a tension test's gauge section is where a coupon is meant to neck.
+TRIGGER = 0.005
 MESO_LENGTH, SHELL_SIZE = 12.0, 1.0  # two-scale: the meso model's length, the shells' element size
 
 
@@ -36,6 +42,8 @@ def deck(h, perturb=0.0, two_scale=False):
         for j in range(ny + 1):
             for i in range(nx + 1):
                 x, y, z = i * h - solid_length / 2, j * h - WIDTH / 2, k * h - THICKNESS / 2
+                if abs(x) < SPG_LENGTH / 2:
+                    y *= 1.0 - TRIGGER * math.cos(math.pi * x / SPG_LENGTH) ** 2
                 if perturb > 0.0 and abs(x) <= SPG_LENGTH / 2:
                     x, y, z = (c + perturb * h * shift.uniform(-1.0, 1.0) for c in (x, y, z))
                 out.append(f"{node(i, j, k):8d}{x:16.8g}{y:16.8g}{z:16.8g}")
