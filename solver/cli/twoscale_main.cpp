@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       std::cerr << "error: " << result.message << '\n';
       return 1;
     case solver::RunStatus::input_error:
-      std::cerr << deck_path << ": error: " << result.message << " (nothing was run)\n";
+      std::cerr << "error: " << result.message << " (nothing was run)\n";
       return kInputError;
   }
   return 1;

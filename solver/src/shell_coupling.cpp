@@ -206,14 +206,15 @@ ShellCoupling::ShellCoupling(const ShellCouplingDefinition& definition, const Tw
     }
     std::sort(points_.begin(), points_.end(), [](const CouplingPoint& a, const CouplingPoint& b) { return a.node < b.node; });
     if (points_.empty())
-      throw CouplingSetupError("*TWOSCALE_COUPLING_SHELL " + std::to_string(id_) +
+      throw CouplingSetupError(definition.where + ": *TWOSCALE_COUPLING_SHELL " + std::to_string(id_) +
                                ": no node of the meso domain's boundary lies within the thickness of a host shell (automatic search)");
   }
   if (!missing.empty()) {
     std::string list;
     for (std::size_t k = 0; k < missing.size() && k < 20; ++k) list += (k ? ", " : "") + missing[k];
     if (missing.size() > 20) list += " and " + std::to_string(missing.size() - 20) + " more";
-    throw CouplingSetupError("*TWOSCALE_COUPLING_SHELL " + std::to_string(id_) + ": " + std::to_string(missing.size()) +
+    throw CouplingSetupError(definition.where + ": *TWOSCALE_COUPLING_SHELL nsid: coupling " + std::to_string(id_) + ": " +
+                             std::to_string(missing.size()) +
                              " coupling points find no host shell within half its thickness plus the tolerance: nodes " + list);
   }
   for (const CouplingPoint& p : points_) {

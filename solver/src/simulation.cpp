@@ -335,8 +335,13 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     glstat = open_csv(folder, "glstat.csv",
                       "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio,added_mass,"
                       "momentum_x,momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,broken_bonds");
-  if (model.output.nodout > 0 && !model.output.history_nodes.empty())
+  if (model.output.nodout > 0 && !model.output.history_nodes.empty()) {
     nodout = open_csv(folder, "nodout.csv", "time,node,x,y,z,dx,dy,dz,vx,vy,vz");
+    const auto elsewhere = std::count_if(model.output.history_nodes.begin(), model.output.history_nodes.end(),
+                                         [&](int n) { return !system.holds(n); });
+    if (elsewhere > 0)
+      std::fprintf(log.get(), "  nodout.csv leaves out %lld history nodes of meso domains on other ranks\n", static_cast<long long>(elsewhere));
+  }
   if (model.output.bndout > 0) bndout = open_csv(folder, "bndout.csv", "time,kind,set,fx,fy,fz,mx,my,mz");
   Schedule glstat_at{model.output.glstat}, nodout_at{model.output.nodout}, bndout_at{model.output.bndout};
   Schedule fields_at{model.output.d3plot};
@@ -420,6 +425,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     }
     if (nodout && nodout_at.due(system.time())) {
       for (int n : model.output.history_nodes) {
+        if (!system.holds(n)) continue;  // in a meso domain on another rank (messages.log says so)
         const auto i = static_cast<std::size_t>(n);
         const Vec3& x = system.position(n);
         const Vec3 d = x - model.position[i];

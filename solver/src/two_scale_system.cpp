@@ -426,6 +426,11 @@ Vec3 TwoScaleSystem::impulse_in_transit() const {
   return sum;
 }
 
+bool TwoScaleSystem::holds(int whole_node) const {
+  const int d = split_.domain_of_node[static_cast<std::size_t>(whole_node)];
+  return d < 0 ? macro_ != nullptr : meso_[static_cast<std::size_t>(d)] != nullptr;
+}
+
 const Vec3& TwoScaleSystem::position(int whole_node) const {
   const auto n = static_cast<std::size_t>(whole_node);
   const int d = split_.domain_of_node[n];

@@ -24,6 +24,8 @@ twoscale_cli_test(missing_section 2 ${decks}/missing_section.k
 twoscale_cli_test(unsupported_contact_type 2 ${decks}/unsupported_contact_type.k
                   OUTPUT_HAS "error: *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE: not supported by the solver")
 twoscale_cli_test(unstable_time_step 3 ${decks}/unstable_time_step.k OUTPUT_HAS "numerical failure: energy balance broken")
+twoscale_cli_test(coupling_without_host 2 ${decks}/coupling_without_host.k
+                  OUTPUT_HAS "coupling_without_host.k:48: *TWOSCALE_COUPLING_SHELL nsid: coupling 1: 4 coupling points find no host shell within half its thickness plus the tolerance: nodes 101, 102, 103, 104 (nothing was run)")
 
 # Field output read back by h5dump. One element pulled to a log strain of ln(10.2/10): plastic
 # incompressibility and the elastic Poisson contraction give a thickness strain of

@@ -85,6 +85,7 @@ struct ShellCouplingDefinition {
   double tolerance = 0.0;         ///< largest distance of a point from its host outside half the thickness (length); 0: 0.1 x thickness
   bool offsets = true;            ///< IROT = 1: offsets along the director that turns with the shell (Eqs. 31-32)
   bool follow_thickness = true;   ///< ITHK = 1: offsets scale with the host's thickness (plane stress in both scales)
+  std::string where;              ///< "file:line" of the keyword, for errors found when the coupling is set up
 };
 
 /// *CONTROL_TWOSCALE: subcycling of the meso domains.

@@ -123,8 +123,10 @@ class TwoScaleSystem {
   [[nodiscard]] double added_mass() const;  ///< by mass scaling, all domains
   [[nodiscard]] double total_mass() const;  ///< at the start, all domains
   [[nodiscard]] bool all_finite() const;
+  /// True when this process holds the node of the whole model (macro, or a local meso domain).
+  [[nodiscard]] bool holds(int whole_node) const;
   /// Position and velocity of a node of the whole model: a macro node, or a node of a local
-  /// meso domain (precondition).
+  /// meso domain (precondition: holds()).
   [[nodiscard]] const Vec3& position(int whole_node) const;
   [[nodiscard]] const Vec3& velocity(int whole_node) const;
 

@@ -114,6 +114,8 @@ class Builder {
   // --- two scales (two_scale.cpp) ------------------------------------------------------------
   void control_two_scale(const KeywordBlock& b);
   void link_two_scale();
+  std::vector<int> parts_of_set(const KeywordBlock& b, const CardRecord& c, const char* field,
+                                const std::unordered_map<std::int64_t, int>& part_index);
 
   // --- state ----------------------------------------------------------------------------------
   struct PendingYieldCurve {

@@ -23,6 +23,23 @@ void Builder::control_two_scale(const KeywordBlock& b) {
   if (t.distribution != 0 && t.distribution != 1) error(b, c, "dist", "DIST must be 0 (by cost) or 1 (round robin)");
 }
 
+// The part indices of the part set in field `field`; a missing set or part is an error there.
+std::vector<int> Builder::parts_of_set(const KeywordBlock& b, const CardRecord& c, const char* field,
+                                       const std::unordered_map<std::int64_t, int>& part_index) {
+  std::vector<int> parts;
+  auto set = part_sets_.find(c.integer(field));
+  if (set == part_sets_.end()) {
+    error(b, c, field, "part set " + std::to_string(c.integer(field)) + " does not exist");
+    return parts;
+  }
+  for (std::int64_t id : set->second) {
+    auto it = part_index.find(id);
+    if (it == part_index.end()) error(b, c, field, "part " + std::to_string(id) + " of the set does not exist");
+    else parts.push_back(it->second);
+  }
+  return parts;
+}
+
 void Builder::link_two_scale() {
   if (pending_meso_domains_.empty() && pending_couplings_.empty()) return;
   std::unordered_map<std::int64_t, int> part_index, domain_index;
@@ -39,26 +56,16 @@ void Builder::link_two_scale() {
     if (d.rank < 0) error(b, c, "rank", "RANK must be 0 (automatic) or a rank number");
     if (!domain_index.emplace(d.id, static_cast<int>(model_.meso_domains.size())).second)
       error(b, c, "did", "meso domain " + std::to_string(d.id) + " is defined twice");
-    auto set = part_sets_.find(c.integer("psid"));
-    if (set == part_sets_.end()) {
-      error(b, c, "psid", "part set " + std::to_string(c.integer("psid")) + " does not exist");
-    } else {
-      for (std::int64_t id : set->second) {
-        auto it = part_index.find(id);
-        if (it == part_index.end()) {
-          error(b, c, "psid", "part " + std::to_string(id) + " of the set does not exist");
-          continue;
-        }
-        const Part& part = model_.parts[static_cast<std::size_t>(it->second)];
-        int& owner = domain_of_part[static_cast<std::size_t>(it->second)];
-        if (part.solid_section < 0 && !model_.material_rigid[static_cast<std::size_t>(std::max(part.material, 0))])
-          error(b, c, "psid", "part " + std::to_string(id) + " is not a solid part: a meso domain holds hexahedra, SPG particles and rigid parts");
-        else if (owner >= 0)
-          error(b, c, "psid", "part " + std::to_string(id) + " is already in meso domain " +
-                                  std::to_string(model_.meso_domains[static_cast<std::size_t>(owner)].id));
-        else
-          owner = static_cast<int>(model_.meso_domains.size()), d.parts.push_back(it->second);
-      }
+    for (int p : parts_of_set(b, c, "psid", part_index)) {
+      const Part& part = model_.parts[static_cast<std::size_t>(p)];
+      int& owner = domain_of_part[static_cast<std::size_t>(p)];
+      const std::string name = "part " + std::to_string(part.id);
+      if (part.solid_section < 0 && !model_.material_rigid[static_cast<std::size_t>(std::max(part.material, 0))])
+        error(b, c, "psid", name + " is not a solid part: a meso domain holds hexahedra, SPG particles and rigid parts");
+      else if (owner >= 0)
+        error(b, c, "psid", name + " is already in meso domain " + std::to_string(model_.meso_domains[static_cast<std::size_t>(owner)].id));
+      else
+        owner = static_cast<int>(model_.meso_domains.size()), d.parts.push_back(p);
     }
     model_.meso_domains.push_back(std::move(d));
   }
@@ -98,6 +105,8 @@ void Builder::link_two_scale() {
     const CardRecord& c = *main_card(b);
     ShellCouplingDefinition d;
     d.id = c.integer("cid");
+    const keyword::SourceLocation location = at(b, c);
+    d.where = location.file + ":" + std::to_string(location.line);
     d.tolerance = c.real("tol");
     d.offsets = c.integer("irot") == 1;
     d.follow_thickness = c.integer("ithk") == 1;
@@ -107,19 +116,11 @@ void Builder::link_two_scale() {
     auto domain = domain_index.find(c.integer("did"));
     if (domain == domain_index.end()) error(b, c, "did", "meso domain " + std::to_string(c.integer("did")) + " does not exist");
     else d.domain = domain->second;
-    auto set = part_sets_.find(c.integer("ssid"));
-    if (set == part_sets_.end()) {
-      error(b, c, "ssid", "part set " + std::to_string(c.integer("ssid")) + " does not exist");
-    } else {
-      for (std::int64_t id : set->second) {
-        auto it = part_index.find(id);
-        if (it == part_index.end()) error(b, c, "ssid", "part " + std::to_string(id) + " of the set does not exist");
-        else if (model_.parts[static_cast<std::size_t>(it->second)].section < 0)
-          error(b, c, "ssid", "part " + std::to_string(id) + " is not a shell part");
-        else if (domain_of_part[static_cast<std::size_t>(it->second)] >= 0)
-          error(b, c, "ssid", "part " + std::to_string(id) + " is in a meso domain: host shells belong to the macro model");
-        else d.shell_parts.push_back(it->second);
-      }
+    for (int p : parts_of_set(b, c, "ssid", part_index)) {
+      const std::string name = "part " + std::to_string(model_.parts[static_cast<std::size_t>(p)].id);
+      if (model_.parts[static_cast<std::size_t>(p)].section < 0) error(b, c, "ssid", name + " is not a shell part");
+      else if (domain_of_part[static_cast<std::size_t>(p)] >= 0) error(b, c, "ssid", name + " is in a meso domain: host shells belong to the macro model");
+      else d.shell_parts.push_back(p);
     }
     if (c.integer("nsid") != 0) {
       if (const std::vector<int>* nodes = nodes_of_set(b, c, "nsid")) d.nodes = *nodes;

@@ -216,3 +216,24 @@ TEST(ModelBuilder, SpgInputThatCannotRunIsNamedAtItsField) {
     if (d.severity == keyword::Severity::error) fields += d.field + " ";
   EXPECT_EQ(fields, "dx ispline itb kernel mid ") << errors(b.diagnostics);
 }
+
+// The two-scale keywords: a meso domain that shares nodes with the shells, a coupling naming a
+// missing meso domain, a coupling with START/END (not supported yet) and a missing part set are
+// each named at their keyword and field.
+TEST(ModelBuilder, TwoScaleKeywordsAreChecked) {
+  const std::string hexahedron =
+      "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
+      "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n"
+      "*ELEMENT_SOLID\n       1       2       1       2       3       4       5       6       7       8\n"
+      "*PART\nblock\n         2         2         1\n*SECTION_SOLID\n         2         1\n"
+      "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n"
+      "*SET_PART_LIST\n         1\n         2\n*SET_PART_LIST\n         2\n         1\n";
+  const Built b = build(kShell + hexahedron + "*TWOSCALE_MESO_DOMAIN\n         1         1\n" +
+                        "*TWOSCALE_COUPLING_SHELL\n         1         9         2\n"
+                        "*TWOSCALE_COUPLING_SHELL\n         2         1         7\n       0.5\n");
+  const std::string e = errors(b.diagnostics);
+  EXPECT_NE(e.find("*TWOSCALE_MESO_DOMAIN psid: node 1 (solid 1) is shared by meso domain 1 and another domain"), std::string::npos) << e;
+  EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL did: meso domain 9 does not exist"), std::string::npos) << e;
+  EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL ssid: part set 7 does not exist"), std::string::npos) << e;
+  EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL start: START/END other than the whole run are not supported yet"), std::string::npos) << e;
+}
