@@ -56,6 +56,9 @@ twoscale_require(CLI11_FOUND libcli11-dev "CLI11")
 find_package(nlohmann_json 3 QUIET)
 twoscale_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann-json")
 
+find_package(tomlplusplus QUIET CONFIG)
+twoscale_require(tomlplusplus_FOUND libtomlplusplus-dev "toml++")
+
 find_package(fmt QUIET)
 twoscale_require(fmt_FOUND libfmt-dev "fmt")
 

@@ -1,2 +1,3 @@
 add_subdirectory(keyword)
 add_subdirectory(solver)
+add_subdirectory(database)

@@ -1,0 +1,82 @@
+// The joint database: the shipped data files hold the families and sizes the project promises
+// (the paper's joints among them) without a problem, entries are found by family and size or by
+// name, and a bad file is rejected entry by entry with its file, line and field.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "database/joint_database.hpp"
+#include "../../support/deck_test_support.hpp"
+
+using namespace database;
+
+namespace {
+
+std::string all(const std::vector<DatabaseProblem>& problems) {
+  std::string s;
+  for (const auto& p : problems) s += p.to_string() + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(JointDatabase, ShippedFilesHoldEveryPromisedJoint) {
+  std::vector<DatabaseProblem> problems;
+  const JointDatabase db = JointDatabase::load(JointDatabase::default_folder(), problems);
+  EXPECT_TRUE(problems.empty()) << all(problems);
+  for (const char* size : {"M5", "M6", "M8", "M10"}) EXPECT_NE(db.find(JointFamily::bolt, size), nullptr) << size;
+  for (const char* size : {"M5", "M6"}) EXPECT_NE(db.find(JointFamily::screw, size), nullptr) << size;
+  for (const char* size : {"4", "5", "6", "7"}) {
+    const JointEntry* weld = db.find(JointFamily::weld, size);
+    ASSERT_NE(weld, nullptr) << size;
+    ASSERT_TRUE(weld->weld && weld->material);  // a nugget and its material
+    EXPECT_DOUBLE_EQ(weld->weld->nugget_diameter, std::stod(size));
+    EXPECT_LT(weld->weld->haz_failure_factor, 1.0);  // the heat-affected ring fails earlier
+  }
+  // The paper's joints (Sections 4.2-4.3): the rigid bolt with FS = 0.1, the screw meshed finer.
+  const JointEntry* bolt = db.find("BOLT-m6");
+  const JointEntry* screw = db.find("screw-M6");
+  ASSERT_NE(bolt, nullptr);
+  ASSERT_NE(screw, nullptr);
+  EXPECT_DOUBLE_EQ(bolt->spg.fs, 0.1);
+  EXPECT_LT(screw->spacing_at(Resolution::medium), bolt->spacing_at(Resolution::medium));
+  EXPECT_GT(screw->attachment.thread_engagement, 0.0);
+  EXPECT_GT(bolt->fastener->nut_height, 0.0);
+  EXPECT_EQ(screw->fastener->nut_height, 0.0);
+}
+
+TEST(JointDatabase, BadEntriesAreNamedByFileLineAndField) {
+  keyword::testing::TempDir dir;
+  dir.write("bolt.toml",
+            "schema = 1\nfamily = \"bolt\"\n"
+            "[[joint]]\nsize = \"M6\"\n"
+            "fastener = { shank_diameter = 6.0, hole_diameter = 6.6, head_diameter = 10.0, head_height = 4.0, nut_diameter = 10.0, "
+            "nut_height = 5.2, density = 7.85e-3 }\n"
+            "patch = { spg_radius = 6.5, solid_radius = 9.5, coupling_band = 1.0 }\n"
+            "spacing = { coarse = 0.5, medium = 0.35, fine = 0.25 }\n"
+            "[[joint]]\nsize = \"M8\"\n"                                                     // line 8
+            "fastener = { shank_diameter = 8.0, hole_diameter = 9.0, head_diameter = 13.0, head_height = 5.3, nut_diameter = 13.0, "
+            "nut_height = 6.8, density = 7.85e-3 }\n"
+            "patch = { spg_radius = -1.0, solid_radius = 12.5, coupling_band = 1.2 }\n"      // line 11
+            "spacing = { coarse = 0.6, medium = 0.45, fine = 0.3, finest = 0.1 }\n"          // line 12
+            "[[joint]]\nsize = \"m6\"\n"                                                     // line 14: twice
+            "fastener = { shank_diameter = 6.0, hole_diameter = 6.6, head_diameter = 10.0, head_height = 4.0, nut_diameter = 10.0, "
+            "nut_height = 5.2, density = 7.85e-3 }\n"
+            "patch = { spg_radius = 6.5, solid_radius = 9.5, coupling_band = 1.0 }\n"
+            "spacing = { coarse = 0.5, medium = 0.35, fine = 0.25 }\n");
+  dir.write("weld.toml", "schema = 1\nfamily = \"weld\"\n[[joint]\n");  // a syntax error on line 3
+  std::vector<DatabaseProblem> problems;
+  const JointDatabase db = JointDatabase::load(dir.path(), problems);
+  const std::string text = all(problems);
+  const std::string bolt = (dir.path() / "bolt.toml").string(), weld = (dir.path() / "weld.toml").string();
+  EXPECT_NE(text.find(bolt + ":11: error: joint[2].patch.spg_radius: must be positive"), std::string::npos) << text;
+  EXPECT_NE(text.find(bolt + ":12: error: joint[2].spacing.finest: unknown key"), std::string::npos) << text;
+  EXPECT_NE(text.find(bolt + ":14: error: joint[3].size: size m6 is listed twice"), std::string::npos) << text;
+  EXPECT_NE(text.find(weld + ":3: error: "), std::string::npos) << text;
+  // The good entry stays; the bad ones are left out.
+  ASSERT_EQ(db.entries().size(), 1u) << text;
+  EXPECT_EQ(db.entries()[0].name(), "bolt-M6");
+}
