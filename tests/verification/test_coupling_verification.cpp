@@ -184,8 +184,9 @@ TEST(ShellCoupling, MembraneStretchGivesTheShellStressInEveryHexahedron) {
   }
   // The rim's thickness is the shells' carried over the window at their last rate, exact for
   // this constant rate, so the block deforms homogeneously: what is left is the elements' own
-  // first-order error in the configuration (as the shells', 2e-6); 1e-5 holds it. (Without the
-  // rim following the thickness, sigma_zz rings at rho c dv, 1e-3 of sigma.)
+  // first-order error in the configuration (as the shells', 2e-6); 1e-5 holds it. (With the rim
+  // taking the thickness a window late, sigma_zz rang at 1 % of sigma in a ten times shorter
+  // stretch: rho c times the thickness rate the rim missed in the first window.)
   EXPECT_LT(worst, 1e-5) << "largest relative deviation of a hexahedron's stress from " << expected << " MPa";
   std::printf("[ membrane ] sigma expected %.3f MPa, worst hexahedron deviation %.2e\n", expected, worst);
 }

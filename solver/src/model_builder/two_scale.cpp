@@ -141,6 +141,9 @@ void Builder::link_two_scale() {
     }
     model_.shell_couplings.push_back(std::move(d));
   }
+  // Mass scaling would put mass back on the coupling points, which the coupling moves to the shells.
+  if (!model_.meso_domains.empty() && model_.mass_scaling_step != 0.0)
+    diagnostics_.error(deck_start(), "*CONTROL_TIMESTEP", "dt2ms", "mass scaling (DT2MS) with meso domains is not supported yet");
   // Coupling points under another constraint would be driven twice.
   for (const PrescribedMotion& motion : model_.prescribed)
     for (int n : motion.nodes)

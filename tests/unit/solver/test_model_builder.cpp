@@ -218,8 +218,8 @@ TEST(ModelBuilder, SpgInputThatCannotRunIsNamedAtItsField) {
 }
 
 // The two-scale keywords: a meso domain that shares nodes with the shells, a coupling naming a
-// missing meso domain, a coupling with START/END (not supported yet) and a missing part set are
-// each named at their keyword and field.
+// missing meso domain, a coupling with START/END (not supported yet), a missing part set and mass
+// scaling with meso domains are each named at their keyword and field.
 TEST(ModelBuilder, TwoScaleKeywordsAreChecked) {
   const std::string hexahedron =
       "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
@@ -230,10 +230,12 @@ TEST(ModelBuilder, TwoScaleKeywordsAreChecked) {
       "*SET_PART_LIST\n         1\n         2\n*SET_PART_LIST\n         2\n         1\n";
   const Built b = build(kShell + hexahedron + "*TWOSCALE_MESO_DOMAIN\n         1         1\n" +
                         "*TWOSCALE_COUPLING_SHELL\n         1         9         2\n"
-                        "*TWOSCALE_COUPLING_SHELL\n         2         1         7\n       0.5\n");
+                        "*TWOSCALE_COUPLING_SHELL\n         2         1         7\n       0.5\n"
+                        "*CONTROL_TIMESTEP\n       0.0       0.9         0       0.0  -1.0e-6\n");
   const std::string e = errors(b.diagnostics);
   EXPECT_NE(e.find("*TWOSCALE_MESO_DOMAIN psid: node 1 (solid 1) is shared by meso domain 1 and another domain"), std::string::npos) << e;
   EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL did: meso domain 9 does not exist"), std::string::npos) << e;
   EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL ssid: part set 7 does not exist"), std::string::npos) << e;
   EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL start: START/END other than the whole run are not supported yet"), std::string::npos) << e;
+  EXPECT_NE(e.find("*CONTROL_TIMESTEP dt2ms: mass scaling (DT2MS) with meso domains is not supported yet"), std::string::npos) << e;
 }
