@@ -2,18 +2,10 @@
 # (single_scale.k and, with --two-scale, two_scale.k), and TWOSCALE runs two_scale.k for END_TIME
 # into OUT: it ends normally with the meso model's two cut ends coupled to the shells' edges,
 # 2 x 17 x 9 = 306 points found by the automatic search.
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/GeneratedIsCurrent.cmake)
 file(MAKE_DIRECTORY ${OUT})
-foreach(deck single_scale two_scale)
-  set(flag "")
-  if(deck STREQUAL "two_scale")
-    set(flag --two-scale)
-  endif()
-  execute_process(COMMAND ${PYTHON} ${SOURCE}/make_coupon.py ${flag} OUTPUT_FILE ${OUT}/${deck}.k RESULT_VARIABLE rc)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/${deck}.k ${SOURCE}/${deck}.k RESULT_VARIABLE differ)
-  if(NOT rc EQUAL 0 OR NOT differ EQUAL 0)
-    message(FATAL_ERROR "examples/tension_coupon/${deck}.k is not what make_coupon.py ${flag} writes: rerun the script")
-  endif()
-endforeach()
+require_generated(${PYTHON} ${SOURCE}/make_coupon.py "" ${OUT}/single_scale.k ${SOURCE}/single_scale.k)
+require_generated(${PYTHON} ${SOURCE}/make_coupon.py --two-scale ${OUT}/two_scale.k ${SOURCE}/two_scale.k)
 execute_process(COMMAND ${TWOSCALE} run ${SOURCE}/two_scale.k -o ${OUT}/results --end-time ${END_TIME} --quiet RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "twoscale run stopped with exit code ${rc}: see ${OUT}/results/messages.log")

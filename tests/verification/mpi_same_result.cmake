@@ -2,18 +2,10 @@
 # out between them) and requires the same glstat.csv and bndout.csv, byte for byte: the exchange
 # is the same in both, so the numbers are. PYTHON first checks that the committed decks are what
 # make_four_joints.py writes.
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/GeneratedIsCurrent.cmake)
 file(MAKE_DIRECTORY ${OUT})
-foreach(variant "" "--fail")
-  set(name four_joints)
-  if(variant)
-    set(name four_joints_failing)
-  endif()
-  execute_process(COMMAND ${PYTHON} ${DECKS}/make_four_joints.py ${variant} OUTPUT_FILE ${OUT}/${name}.k RESULT_VARIABLE rc)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/${name}.k ${DECKS}/${name}.k RESULT_VARIABLE differ)
-  if(NOT rc EQUAL 0 OR NOT differ EQUAL 0)
-    message(FATAL_ERROR "tests/verification/decks/${name}.k is not what make_four_joints.py ${variant} writes: rerun it")
-  endif()
-endforeach()
+require_generated(${PYTHON} ${DECKS}/make_four_joints.py "" ${OUT}/four_joints.k ${DECKS}/four_joints.k)
+require_generated(${PYTHON} ${DECKS}/make_four_joints.py --fail ${OUT}/four_joints_failing.k ${DECKS}/four_joints_failing.k)
 execute_process(COMMAND ${TWOSCALE} run ${DECKS}/four_joints.k -o ${OUT}/one --quiet RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "one process: exit code ${rc}")
