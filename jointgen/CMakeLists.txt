@@ -1,5 +1,10 @@
-# jointgen: for now the joint database's command line (database list | show); realising joints
-# with gmsh and CGAL comes next. CGAL and gmsh stay inside this folder.
+# jointgen: the joint database's command line (database list | show) and the geometry library
+# that realises joints: flange search with CGAL today, meshing with gmsh next. CGAL and gmsh stay
+# inside this folder (linked PRIVATE: CGAL adds -frounding-math to whatever links it).
+add_library(jointgen_geometry src/flange_search.cpp)
+target_include_directories(jointgen_geometry PUBLIC include)
+target_link_libraries(jointgen_geometry PRIVATE CGAL::CGAL)
+
 add_executable(jointgen cli/jointgen_main.cpp)
-target_link_libraries(jointgen PRIVATE database CLI11::CLI11)
+target_link_libraries(jointgen PRIVATE database jointgen_geometry CLI11::CLI11)
 set_target_properties(jointgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
