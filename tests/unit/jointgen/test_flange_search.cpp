@@ -1,12 +1,14 @@
 // Flange search: the layers a joint's axis crosses, in order and with their parts and thickness;
 // what it refuses and why (a part not asked for, a layer too skew, a patch that crosses a free
-// edge, the wrong number of layers).
+// edge, the wrong number of layers); and the shells of a deck read for it.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "jointgen/flange_search.hpp"
+#include "jointgen/shell_surface.hpp"
+#include "keyword/reader.hpp"
 
 using namespace jointgen;
 
@@ -93,4 +95,28 @@ TEST(FlangeSearch, SaysWhyAJointCannotBePlaced) {
   q.patch_radius = 4.0;
   const FlangeResult edge = search.find(q);
   EXPECT_NE(edge.error.find("does not fit in part 2"), std::string::npos) << edge.error;
+}
+
+// The shells of a real deck: the two-scale coupon's 96 shells of part 3, 4 mm thick from their
+// section; its solids are no flange. A point on a strip finds that one layer.
+TEST(ShellSurface, ReadsTheShellsOfADeck) {
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck deck = keyword::read_deck(COUPON_DECK, diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors());
+  std::vector<std::string> problems;
+  const ShellSurface s = shell_surface(deck, problems);
+  EXPECT_TRUE(problems.empty());
+  ASSERT_EQ(s.elements.size(), 96u);
+  for (std::size_t e = 0; e < s.elements.size(); ++e) {
+    EXPECT_EQ(s.part[e], 3);
+    EXPECT_DOUBLE_EQ(s.thickness[e], 4.0);
+  }
+  const FlangeSearch search(s);
+  FlangeQuery q;
+  q.at = {-9.0, 0.0, 0.5};
+  q.layers = 1;
+  const FlangeResult r = search.find(q);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.layers[0].part, 3);
+  EXPECT_NEAR(std::fabs(r.layers[0].distance), 0.5, 1e-12);
 }
