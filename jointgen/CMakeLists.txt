@@ -1,9 +1,9 @@
 # jointgen: the joint database's command line (database list | show) and the geometry library
-# that realises joints: flange search with CGAL today, meshing with gmsh next. CGAL and gmsh stay
-# inside this folder (linked PRIVATE: CGAL adds -frounding-math to whatever links it).
-add_library(jointgen_geometry src/flange_search.cpp src/shell_surface.cpp)
+# that realises joints: flange search with CGAL, the meso rings meshed with gmsh. CGAL and gmsh
+# stay inside this folder (linked PRIVATE: CGAL adds -frounding-math to whatever links it).
+add_library(jointgen_geometry src/flange_search.cpp src/shell_surface.cpp src/ring_mesh.cpp)
 target_include_directories(jointgen_geometry PUBLIC include)
-target_link_libraries(jointgen_geometry PUBLIC keyword PRIVATE CGAL::CGAL)
+target_link_libraries(jointgen_geometry PUBLIC keyword PRIVATE CGAL::CGAL gmsh::gmsh)
 
 add_executable(jointgen cli/jointgen_main.cpp)
 target_link_libraries(jointgen PRIVATE database jointgen_geometry CLI11::CLI11)
