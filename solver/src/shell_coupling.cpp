@@ -89,8 +89,8 @@ class HostGrid {
   std::unordered_map<std::int64_t, std::vector<int>> cells_;  // hashed cells: a collision only adds candidates
 };
 
-// The boundary faces of the meso hexahedra (faces no other hexahedron of the domain shares):
-// the candidates of an automatic coupling. SPG and rigid parts take no part: coupling points are
+// The boundary faces of the meso hexahedra (faces no other element of the domain shares): the
+// candidates of an automatic coupling. Faces of SPG and rigid parts are not: coupling points are
 // nodes of ordinary solids.
 struct BoundaryFace {
   std::array<int, 4> nodes;
@@ -100,26 +100,35 @@ struct BoundaryFace {
 
 std::vector<BoundaryFace> boundary_faces(const Model& meso) {
   static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> count;
+  // Faces are counted over every element of the domain, so that a hexahedron's face against an
+  // SPG zone or a rigid part is inside, not a boundary; only hexahedra's faces are candidates.
+  struct Use {
+    int count = 0;
+    bool hexahedron = false;
+    std::array<int, 4> corners{};
+  };
+  std::map<std::array<int, 4>, Use> count;
   for (std::size_t e = 0; e < meso.n_solids(); ++e) {
     const Part& part = meso.parts[static_cast<std::size_t>(meso.solid_part[e])];
-    if (part.spg_section >= 0 || meso.material_rigid[static_cast<std::size_t>(part.material)]) continue;
+    const bool hexahedron = part.spg_section < 0 && !meso.material_rigid[static_cast<std::size_t>(part.material)];
     for (const auto& f : faces) {
       std::array<int, 4> corners, sorted;
       for (std::size_t c = 0; c < 4; ++c) corners[c] = meso.solid_nodes[e][static_cast<std::size_t>(f[c])];
       sorted = corners;
       std::sort(sorted.begin(), sorted.end());
-      auto& entry = count[sorted];
-      ++entry.first, entry.second = corners;
+      Use& use = count[sorted];
+      ++use.count;
+      if (hexahedron) use.hexahedron = true, use.corners = corners;
     }
   }
   std::vector<BoundaryFace> out;
-  for (const auto& [key, entry] : count) {
-    if (entry.first != 1) continue;
+  for (const auto& [key, use] : count) {
+    if (use.count != 1 || !use.hexahedron) continue;
+    const auto& entry = use;
     std::array<Vec3, 4> x;
-    for (std::size_t c = 0; c < 4; ++c) x[c] = meso.position[static_cast<std::size_t>(entry.second[c])];
+    for (std::size_t c = 0; c < 4; ++c) x[c] = meso.position[static_cast<std::size_t>(entry.corners[c])];
     const Vec3 area = 0.5 * (x[2] - x[0]).cross(x[3] - x[1]);  // outward: the order above runs anticlockwise seen from outside
-    out.push_back({entry.second, 0.25 * (x[0] + x[1] + x[2] + x[3]), area.normalized(), std::sqrt(area.norm())});
+    out.push_back({entry.corners, 0.25 * (x[0] + x[1] + x[2] + x[3]), area.normalized(), std::sqrt(area.norm())});
   }
   return out;
 }

@@ -44,6 +44,7 @@ struct Assembly {
   double end_time = 0.01;
   int fixed_substeps = 0;            // NSFIX
   bool turning_offsets = true;       // IROT
+  bool rigid_core = false;           // the block's middle 4 x 4 columns a *MAT_RIGID part (3)
   // Initial velocity and angular velocity of a node at x (both scales).
   std::function<Vec3(const Vec3&)> velocity = [](const Vec3&) { return Vec3::Zero(); };
   std::function<Vec3(const Vec3&)> spin = [](const Vec3&) { return Vec3::Zero(); };
@@ -81,7 +82,8 @@ struct Assembly {
     for (int k = 0; k < block_layers; ++k)
       for (int j = 0; j < block_cells; ++j)
         for (int i = 0; i < block_cells; ++i) {
-          d += ifield(id++, 8) + ifield(2, 8);
+          const bool core = rigid_core && i >= 3 && i < 7 && j >= 3 && j < 7;
+          d += ifield(id++, 8) + ifield(core ? 3 : 2, 8);
           for (int face = 0; face < 2; ++face)
             d += ifield(block_node(i, j, k + face), 8) + ifield(block_node(i + 1, j, k + face), 8) +
                  ifield(block_node(i + 1, j + 1, k + face), 8) + ifield(block_node(i, j + 1, k + face), 8);
@@ -93,7 +95,10 @@ struct Assembly {
          field(thickness) + field(thickness) + "\n";
     d += "*PART\nblock\n" + ifield(2) + ifield(2) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(2) + ifield(1) + "\n";
     d += "*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
-    d += "*SET_PART_LIST\n" + ifield(1) + "\n" + ifield(1) + "\n*SET_PART_LIST\n" + ifield(2) + "\n" + ifield(2) + "\n";
+    if (rigid_core)
+      d += "*PART\ncore\n" + ifield(3) + ifield(2) + ifield(2) + "\n*MAT_RIGID\n" + ifield(2) + field(rho) + field(E) + field(nu) + "\n";
+    d += "*SET_PART_LIST\n" + ifield(1) + "\n" + ifield(1) + "\n*SET_PART_LIST\n" + ifield(2) + "\n" + ifield(2) +
+         (rigid_core ? ifield(3) : std::string()) + "\n";
     d += "*TWOSCALE_MESO_DOMAIN\n" + ifield(1) + ifield(2) + "\n";
     d += "*TWOSCALE_COUPLING_SHELL\n" + ifield(1) + ifield(1) + ifield(1) + ifield(0) + field(0.0) + ifield(turning_offsets) + "\n";
     d += loads + "*END\n";
@@ -408,4 +413,16 @@ TEST(ShellCoupling, SubcycleRatiosConvergeToTheSingleStepAnswer) {
     EXPECT_GT(error, previous);  // and closer the fewer the substeps
     previous = error;
   }
+}
+
+// The automatic search couples the block's outer rim only: with a rigid core in the block (as a
+// fastener sits in a joint's patch), the hexahedra's faces against the core are inside the
+// domain, though shells lie under them. Same 120 points as without the core.
+TEST(ShellCoupling, AutomaticPointsAreTheOuterRimOnly) {
+  Assembly a;
+  a.rigid_core = true;
+  const Model model = build(a.deck());
+  const TwoScaleSystem system(model);
+  ASSERT_EQ(system.couplings().size(), 1u);
+  EXPECT_EQ(system.couplings()[0].points().size(), 40u * 3u);
 }
