@@ -2,17 +2,28 @@
 //
 //   jointgen database list [--folder DIR]           every entry: name, family, size, description
 //   jointgen database show NAME [--folder DIR]      one entry in full (NAME as listed: bolt-M6, weld-6)
+//   jointgen add-bolt DECK --at X,Y,Z --type M6 [--id N] [--parts P1,P2] [--normal NX,NY,NZ]
+//            [--tolerance MM] [--resolution coarse|medium|fine] -o OUT
+//   jointgen add-screw ...                          the same with a flow-drill screw
 //
 // Exit codes: 0 done, 2 input error (a data file's problems as file:line: error: field: message,
 // an unknown entry), 1 anything else.
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "database/joint_database.hpp"
+#include "jointgen/fastener_joint.hpp"
+#include "jointgen/shell_surface.hpp"
+#include "keyword/reader.hpp"
 
 namespace {
 constexpr int kInputError = 2;
@@ -45,6 +56,97 @@ void show(const database::JointEntry& e) {
 }
 }  // namespace
 
+// The deck's largest ids, plus one: where a joint's nodes, elements, parts, sections, materials,
+// sets and meso domains start.
+jointgen::FreeIds free_ids(const keyword::Deck& deck) {
+  jointgen::FreeIds f;
+  for (std::int64_t id : deck.mesh().nodes.id) f.node = std::max(f.node, id + 1);
+  for (std::int64_t id : deck.mesh().shells.id) f.element = std::max(f.element, id + 1);
+  for (std::int64_t id : deck.mesh().solids.id) f.element = std::max(f.element, id + 1);
+  for (const keyword::KeywordBlock& b : deck.blocks()) {
+    if (!b.known()) continue;
+    const std::string& name = b.resolved.schema->name;
+    for (const keyword::CardRecord& c : b.cards) {
+      auto take = [&](const char* field, std::int64_t& next) {
+        if (c.schema().field_index(field) >= 0) next = std::max(next, c.integer(field) + 1);
+      };
+      if (name == "PART") take("pid", f.part);
+      if (name.starts_with("SECTION_")) take("secid", f.section);
+      if (name.starts_with("MAT_")) take("mid", f.material);
+      if (name.starts_with("SET_")) take("sid", f.set);
+      if (name == "TWOSCALE_MESO_DOMAIN") take("did", f.domain);
+    }
+  }
+  return f;
+}
+
+std::optional<std::array<double, 3>> triple(const std::string& text) {
+  std::array<double, 3> v{};
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &extra) != 3) return std::nullopt;
+  return v;
+}
+
+// add-bolt / add-screw: finds the flanges, builds the joint, writes OUT (the deck included, then
+// the joint's keywords).
+int add_fastener(database::JointFamily family, const database::JointDatabase& joints, const std::string& deck_path,
+                 const std::string& at_text, const std::string& type, std::int64_t id, const std::vector<std::int64_t>& parts,
+                 const std::string& normal_text, double tolerance, const std::string& resolution_text, const std::string& out) {
+  const database::JointEntry* entry = joints.find(family, type);
+  if (!entry) {
+    std::cerr << "error: no " << database::to_string(family) << " of size " << type << " in the joint database (jointgen database list)\n";
+    return kInputError;
+  }
+  const auto at = triple(at_text);
+  const auto normal = normal_text.empty() ? std::optional<std::array<double, 3>>{} : triple(normal_text);
+  const auto resolution = database::resolution_from_string(resolution_text);
+  if (!at || (!normal_text.empty() && !normal) || !resolution) {
+    std::cerr << "error: --at and --normal take X,Y,Z; --resolution coarse, medium or fine\n";
+    return kInputError;
+  }
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck deck = keyword::read_deck(deck_path, diagnostics);
+  for (const auto& d : diagnostics.all()) std::cerr << keyword::to_string(d) << '\n';
+  if (diagnostics.has_errors()) return kInputError;
+  std::vector<std::string> problems;
+  jointgen::FlangeSearch search(jointgen::shell_surface(deck, problems));
+  for (const std::string& p : problems) std::cerr << deck_path << ": warning: " << p << " (not a flange)\n";
+  jointgen::FlangeQuery query;
+  query.at = *at, query.normal = normal, query.tolerance = tolerance, query.parts = parts;
+  query.patch_radius = entry->patch.solid_radius, query.layers = 2;
+  const jointgen::FlangeResult flanges = search.find(query);
+  if (!flanges.error.empty()) {
+    std::cerr << "error: " << entry->name() << " " << id << " at " << at_text << ": " << flanges.error << '\n';
+    return kInputError;
+  }
+  std::map<std::int64_t, std::int64_t> material_of_part;
+  for (const keyword::KeywordBlock& b : deck.blocks())
+    if (b.known() && b.resolved.schema->name == "PART")
+      for (const keyword::CardRecord& c : b.cards)
+        if (c.schema().field_index("pid") >= 0) material_of_part[c.integer("pid")] = c.integer("mid");
+  jointgen::FreeIds ids = free_ids(deck);
+  if (id <= 0) id = ids.domain;
+  const jointgen::FastenerJoint joint =
+      jointgen::realise_fastener(*entry, flanges.layers, entry->spacing_at(*resolution), material_of_part, id, ids);
+  // Written to a temporary name and renamed: nothing half-written.
+  const std::filesystem::path target(out), temporary = target.string() + ".tmp";
+  {
+    std::ofstream file(temporary);
+    file << "*KEYWORD\n$ " << entry->name() << " " << id << " added by jointgen to " << deck_path << "\n*INCLUDE\n"
+         << std::filesystem::absolute(deck_path).string() << "\n" << joint.keywords << "*END\n";
+    if (!file) {
+      std::cerr << "error: cannot write " << temporary << '\n';
+      return 1;
+    }
+  }
+  std::filesystem::rename(temporary, target);
+  std::printf("%s %lld: sheets of parts %lld and %lld at %s, %zu nodes, %zu hexahedra, %zu coupling points; written to %s\n",
+              entry->name().c_str(), static_cast<long long>(id), static_cast<long long>(flanges.layers[0].part),
+              static_cast<long long>(flanges.layers[1].part), at_text.c_str(), joint.nodes, joint.hexahedra, joint.coupling_points,
+              out.c_str());
+  return 0;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"jointgen: bolts, flow-drill screws and spot welds from the joint database, in a shell deck"};
   app.require_subcommand(1);
@@ -55,6 +157,25 @@ int main(int argc, char** argv) {
   auto* list = db->add_subcommand("list", "every entry");
   auto* show_command = db->add_subcommand("show", "one entry in full");
   show_command->add_option("name", name, "entry name as listed (bolt-M6, screw-M5, weld-6)")->required();
+  std::string deck, at, type, normal, resolution = "medium", out;
+  std::int64_t id = 0;
+  std::vector<std::int64_t> parts;
+  double tolerance = 5.0;
+  std::vector<CLI::App*> adders;
+  for (const char* family : {"add-bolt", "add-screw"}) {
+    auto* add = app.add_subcommand(family, std::string("realise a ") + (family[4] == 'b' ? "bolt" : "flow-drill screw") + " in a shell deck");
+    add->add_option("deck", deck, "the shell deck")->required()->check(CLI::ExistingFile);
+    add->add_option("--at", at, "X,Y,Z near the joint's axis")->required();
+    add->add_option("--type", type, "size as in the database (M6)")->required();
+    add->add_option("--id", id, "joint id (its meso domain); default the next free");
+    add->add_option("--parts", parts, "only these shell parts")->delimiter(',');
+    add->add_option("--normal", normal, "NX,NY,NZ: the axis (default the nearest shell's normal)");
+    add->add_option("--tolerance", tolerance, "how far along the axis the sheets are looked for (mm)")->check(CLI::PositiveNumber);
+    add->add_option("--resolution", resolution, "coarse, medium or fine particle spacing");
+    add->add_option("--folder", folder, "folder of the joint database");
+    add->add_option("-o,--output", out, "the deck to write")->required();
+    adders.push_back(add);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +185,9 @@ int main(int argc, char** argv) {
   const database::JointDatabase joints = database::JointDatabase::load(folder, problems);
   for (const auto& p : problems) std::cerr << p.to_string() << '\n';
   if (!problems.empty()) return kInputError;
+  if (adders[0]->parsed() || adders[1]->parsed())
+    return add_fastener(adders[0]->parsed() ? database::JointFamily::bolt : database::JointFamily::screw, joints, deck, at, type, id,
+                        parts, normal, tolerance, resolution, out);
   if (list->parsed()) {
     for (const auto& e : joints.entries()) std::printf("%-10s %-6s %-5s %s\n", e.name().c_str(), std::string(to_string(e.family)).c_str(), e.size.c_str(), e.description.c_str());
     return 0;

@@ -62,3 +62,9 @@ add_test(NAME twoscale_mpi_failing_rank
                  -DEXPECT=3 "-DOUTPUT_HAS=numerical failure: meso domain 1: solid 1 (part 2) inverted"
                  -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
 set_tests_properties(twoscale_mpi_same_result twoscale_mpi_failing_rank PROPERTIES LABELS fast ENVIRONMENT "${mpi_environment}" TIMEOUT 180)
+
+# jointgen add-bolt: a joint realised in a lap joint runs; one where a single sheet lies is refused.
+add_test(NAME jointgen_add_bolt_runs
+         COMMAND ${CMAKE_COMMAND} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale> -DPYTHON=${DEBIAN_PYTHON3_FOR_DECKS}
+                 -DDECKS=${decks} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/jointgen_add_bolt -P ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_add_bolt.cmake)
+set_tests_properties(jointgen_add_bolt_runs PROPERTIES LABELS fast)
