@@ -115,6 +115,28 @@ Domain::Domain(const Model& model) : model_(model) {
     }
     bodies_.push_back(body);
     body_offsets_.push_back(std::move(offsets));
+    // Which deformable part each node of the body is attached to (the first non-rigid element
+    // at the node): the body's load split by where it comes from.
+    BodyLoad load;
+    std::vector<int> node_part;
+    for (int node : definition.nodes) {
+      int attached = -1;
+      const auto n = static_cast<std::size_t>(node);
+      for (std::size_t c = corner_offset_[n]; c < corner_offset_[n + 1] && attached < 0; ++c) {
+        const std::size_t corner = corners_[c], shells = 4 * model.n_shells();
+        const int part = corner < shells ? model.shell_part[corner / 4] : model.solid_part[(corner - shells) / 8];
+        if (!model.material_rigid[static_cast<std::size_t>(model.parts[static_cast<std::size_t>(part)].material)]) attached = part;
+      }
+      int k = -1;
+      if (attached >= 0) {
+        auto it = std::find_if(load.by_part.begin(), load.by_part.end(), [&](const auto& e) { return std::get<0>(e) == attached; });
+        if (it == load.by_part.end()) load.by_part.emplace_back(attached, Vec3::Zero(), Vec3::Zero()), it = load.by_part.end() - 1;
+        k = static_cast<int>(it - load.by_part.begin());
+      }
+      node_part.push_back(k);
+    }
+    body_load_.push_back(std::move(load));
+    body_node_part_.push_back(std::move(node_part));
   }
 }
 
@@ -186,11 +208,16 @@ void Domain::advance_rigid_bodies(double t_half, double t_next, double dt_averag
     RigidBody& body = bodies_[r];
     const RigidBodyDefinition& definition = model_.rigid_bodies[r];
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-    for (int node : definition.nodes) {
-      const auto n = static_cast<std::size_t>(node);
-      force -= force_[n];  // force_ and moment_ hold internal forces: the applied ones are minus them
-      torque += (x_[n] - body.centre).cross(-force_[n]) - moment_[n];
+    BodyLoad& load = body_load_[r];
+    for (auto& [part, f, m] : load.by_part) f.setZero(), m.setZero();
+    for (std::size_t i = 0; i < definition.nodes.size(); ++i) {
+      const auto n = static_cast<std::size_t>(definition.nodes[i]);
+      const Vec3 f = -force_[n];  // force_ and moment_ hold internal forces: the applied ones are minus them
+      const Vec3 m = (x_[n] - body.centre).cross(f) - moment_[n];
+      force += f, torque += m;
+      if (const int k = body_node_part_[r][i]; k >= 0) std::get<1>(load.by_part[static_cast<std::size_t>(k)]) += f, std::get<2>(load.by_part[static_cast<std::size_t>(k)]) += m;
     }
+    load.force = force, load.moment = torque;
     for (int k = 0; k < 3; ++k)
       if (definition.fixed & (1u << k)) force[k] = 0.0, body.velocity[k] = 0.0;
     kick(body, force, torque, dt_average);

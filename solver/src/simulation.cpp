@@ -328,9 +328,11 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     std::fflush(log.get());
   }
 
-  File glstat, nodout, bndout, domains;
-  if (model.output.glstat > 0 && system.n_meso() > 0)
+  File glstat, nodout, bndout, domains, jntforc;
+  if (model.output.glstat > 0 && system.n_meso() > 0) {
     domains = open_csv(folder, "domains.csv", "time,domain,rank,substep,substeps,substeps_last_window,wall_seconds");
+    jntforc = open_csv(folder, "jntforc.csv", "time,joint,fx,fy,fz,mx,my,mz,broken_bonds");
+  }
   if (model.output.glstat > 0)
     glstat = open_csv(folder, "glstat.csv",
                       "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio,added_mass,"
@@ -414,6 +416,10 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
           std::fprintf(domains.get(), "%.9g,%lld,%d,%.6g,%lld,%d,%.6g\n", g.time, static_cast<long long>(d.id), d.rank, d.last_step,
                        static_cast<long long>(d.substeps), d.last_ratio, d.seconds);
         std::fflush(domains.get());
+        for (const TwoScaleSystem::FastenerLoad& j : system.fastener_loads())  // the force on each joint's fastener
+          std::fprintf(jntforc.get(), "%.9g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu\n", g.time, static_cast<long long>(j.id), j.force.x(),
+                       j.force.y(), j.force.z(), j.moment.x(), j.moment.y(), j.moment.z(), j.broken_bonds);
+        std::fflush(jntforc.get());
       }
     }
     if (bndout && bndout_at.due(g.time)) {

@@ -31,7 +31,9 @@ std::vector<double> pack(const MesoReport& r) {
   const GlobalState& g = r.global;
   out.insert(out.end(), {g.time, g.dt, g.kinetic, g.external_work, g.internal, g.hourglass, g.contact, g.momentum.x(), g.momentum.y(),
                          g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(), g.angular_momentum.z()});
-  out.insert(out.end(), {static_cast<double>(r.broken_bonds), r.added_mass, r.finite ? 1.0 : 0.0, static_cast<double>(r.reactions.size())});
+  out.insert(out.end(), {static_cast<double>(r.broken_bonds), r.added_mass, r.finite ? 1.0 : 0.0});
+  for (const Vec3* v : {&r.fastener_force, &r.fastener_moment}) out.insert(out.end(), {v->x(), v->y(), v->z()});
+  out.push_back(static_cast<double>(r.reactions.size()));
   for (const Reaction& reaction : r.reactions)
     out.insert(out.end(), {reaction.force.x(), reaction.force.y(), reaction.force.z(), reaction.moment.x(), reaction.moment.y(), reaction.moment.z()});
   const MesoDomainStatistics& s = r.statistics;
@@ -61,6 +63,7 @@ MesoReport unpack(const std::vector<double>& in, const MesoReport& shape) {
   r.broken_bonds = static_cast<std::size_t>(next());
   r.added_mass = next();
   r.finite = next() != 0.0;
+  r.fastener_force = vec(), r.fastener_moment = vec();
   r.reactions.resize(static_cast<std::size_t>(next()));
   for (Reaction& reaction : r.reactions) reaction.force = vec(), reaction.moment = vec();
   MesoDomainStatistics& s = r.statistics;
@@ -207,6 +210,14 @@ MesoReport TwoScaleSystem::report(std::size_t d, const MesoReport* previous_wind
   r.broken_bonds = meso.particles().broken_bonds();
   r.added_mass = meso.added_mass();
   r.finite = meso.all_finite();
+  // The joint force: what the first sheet (the attached part of lowest index) puts on the fastener;
+  // the fastener's net force is only its inertia.
+  r.fastener_force.setZero(), r.fastener_moment.setZero();
+  for (const Domain::BodyLoad& load : meso.rigid_body_loads()) {
+    const auto first = std::min_element(load.by_part.begin(), load.by_part.end(),
+                                        [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+    if (first != load.by_part.end()) r.fastener_force += std::get<1>(*first), r.fastener_moment += std::get<2>(*first);
+  }
   const std::vector<Reaction>& reactions = meso.reactions();
   for (std::size_t k = 0; k < reactions.size(); ++k) r.reactions[k].force = reactions[k].force, r.reactions[k].moment = reactions[k].moment;
   if (!previous_window) r.impulse.assign(r.force.size(), Vec3::Zero());
@@ -374,6 +385,12 @@ GlobalState TwoScaleSystem::global() const {
     g.momentum += s.momentum, g.angular_momentum += s.angular_momentum;
   }
   return g;
+}
+
+std::vector<TwoScaleSystem::FastenerLoad> TwoScaleSystem::fastener_loads() const {
+  std::vector<FastenerLoad> out;
+  for (const MesoReport& r : reports_) out.push_back({r.statistics.id, r.fastener_force, r.fastener_moment, r.broken_bonds});
+  return out;
 }
 
 std::vector<MesoDomainStatistics> TwoScaleSystem::statistics() const {

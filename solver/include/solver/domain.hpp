@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "solver/model.hpp"
@@ -80,6 +81,14 @@ class Domain {
   [[nodiscard]] const std::vector<double>& masses() const { return mass_; }  ///< lumped, per node
   [[nodiscard]] double total_mass() const;
   [[nodiscard]] double part_mass(int part) const;
+  /// Per rigid body (Model::rigid_bodies order), the force and the moment about its centre that
+  /// the rest of the model put on it in the last step, in all and split by the deformable part
+  /// (index) each of its nodes is attached to (a fastener's load from each sheet).
+  struct BodyLoad {
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    std::vector<std::tuple<int, Vec3, Vec3>> by_part;  ///< part, force, moment
+  };
+  [[nodiscard]] const std::vector<BodyLoad>& rigid_body_loads() const { return body_load_; }
   /// Reactions of the prescribed motions (in Model::prescribed order) and of the SPC nodes
   /// (one entry for all of them), from the last step.
   [[nodiscard]] const std::vector<Reaction>& reactions() const { return reactions_; }
@@ -139,6 +148,8 @@ class Domain {
   std::vector<MaterialLaw> laws_;
   std::optional<SpgParticles> particles_;               // set once the nodal masses are known
   std::vector<RigidBody> bodies_;                       // one per Model::rigid_bodies entry
+  std::vector<BodyLoad> body_load_;                     // per body, the last step's
+  std::vector<std::vector<int>> body_node_part_;        // per body, per node: its entry in by_part (-1: none)
   std::vector<std::vector<Vec3>> body_offsets_;         // per body, its nodes relative to the centre (body frame)                    // one per material
   std::vector<Vec3> previous_reaction_force_, previous_reaction_moment_;
   std::vector<Reaction> reactions_;

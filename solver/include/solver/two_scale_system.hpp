@@ -54,6 +54,7 @@ struct MesoReport {
   GlobalState global;
   std::size_t broken_bonds = 0;
   double added_mass = 0.0;
+  Vec3 fastener_force = Vec3::Zero(), fastener_moment = Vec3::Zero();  ///< the first sheet's load on its rigid bodies (jntforc.csv)
   bool finite = true;
   std::vector<Reaction> reactions;
   MesoDomainStatistics statistics;
@@ -103,6 +104,15 @@ class TwoScaleSystem {
   [[nodiscard]] Domain& meso_domain(std::size_t d) { return *meso_[d]; }
   [[nodiscard]] const std::vector<ShellCoupling>& couplings() const { return couplings_; }
   [[nodiscard]] std::vector<MesoDomainStatistics> statistics() const;
+  /// Per meso domain: the force and moment (about the body's centre) that its first sheet (the
+  /// lowest-numbered deformable part attached) puts on its rigid bodies, the fastener, at the
+  /// last synchronisation point, and its broken bonds (jntforc.csv).
+  struct FastenerLoad {
+    std::int64_t id = 0;
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    std::size_t broken_bonds = 0;
+  };
+  [[nodiscard]] std::vector<FastenerLoad> fastener_loads() const;
   /// The host nodes' stable step with the coupling points' stiffness (before TSSFAC; infinite
   /// without couplings).
   [[nodiscard]] double coupling_step() const { return coupling_step_; }
