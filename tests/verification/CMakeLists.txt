@@ -51,14 +51,15 @@ gtest_discover_tests(coupling_verification_tests PROPERTIES LABELS sanitize)
 
 # MPI co-simulation: two ranks give the numbers of one process; a meso domain that fails on rank
 # 1 stops the whole job with its message and exit code 3 (the timeout would catch a hang). Open
-# MPI refuses root without its two allow-run-as-root variables: set here, never in the solver.
+# MPI refuses root without its two allow-run-as-root variables: set here, never in the solver;
+# --oversubscribe lets two ranks start on a machine with one core.
 set(mpi_environment "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 find_program(DEBIAN_PYTHON3_FOR_DECKS python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME twoscale_mpi_same_result
          COMMAND ${CMAKE_COMMAND} -DTWOSCALE=$<TARGET_FILE:twoscale> -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DPYTHON=${DEBIAN_PYTHON3_FOR_DECKS}
                  -DDECKS=${decks} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_result.cmake)
 add_test(NAME twoscale_mpi_failing_rank
-         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPIEXEC_EXECUTABLE}|-np|2|$<TARGET_FILE:twoscale>|run|${decks}/four_joints_failing.k|-o|${CMAKE_CURRENT_BINARY_DIR}/mpi_failing|--quiet"
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPIEXEC_EXECUTABLE}|--oversubscribe|-np|2|$<TARGET_FILE:twoscale>|run|${decks}/four_joints_failing.k|-o|${CMAKE_CURRENT_BINARY_DIR}/mpi_failing|--quiet"
                  -DEXPECT=3 "-DOUTPUT_HAS=numerical failure: meso domain 1: solid 1 (part 2) inverted"
                  -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
 set_tests_properties(twoscale_mpi_same_result twoscale_mpi_failing_rank PROPERTIES LABELS fast ENVIRONMENT "${mpi_environment}" TIMEOUT 180)

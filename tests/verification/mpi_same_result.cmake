@@ -10,7 +10,7 @@ execute_process(COMMAND ${TWOSCALE} run ${DECKS}/four_joints.k -o ${OUT}/one --q
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "one process: exit code ${rc}")
 endif()
-execute_process(COMMAND ${MPIEXEC} -np 2 ${TWOSCALE} run ${DECKS}/four_joints.k -o ${OUT}/two --quiet
+execute_process(COMMAND ${MPIEXEC} --oversubscribe -np 2 ${TWOSCALE} run ${DECKS}/four_joints.k -o ${OUT}/two --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "two ranks: exit code ${rc}\n${out}${err}")
