@@ -16,16 +16,16 @@ Vec scale(double s, const Vec& a) { return {s * a[0], s * a[1], s * a[2]}; }
 Vec cross(const Vec& a, const Vec& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 Vec unit(const Vec& a) { return scale(1.0 / std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), a); }
 
-std::string line(const char* format, auto... values) {
+std::string fields(const char* format, auto... values) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, format, values...);
-  return std::string(buffer) + "\n";
+  return buffer;
 }
+std::string line(const char* format, auto... values) { return fields(format, values...) + "\n"; }
 std::string ids(const std::vector<std::int64_t>& list) {  // eight per card
   std::string out;
   for (std::size_t k = 0; k < list.size(); ++k) {
-    out += line("%10lld", static_cast<long long>(list[k]));
-    out.pop_back();
+    out += fields("%10lld", static_cast<long long>(list[k]));
     if (k % 8 == 7 || k + 1 == list.size()) out += "\n";
   }
   return out;
@@ -43,10 +43,9 @@ std::vector<std::int64_t> write_rings(const RingMesh& m, const Vec& origin, cons
     nodes += line("%8lld%16.9g%16.9g%16.9g", static_cast<long long>(id[k]), x[0], x[1], x[2]);
   }
   for (std::size_t e = 0; e < m.hexahedra.size(); ++e) {
-    std::string row = line("%8lld%8lld", static_cast<long long>(free.element++), static_cast<long long>(m.ring[e] == 0 ? part0 : part1));
-    row.pop_back();
-    for (int n : m.hexahedra[e]) row += line("%8lld", static_cast<long long>(id[static_cast<std::size_t>(n)])), row.pop_back();
-    elements += row + "\n";
+    elements += fields("%8lld%8lld", static_cast<long long>(free.element++), static_cast<long long>(m.ring[e] == 0 ? part0 : part1));
+    for (int n : m.hexahedra[e]) elements += fields("%8lld", static_cast<long long>(id[static_cast<std::size_t>(n)]));
+    elements += "\n";
   }
   return id;
 }
@@ -59,7 +58,6 @@ FastenerJoint realise_fastener(const database::JointEntry& entry, const std::vec
   const database::Fastener& f = *entry.fastener;
   const database::Patch& patch = entry.patch;
   FastenerJoint joint;
-  joint.layers = layers;
   // The joint's frame: the mean of the layers' normals, and two directions across it.
   Vec axis{0.0, 0.0, 0.0};
   for (const FlangeLayer& l : layers) axis = add(axis, l.normal);

@@ -232,7 +232,6 @@ ShellCoupling::ShellCoupling(const ShellCouplingDefinition& definition, const Tw
     host_thickness_.push_back(macro.shell_thickness[h]);
     offset_.push_back(std::fabs(p.zeta) * p.director);
   }
-  previous_offset_ = offset_;
   last_thickness_ = host_thickness_;
   // Each point's stiffness from the hexahedra around it.
   std::vector<int> point_of_node(meso.n_nodes(), -1);
@@ -273,7 +272,6 @@ void ShellCoupling::move_mass(std::span<const double> point_mass, Domain& macro)
 void ShellCoupling::drive(const Domain& macro, double window, std::span<const Vec3> point_x, std::span<Vec3> velocity) {
   const std::vector<Vec3>& x = macro.positions();
   const std::vector<Vec3>& w = macro.angular_velocities();
-  previous_offset_ = offset_;
   for (std::size_t k = 0; k < points_.size(); ++k) {
     CouplingPoint& p = points_[k];
     Vec3 foot = Vec3::Zero(), spin = Vec3::Zero();

@@ -231,12 +231,14 @@ MesoReport TwoScaleSystem::run_window(std::size_t d, const std::vector<Vec3>& ve
   meso.set_driven_velocities(velocities);
   r.impulse.assign(velocities.size(), Vec3::Zero());
   int substeps = 0;
+  double stable = r.stable_step;  // the last report's, of this very state
   while (r.failure.empty() && meso.time() < end - 1e-12 * dt) {
     const double remaining = end - meso.time();
+    if (substeps > 0) stable = meso.stable_time_step();
     // Equal substeps to the window's end: as many as the stable step asks (or NSFIX).
     const int left = control_.fixed_substeps > 0
                          ? control_.fixed_substeps - substeps
-                         : std::max(1, static_cast<int>(std::ceil(remaining / meso.stable_time_step() * (1.0 - 1e-12))));
+                         : std::max(1, static_cast<int>(std::ceil(remaining / stable * (1.0 - 1e-12))));
     const double sub = left > 1 ? remaining / left : remaining;
     if (auto failure = meso.step(sub)) {
       r.failure = failure->message;

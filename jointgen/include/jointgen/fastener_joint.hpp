@@ -26,7 +26,6 @@ struct FreeIds {
 
 struct FastenerJoint {
   std::string keywords;  ///< the joint's keywords, ready to follow the deck
-  std::vector<FlangeLayer> layers;
   std::size_t nodes = 0, hexahedra = 0, coupling_points = 0;
 };
 

@@ -87,7 +87,7 @@ class ShellCoupling {
   std::vector<double> host_thickness_;          // per point: its host's thickness at set-up
   std::vector<CouplingPoint> points_;
   std::vector<double> point_stiffness_;         // per point: k_p
-  std::vector<Vec3> offset_, previous_offset_;   // per point: d_p at the window's end and start
+  std::vector<Vec3> offset_;                     // per point: d_p at the last window's end
   std::vector<double> last_thickness_;           // per point: its host's thickness at the last window's start
   double last_window_ = 0.0;
 };
