@@ -9,6 +9,20 @@
 
 namespace solver {
 
+double shell_element_mass(const Model& model, std::size_t e) {
+  std::array<Vec3, 4> x;
+  for (std::size_t k = 0; k < 4; ++k) x[k] = model.position[static_cast<std::size_t>(model.shell_nodes[e][k])];
+  const Part& part = model.parts[static_cast<std::size_t>(model.shell_part[e])];
+  return density(model.materials[static_cast<std::size_t>(part.material)]) * model.shell_thickness[e] * shell_area(x);
+}
+
+double solid_element_mass(const Model& model, std::size_t e) {
+  std::array<Vec3, 8> x;
+  for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
+  const Part& part = model.parts[static_cast<std::size_t>(model.solid_part[e])];
+  return density(model.materials[static_cast<std::size_t>(part.material)]) * hex_volume(x);
+}
+
 Domain::Domain(const Model& model) : model_(model) {
   const std::size_t n = model.n_nodes();
   x_ = model.position;
@@ -39,7 +53,7 @@ Domain::Domain(const Model& model) : model_(model) {
     std::array<Vec3, 4> corners;
     for (std::size_t k = 0; k < 4; ++k) corners[k] = x_[static_cast<std::size_t>(model.shell_nodes[e][k])];
     const double area = shell_area(corners), t = model.shell_thickness[e];
-    const double m = density(model.materials[static_cast<std::size_t>(part.material)]) * t * area;
+    const double m = shell_element_mass(model, e);
     element_mass_[e] = m;
     const bool triangle = model.shell_nodes[e][2] == model.shell_nodes[e][3];
     const double scale = std::max(t * t / 12.0, area / 8.0);
@@ -57,10 +71,7 @@ Domain::Domain(const Model& model) : model_(model) {
   solid_time_step_.resize(model.n_solids());
   solid_mass_.assign(model.n_solids(), 0.0);
   for (std::size_t e = 0; e < model.n_solids(); ++e) {
-    std::array<Vec3, 8> corners;
-    for (std::size_t k = 0; k < 8; ++k) corners[k] = x_[static_cast<std::size_t>(model.solid_nodes[e][k])];
-    const Part& part = model.parts[static_cast<std::size_t>(model.solid_part[e])];
-    const double m = density(model.materials[static_cast<std::size_t>(part.material)]) * hex_volume(corners);
+    const double m = solid_element_mass(model, e);
     solid_mass_[e] = m;
     for (int node : model.solid_nodes[e]) mass_[static_cast<std::size_t>(node)] += m / 8.0;
   }
@@ -254,15 +265,6 @@ bool Domain::all_finite() const {
 double Domain::total_mass() const {
   double m = 0.0;
   for (double x : mass_) m += x;
-  return m;
-}
-
-double Domain::part_mass(int part) const {
-  double m = 0.0;
-  for (std::size_t e = 0; e < element_mass_.size(); ++e)
-    if (model_.shell_part[e] == part) m += element_mass_[e];
-  for (std::size_t e = 0; e < solid_mass_.size(); ++e)
-    if (model_.solid_part[e] == part) m += solid_mass_[e];
   return m;
 }
 

@@ -243,7 +243,7 @@ ShellCoupling::ShellCoupling(const ShellCouplingDefinition& definition, const Tw
     std::array<Vec3, 8> x;
     for (std::size_t c = 0; c < 8; ++c) x[c] = meso.position[static_cast<std::size_t>(meso.solid_nodes[e][c])];
     const Material& material = meso.materials[static_cast<std::size_t>(part.material)];
-    const double step = hex_time_step(x, material_law(material)), mass = density(material) * hex_volume(x);
+    const double step = hex_time_step(x, material_law(material)), mass = solid_element_mass(meso, e);
     for (int n : meso.solid_nodes[e])
       if (const int k = point_of_node[static_cast<std::size_t>(n)]; k >= 0)
         point_stiffness_[static_cast<std::size_t>(k)] += mass / 8.0 * 4.0 / (step * step);

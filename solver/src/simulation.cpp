@@ -119,18 +119,8 @@ void write_particles_summary(std::FILE* log, const Model& model, const SpgPartic
 // Each part's mass at the start, from its elements (rho t A, rho V), whichever domain holds it.
 std::vector<double> part_masses(const Model& model) {
   std::vector<double> mass(model.parts.size(), 0.0);
-  for (std::size_t e = 0; e < model.n_shells(); ++e) {
-    std::array<Vec3, 4> x;
-    for (std::size_t k = 0; k < 4; ++k) x[k] = model.position[static_cast<std::size_t>(model.shell_nodes[e][k])];
-    const auto p = static_cast<std::size_t>(model.shell_part[e]);
-    mass[p] += density(model.materials[static_cast<std::size_t>(model.parts[p].material)]) * model.shell_thickness[e] * shell_area(x);
-  }
-  for (std::size_t e = 0; e < model.n_solids(); ++e) {
-    std::array<Vec3, 8> x;
-    for (std::size_t k = 0; k < 8; ++k) x[k] = model.position[static_cast<std::size_t>(model.solid_nodes[e][k])];
-    const auto p = static_cast<std::size_t>(model.solid_part[e]);
-    mass[p] += density(model.materials[static_cast<std::size_t>(model.parts[p].material)]) * hex_volume(x);
-  }
+  for (std::size_t e = 0; e < model.n_shells(); ++e) mass[static_cast<std::size_t>(model.shell_part[e])] += shell_element_mass(model, e);
+  for (std::size_t e = 0; e < model.n_solids(); ++e) mass[static_cast<std::size_t>(model.solid_part[e])] += solid_element_mass(model, e);
   return mass;
 }
 

@@ -40,6 +40,11 @@ struct Reaction {
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
 };
 
+/// An element's mass at the start (rho t A for a shell, rho V for a hexahedron): what a domain
+/// lumps at its nodes.
+double shell_element_mass(const Model& model, std::size_t element);
+double solid_element_mass(const Model& model, std::size_t element);
+
 class Domain {
  public:
   /// Precondition: `model` was built without errors; it must outlive the domain (borrowed).
@@ -80,7 +85,6 @@ class Domain {
   [[nodiscard]] const SpgParticles& particles() const { return *particles_; }
   [[nodiscard]] const std::vector<double>& masses() const { return mass_; }  ///< lumped, per node
   [[nodiscard]] double total_mass() const;
-  [[nodiscard]] double part_mass(int part) const;
   /// Per rigid body (Model::rigid_bodies order), the force and the moment about its centre that
   /// the rest of the model put on it in the last step, in all and split by the deformable part
   /// (index) each of its nodes is attached to (a fastener's load from each sheet).
