@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 #include <gmsh.h>
 
@@ -17,84 +18,131 @@ struct Session {
   Session() {
     gmsh::initialize(0, nullptr, false);  // no arguments, no configuration files
     gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::model::add("joint ring");
+    gmsh::model::add("joint disc");
   }
   ~Session() { gmsh::finalize(); }
 };
 
+// Six tetrahedra about the diagonal 0-6: positive for a hexahedron in *ELEMENT_SOLID order.
+double signed_volume(const RingMesh& m, const std::array<int, 8>& hex) {
+  auto x = [&](int k) { return m.nodes[static_cast<std::size_t>(hex[static_cast<std::size_t>(k)])]; };
+  auto tet = [&](int a, int b, int c) {
+    const auto p = x(0), q = x(a), r = x(b), s = x(c);
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]},
+                 w[3] = {s[0] - p[0], s[1] - p[1], s[2] - p[2]};
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  };
+  return tet(1, 2, 6) + tet(2, 3, 6) + tet(3, 7, 6) + tet(7, 4, 6) + tet(4, 5, 6) + tet(5, 1, 6);
+}
+
 }  // namespace
 
-RingMesh mesh_rings(const RingSizes& s) {
-  if (!(s.hole_radius > 0.0 && s.spg_radius > s.hole_radius && s.solid_radius > s.spg_radius && s.thickness > 0.0 && s.spacing > 0.0))
-    throw std::runtime_error("joint rings: need 0 < hole radius < SPG radius < solid radius, and a positive thickness and spacing");
-  const int inner = layers(s.spg_radius - s.hole_radius, s.spacing), outer = layers(s.solid_radius - s.spg_radius, s.spacing);
+RingMesh mesh_disc(const DiscSizes& s) {
+  const std::size_t n = s.radii.size();
+  bool increasing = n >= (s.core ? 1u : 2u) && s.radii[0] > 0.0;
+  for (std::size_t i = 1; i < n; ++i) increasing = increasing && s.radii[i] > s.radii[i - 1];
+  if (!increasing || !(s.thickness > 0.0 && s.spacing > 0.0))
+    throw std::runtime_error("joint disc: needs increasing positive radii (two or more around a hole), a positive thickness and spacing");
   const int through = layers(s.thickness, s.spacing);
-  const int quarter = std::max(2, layers(0.5 * M_PI * s.spg_radius, s.spacing));  // elements per quarter turn
+  const int quarter = std::max(2, layers(0.5 * M_PI * (s.round_radius > 0.0 ? s.round_radius : s.radii[0]), s.spacing));
+  const double z0 = -0.5 * s.thickness;
   const Session session;
   namespace occ = gmsh::model::occ;
-  // Two radial lines at y = 0, the bottom of the sheet, with their element counts.
-  gmsh::vectorpair start{{0, occ::addPoint(s.hole_radius, 0.0, -0.5 * s.thickness)}}, out;
-  occ::extrude(start, s.spg_radius - s.hole_radius, 0.0, 0.0, out, {inner}, {}, true);
-  const int spg_line = out[1].second;
-  gmsh::vectorpair mid{out[0]};
-  occ::extrude(mid, s.solid_radius - s.spg_radius, 0.0, 0.0, out, {outer}, {}, true);
-  const int solid_line = out[1].second;
-  // Through the thickness: the two radial-thickness faces.
-  std::map<int, int> ring_of_surface;
-  gmsh::vectorpair faces;
-  for (const auto& [line, ring] : {std::pair{spg_line, 0}, std::pair{solid_line, 1}}) {
-    occ::extrude({{1, line}}, 0.0, 0.0, s.thickness, out, {through}, {}, true);
-    for (const auto& dt : out)
-      if (dt.first == 2) faces.push_back(dt), ring_of_surface[dt.second] = ring;
-  }
-  // Four quarter turns about z, each from the faces the last one ended on.
-  std::map<int, int> ring_of_volume;
-  for (int q = 0; q < 4; ++q) {
-    gmsh::vectorpair next;
-    for (const auto& face : faces) {
-      // gmsh returns the end face first, then the volume, then the sides.
-      occ::revolve({face}, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5 * M_PI, out, {quarter}, {}, true);
-      if (out.size() < 2 || out[0].first != 2 || out[1].first != 3) throw std::runtime_error("joint rings: unexpected result of gmsh's revolve");
-      next.push_back(out[0]), ring_of_surface[out[0].second] = ring_of_surface[face.second];
-      ring_of_volume[out[1].second] = ring_of_surface[face.second];
+  const int centre = occ::addPoint(0.0, 0.0, z0);
+  auto polar = [&](double r, int q) { return occ::addPoint(r * std::cos(0.5 * M_PI * q), r * std::sin(0.5 * M_PI * q), z0); };
+  // Points at the four quarter angles of every radius; arcs between them; radial lines outwards.
+  std::vector<std::array<int, 4>> point(n), arc(n), radial(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int q = 0; q < 4; ++q) point[i][static_cast<std::size_t>(q)] = polar(s.radii[i], q);
+  std::map<int, int> points_on_curve;  // transfinite node count per curve
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t q = 0; q < 4; ++q) {
+      arc[i][q] = occ::addCircleArc(point[i][q], centre, point[i][(q + 1) % 4]);
+      points_on_curve[arc[i][q]] = quarter + 1;
+      if (i + 1 < n) {
+        radial[i][q] = occ::addLine(point[i][q], point[i + 1][q]);
+        points_on_curve[radial[i][q]] = layers(s.radii[i + 1] - s.radii[i], s.spacing) + 1;
+      }
     }
-    faces = next;
+  std::vector<std::pair<int, int>> faces;  // (surface, ring)
+  auto face = [&](std::vector<int> curves, int ring) { faces.emplace_back(occ::addPlaneSurface({occ::addCurveLoop(curves)}), ring); };
+  const int first_ring = s.core ? 1 : 0;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    for (std::size_t q = 0; q < 4; ++q)
+      face({arc[i][q], radial[i][(q + 1) % 4], -arc[i + 1][q], -radial[i][q]}, first_ring + static_cast<int>(i));
+  if (s.core) {
+    // The butterfly: a square with its corners on the quarter lines at half the core's radius, and
+    // four sectors between its edges and the core's circle.
+    const double half = 0.5 * s.radii[0];
+    std::array<int, 4> corner{}, edge{}, spoke{};
+    for (int q = 0; q < 4; ++q) corner[static_cast<std::size_t>(q)] = polar(half, q);
+    for (std::size_t q = 0; q < 4; ++q) {
+      edge[q] = occ::addLine(corner[q], corner[(q + 1) % 4]);
+      spoke[q] = occ::addLine(corner[q], point[0][q]);
+      points_on_curve[edge[q]] = quarter + 1;
+      points_on_curve[spoke[q]] = layers(s.radii[0] - half, s.spacing) + 1;
+    }
+    face({edge[0], edge[1], edge[2], edge[3]}, 0);
+    for (std::size_t q = 0; q < 4; ++q) face({edge[q], spoke[(q + 1) % 4], -arc[0][q], -spoke[q]}, 0);
+  }
+  // Through the thickness, one face at a time (gmsh returns the top face, then the volume).
+  std::map<int, int> ring_of_volume;
+  for (const auto& [surface, ring] : faces) {
+    gmsh::vectorpair out;
+    occ::extrude({{2, surface}}, 0.0, 0.0, s.thickness, out, {through}, {}, true);
+    if (out.size() < 2 || out[1].first != 3) throw std::runtime_error("joint disc: unexpected result of gmsh's extrude");
+    ring_of_volume[out[1].second] = ring;
   }
   occ::synchronize();
+  for (const auto& [curve, count] : points_on_curve) gmsh::model::mesh::setTransfiniteCurve(curve, count);
+  for (const auto& [surface, ring] : faces) {
+    gmsh::model::mesh::setTransfiniteSurface(surface);
+    gmsh::model::mesh::setRecombine(2, surface);
+  }
   gmsh::model::mesh::generate(3);
   gmsh::model::mesh::removeDuplicateNodes();
-  // Nodes, then the hexahedra of each volume.
+  // The hexahedra of each volume, and the nodes they use (not the arcs' centre point).
   std::vector<std::size_t> tags;
   std::vector<double> coordinates, parametric;
   gmsh::model::mesh::getNodes(tags, coordinates, parametric);
+  std::map<std::size_t, std::size_t> position;
+  for (std::size_t k = 0; k < tags.size(); ++k) position[tags[k]] = k;
   RingMesh m;
   std::map<std::size_t, int> index;
-  for (std::size_t k = 0; k < tags.size(); ++k) {
-    index[tags[k]] = static_cast<int>(m.nodes.size());
-    m.nodes.push_back({coordinates[3 * k], coordinates[3 * k + 1], coordinates[3 * k + 2]});
-  }
+  auto node = [&](std::size_t tag) {
+    auto [it, added] = index.emplace(tag, static_cast<int>(m.nodes.size()));
+    if (added) {
+      const std::size_t k = position.at(tag);
+      m.nodes.push_back({coordinates[3 * k], coordinates[3 * k + 1], coordinates[3 * k + 2]});
+    }
+    return it->second;
+  };
   for (const auto& [volume, ring] : ring_of_volume) {
     std::vector<int> types;
     std::vector<std::vector<std::size_t>> elements, nodes;
     gmsh::model::mesh::getElements(types, elements, nodes, 3, volume);
     for (std::size_t t = 0; t < types.size(); ++t) {
-      if (types[t] != 5) throw std::runtime_error("joint rings: gmsh made an element that is not a hexahedron (type " + std::to_string(types[t]) + ")");
+      if (types[t] != 5) throw std::runtime_error("joint disc: gmsh made an element that is not a hexahedron (type " + std::to_string(types[t]) + ")");
       for (std::size_t e = 0; e < elements[t].size(); ++e) {
         std::array<int, 8> hex;
-        for (std::size_t k = 0; k < 8; ++k) hex[k] = index.at(nodes[t][8 * e + k]);
+        for (std::size_t k = 0; k < 8; ++k) hex[k] = node(nodes[t][8 * e + k]);
         m.hexahedra.push_back(hex), m.ring.push_back(ring);
       }
     }
   }
   // Positive volume in *ELEMENT_SOLID order: gmsh's order is the same up to orientation.
-  for (auto& hex : m.hexahedra) {
-    auto at = [&](int k) { return m.nodes[static_cast<std::size_t>(hex[static_cast<std::size_t>(k)])]; };
-    auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
-    const auto a = sub(at(1), at(0)), b = sub(at(3), at(0)), c = sub(at(4), at(0));
-    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-    if (det < 0.0) std::swap(hex[1], hex[3]), std::swap(hex[5], hex[7]);
-  }
+  for (auto& hex : m.hexahedra)
+    if (signed_volume(m, hex) < 0.0) std::swap(hex[1], hex[3]), std::swap(hex[5], hex[7]);
   return m;
+}
+
+RingMesh mesh_rings(const RingSizes& s) {
+  if (!(s.hole_radius > 0.0 && s.spg_radius > s.hole_radius && s.solid_radius > s.spg_radius))
+    throw std::runtime_error("joint rings: need 0 < hole radius < SPG radius < solid radius");
+  DiscSizes disc;
+  disc.radii = {s.hole_radius, s.spg_radius, s.solid_radius};
+  disc.thickness = s.thickness, disc.spacing = s.spacing, disc.round_radius = s.spg_radius;
+  return mesh_disc(disc);
 }
 
 }  // namespace jointgen
