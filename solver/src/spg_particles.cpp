@@ -1,6 +1,7 @@
 #include "solver/spg_particles.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <limits>
 
@@ -34,12 +35,22 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
     : laws_(laws.begin(), laws.end()) {
   const std::size_t n_nodes = model.n_nodes();
   particle_of_node_.assign(n_nodes, -1);
-  std::vector<int> node_part(n_nodes, -1);
+  // Each node's particle takes the first SPG part that uses it; parts that share nodes form one
+  // body (union-find over parts), whose particles bond with each other across the parts.
+  std::vector<int> node_part(n_nodes, -1), body(model.parts.size());
+  std::iota(body.begin(), body.end(), 0);
+  auto root = [&](int part) {
+    while (body[static_cast<std::size_t>(part)] != part) part = body[static_cast<std::size_t>(part)] = body[static_cast<std::size_t>(body[static_cast<std::size_t>(part)])];
+    return part;
+  };
   for (std::size_t e = 0; e < model.n_solids(); ++e) {
     const int part = model.solid_part[e];
     if (model.parts[static_cast<std::size_t>(part)].spg_section < 0) continue;
-    for (int node : model.solid_nodes[e])
-      if (node_part[static_cast<std::size_t>(node)] < 0) node_part[static_cast<std::size_t>(node)] = part;
+    for (int node : model.solid_nodes[e]) {
+      int& owner = node_part[static_cast<std::size_t>(node)];
+      if (owner < 0) owner = part;
+      else if (root(owner) != root(part)) body[static_cast<std::size_t>(root(part))] = root(owner);
+    }
   }
   for (std::size_t i = 0; i < n_nodes; ++i)  // particles in node order: the same numbering every run
     if (node_part[i] >= 0) {
@@ -66,8 +77,7 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
     const double share = hex_volume(x) / 8.0;
     for (int node : model.solid_nodes[e]) {
       const auto p = static_cast<std::size_t>(particle_of_node_[static_cast<std::size_t>(node)]);
-      if (part_[p] != model.solid_part[e]) continue;  // a node shared by two SPG parts belongs to the first
-      volume_[p] += share;
+      volume_[p] += share;  // from every SPG element at the node, whichever part it is in
       spacing[p] = std::max(spacing[p], longest);
     }
   }
@@ -118,9 +128,10 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
     update_interval_ = std::min(update_interval_, s->update_interval);
   }
   for (std::size_t p = 0; p < n; ++p) {
-    auto at = std::find(member_part_.begin(), member_part_.end(), part_[p]);
-    if (at == member_part_.end()) member_part_.push_back(part_[p]), members_.emplace_back(), at = member_part_.end() - 1;
-    members_[static_cast<std::size_t>(at - member_part_.begin())].push_back(static_cast<int>(p));
+    const int b = root(part_[p]);
+    auto at = std::find(member_body_.begin(), member_body_.end(), b);
+    if (at == member_body_.end()) member_body_.push_back(b), members_.emplace_back(), at = member_body_.end() - 1;
+    members_[static_cast<std::size_t>(at - member_body_.begin())].push_back(static_cast<int>(p));
   }
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
@@ -132,7 +143,7 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
   lists.offset.assign(n + 1, 0);
   if (n == 0) return lists;
   std::vector<std::vector<int>> rows(n);
-  for (const std::vector<int>& members : members_) {  // particles of two parts never bond
+  for (const std::vector<int>& members : members_) {  // particles of two bodies never bond
     std::vector<Vec3> at, support;
     for (int p : members) at.push_back(x[static_cast<std::size_t>(p)]), support.push_back(support_[static_cast<std::size_t>(p)]);
     const NeighbourLists local = find_neighbours(at, support, section_[static_cast<std::size_t>(members.front())]->shape);
@@ -183,10 +194,12 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
   const NeighbourLists& lists = kernel_.neighbours();
   std::vector<std::uint64_t> found;
   for (std::size_t i = 0; i < size(); ++i) {
-    const SpgSection& s = *section_[i];
     for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k) {
       const auto j = static_cast<std::size_t>(lists.index[k]);
       if (j <= i) continue;  // each pair once, from its lower particle (rows of both hold it)
+      // A pair across two parts of one body breaks at the weaker part's limits.
+      const double failure_strain = std::min(section_[i]->failure_strain, section_[j]->failure_strain);
+      const double stretch_limit = std::min(section_[i]->stretch, section_[j]->stretch);
       const double initial = (initial_[j] - initial_[i]).norm();
       const double stretch = initial > 0.0 ? (x[j] - x[i]).norm() / initial : 1.0;
       const double strain = 0.5 * (state_[i].plastic_strain + state_[j].plastic_strain);
@@ -194,7 +207,7 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
       const double mean_stress = state_[i].stress[0] + state_[i].stress[1] + state_[i].stress[2] + state_[j].stress[0] +
                                  state_[j].stress[1] + state_[j].stress[2];
       const bool tension = stretch > 1.0 + stretched && mean_stress >= 0.0;
-      if ((strain >= s.failure_strain && tension) || stretch > s.stretch) found.push_back(pair_key(i, j));
+      if ((strain >= failure_strain && tension) || stretch > stretch_limit) found.push_back(pair_key(i, j));
     }
   }
   if (found.empty()) return false;

@@ -213,10 +213,19 @@ MesoReport TwoScaleSystem::report(std::size_t d, const MesoReport* previous_wind
   // The joint force: what the first sheet (the attached part of lowest index) puts on the fastener;
   // the fastener's net force is only its inertia.
   r.fastener_force.setZero(), r.fastener_moment.setZero();
-  for (const Domain::BodyLoad& load : meso.rigid_body_loads()) {
+  const std::vector<Domain::BodyLoad> bodies = meso.rigid_body_loads();
+  for (const Domain::BodyLoad& load : bodies) {
     const auto first = std::min_element(load.by_part.begin(), load.by_part.end(),
                                         [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
     if (first != load.by_part.end()) r.fastener_force += std::get<1>(*first), r.fastener_moment += std::get<2>(*first);
+  }
+  if (bodies.empty() && !domain_couplings_[d].empty()) {
+    // No fastener (a weld): the load the first coupling's shells put on the domain, its moment
+    // about the coupling points' centre; the domain's force on the points is the opposite.
+    const std::size_t n = couplings_[domain_couplings_[d].front()].points().size();
+    Vec3 centre = Vec3::Zero();
+    for (std::size_t k = 0; k < n; ++k) centre += r.position[k] / static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) r.fastener_force -= r.force[k], r.fastener_moment -= (r.position[k] - centre).cross(r.force[k]);
   }
   const std::vector<Reaction>& reactions = meso.reactions();
   for (std::size_t k = 0; k < reactions.size(); ++k) r.reactions[k].force = reactions[k].force, r.reactions[k].moment = reactions[k].moment;

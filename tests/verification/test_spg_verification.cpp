@@ -170,16 +170,20 @@ namespace {
 struct SqueezeResult {
   std::size_t broken_bonds = 0, failed_particles = 0;
   double largest_plastic_strain = 0.0, energy_ratio = 0.0, worst_energy_ratio = 1.0;
+  std::vector<Vec3> positions;  // of every node at the end
 };
 
 // A 4 x 4 x 8 mm particle block (1 mm spacing, steel with a 200 MPa yield, FS `fs`), its end
 // layers z = 0 and z = 8 driven along z at `speed` towards each other (`sign` = -1) or apart
 // (+1) for 0.25 ms (12.5 % of its length at 2 mm/ms), free in x and y everywhere (frictionless
-// platens), so that squeezing is a uniform uniaxial compression.
-SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0) {
+// platens), so that squeezing is a uniform uniaxial compression. With `upper_fs` > 0 the upper
+// half (z > 4) is a second SPG part of that FS, sharing the mid-plane's nodes with the first.
+SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double upper_fs = 0.0, double end = 0.25) {
   const Block block{4, 4, 8, 1.0};
-  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" +
+                  block.mesh([&](int, int, int k) { return upper_fs > 0.0 && k >= 4 ? 2 : 1; });
   d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, fs) + steel(1, 200.0, 2000.0);
+  if (upper_fs > 0.0) d += part(2, 2, 1) + spg_section(2, 1.5, 0, 15, upper_fs);
   std::string bottom, top;
   int count = 0;
   for (int j = 0; j <= 4; ++j)
@@ -197,8 +201,8 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0) {
   const Model model = build(d);
   Domain domain(model);
   SqueezeResult r;
-  while (domain.time() < 0.25 - 1e-12) {
-    const auto failure = domain.step(std::min(domain.stable_time_step(), 0.25 - domain.time()));
+  while (domain.time() < end - 1e-12) {
+    const auto failure = domain.step(std::min(domain.stable_time_step(), end - domain.time()));
     if (failure) ADD_FAILURE() << failure->message;
     if (failure) return r;
     const GlobalState& g = domain.global();
@@ -211,6 +215,7 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0) {
   r.broken_bonds = particles.broken_bonds();
   r.failed_particles = particles.n_failed();
   for (std::size_t p = 0; p < particles.size(); ++p) r.largest_plastic_strain = std::max(r.largest_plastic_strain, particles.point(p).plastic_strain);
+  r.positions.assign(domain.positions().begin(), domain.positions().end());
   return r;
 }
 
@@ -228,6 +233,18 @@ TEST(SpgRun, CompressionPastFsBreaksNoBondAndTensionBreaksThemWithTheEnergyKept)
   // (0.4 % of the work goes in the 0.01 ms of the separation).
   EXPECT_NEAR(compression.worst_energy_ratio, 1.0, 0.01);
   EXPECT_NEAR(tension.worst_energy_ratio, 1.0, 0.01);
+}
+
+// Two SPG parts that share their nodes are one body: the block pulled with its upper half a
+// second part (FS 0.5 there, 1.0 below: no bond breaks before 0.1 ms) moves as the one-part block
+// to round-off: the same bonds across the mid-plane, the same volumes at its particles.
+TEST(SpgRun, TwoSpgPartsSharingNodesActAsOneBody) {
+  const SqueezeResult one = squeeze(1.0, 1.0, 2.0, 0.0, 0.1), two = squeeze(1.0, 1.0, 2.0, 0.5, 0.1);
+  ASSERT_EQ(one.positions.size(), two.positions.size());
+  EXPECT_EQ(two.broken_bonds, 0u);
+  double worst = 0.0;
+  for (std::size_t n = 0; n < one.positions.size(); ++n) worst = std::max(worst, (one.positions[n] - two.positions[n]).norm());
+  EXPECT_LT(worst, 1e-12 * 8.0);  // the block's length
 }
 
 // A 4 x 4 x 4 mm particle block whose top layer is attached to a rigid plate (one *MAT_RIGID

@@ -29,6 +29,10 @@
 // Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
 // in tension (longer than at the start, by 1e-4, with a mean stress that is not compressive; see
 // the source for why both), or when its stretch passes STRETCH; no kernel update makes it again.
+// SPG parts that share nodes are one body (a weld's heat-affected ring and the ring around it):
+// their particles bond across the parts, a node's particle has the volume of every SPG element at
+// it, and a pair across two parts breaks at the smaller FS (and STRETCH) of the two. Particles of
+// parts that share no node never bond.
 // A particle left without a regular moment matrix moves as a free mass point (it keeps its
 // stress, carries no stress force) and is flagged failed in the output.
 //
@@ -111,7 +115,7 @@ class SpgParticles {
   bool break_bonds(std::span<const Vec3> x);
 
   std::vector<int> node_, particle_of_node_, part_, law_;
-  std::vector<int> member_part_;                // the SPG parts, and per part its particles
+  std::vector<int> member_body_;                // the SPG bodies (parts sharing nodes), and per body its particles
   std::vector<std::vector<int>> members_;
   std::vector<const SpgSection*> section_;
   std::vector<MaterialLaw> laws_;
