@@ -1,9 +1,14 @@
 # jointgen: the joint database's command line (database list | show) and the geometry library
 # that realises joints: flange search with CGAL, the meso rings meshed with gmsh. CGAL and gmsh
 # stay inside this folder (linked PRIVATE: CGAL adds -frounding-math to whatever links it).
-add_library(jointgen_geometry src/flange_search.cpp src/shell_surface.cpp src/ring_mesh.cpp src/fastener_joint.cpp)
+# libxml2 parses the xMCF connection files (connection_file.cpp and its xmcf_* rules).
+find_package(LibXml2 REQUIRED)
+add_library(jointgen_geometry
+  src/connection_file.cpp src/xmcf_tree.cpp src/xmcf_values.cpp src/xmcf_schema.cpp src/xmcf_constraints.cpp
+  src/flange_search.cpp src/shell_surface.cpp src/ring_mesh.cpp src/mesh_cache.cpp src/joint_writer.cpp
+  src/fastener_joint.cpp src/weld_joint.cpp src/connection_report.cpp src/assembly.cpp src/assembly_check.cpp)
 target_include_directories(jointgen_geometry PUBLIC include)
-target_link_libraries(jointgen_geometry PUBLIC keyword database PRIVATE CGAL::CGAL gmsh::gmsh)
+target_link_libraries(jointgen_geometry PUBLIC keyword database PRIVATE CGAL::CGAL gmsh::gmsh LibXml2::LibXml2 fmt::fmt nlohmann_json::nlohmann_json)
 
 add_executable(jointgen cli/jointgen_main.cpp)
 target_link_libraries(jointgen PRIVATE database jointgen_geometry keyword CLI11::CLI11)

@@ -1,32 +1,34 @@
 // jointgen: realises joints from the joint database in a user's shell deck.
 //
-//   jointgen database list [--folder DIR]           every entry: name, family, size, description
-//   jointgen database show NAME [--folder DIR]      one entry in full (NAME as listed: bolt-M6, weld-6)
+//   jointgen database list | show NAME [--folder DIR]
 //   jointgen add-bolt DECK --at X,Y,Z --type M6 [--id N] [--parts P1,P2] [--normal NX,NY,NZ]
 //            [--tolerance MM] [--resolution coarse|medium|fine] -o OUT
-//   jointgen add-screw ...                          the same with a flow-drill screw
+//   jointgen add-screw ... | add-weld ... (--type 6: the nugget diameter)
+//   jointgen import DECK CONNECTIONS -o OUT      (xMCF 3.x or CSV id,type,size,x,y,z[,parts])
+//   jointgen remove OUT --id N                   (OUT as jointgen wrote it; rewritten in place)
+//   jointgen check OUT
 //
-// Exit codes: 0 done, 2 input error (a data file's problems as file:line: error: field: message,
-// an unknown entry), 1 anything else.
+// Exit codes: 0 every connection realized (check: everything holds), 1 some were not (the rest
+// is written and the report says why; check: something no longer holds), 2 input errors (bad
+// deck, data file, connection file, options), nothing written.
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "database/joint_database.hpp"
-#include "jointgen/fastener_joint.hpp"
-#include "jointgen/shell_surface.hpp"
+#include "jointgen/assembly.hpp"
+#include "jointgen/assembly_check.hpp"
+#include "jointgen/connection_file.hpp"
 #include "keyword/reader.hpp"
 
 namespace {
-constexpr int kInputError = 2;
+namespace fs = std::filesystem;
+constexpr int kSomeNotRealized = 1, kInputError = 2;
 
 void show(const database::JointEntry& e) {
   std::printf("%s (%s)\n  %s\n  source %s\n", e.name().c_str(), std::string(database::to_string(e.family)).c_str(), e.description.c_str(),
@@ -54,31 +56,6 @@ void show(const database::JointEntry& e) {
   else
     std::printf("  material: the host sheet's\n");
 }
-}  // namespace
-
-// The deck's largest ids, plus one: where a joint's nodes, elements, parts, sections, materials,
-// sets and meso domains start.
-jointgen::FreeIds free_ids(const keyword::Deck& deck) {
-  jointgen::FreeIds f;
-  for (std::int64_t id : deck.mesh().nodes.id) f.node = std::max(f.node, id + 1);
-  for (std::int64_t id : deck.mesh().shells.id) f.element = std::max(f.element, id + 1);
-  for (std::int64_t id : deck.mesh().solids.id) f.element = std::max(f.element, id + 1);
-  for (const keyword::KeywordBlock& b : deck.blocks()) {
-    if (!b.known()) continue;
-    const std::string& name = b.resolved.schema->name;
-    for (const keyword::CardRecord& c : b.cards) {
-      auto take = [&](const char* field, std::int64_t& next) {
-        if (c.schema().field_index(field) >= 0) next = std::max(next, c.integer(field) + 1);
-      };
-      if (name == "PART") take("pid", f.part);
-      if (name.starts_with("SECTION_")) take("secid", f.section);
-      if (name.starts_with("MAT_")) take("mid", f.material);
-      if (name.starts_with("SET_")) take("sid", f.set);
-      if (name == "TWOSCALE_MESO_DOMAIN") take("did", f.domain);
-    }
-  }
-  return f;
-}
 
 std::optional<std::array<double, 3>> triple(const std::string& text) {
   std::array<double, 3> v{};
@@ -87,109 +64,167 @@ std::optional<std::array<double, 3>> triple(const std::string& text) {
   return v;
 }
 
-// add-bolt / add-screw: finds the flanges, builds the joint, writes OUT (the deck included, then
-// the joint's keywords).
-int add_fastener(database::JointFamily family, const database::JointDatabase& joints, const std::string& deck_path,
-                 const std::string& at_text, const std::string& type, std::int64_t id, const std::vector<std::int64_t>& parts,
-                 const std::string& normal_text, double tolerance, const std::string& resolution_text, const std::string& out) {
-  const database::JointEntry* entry = joints.find(family, type);
-  if (!entry) {
-    std::cerr << "error: no " << database::to_string(family) << " of size " << type << " in the joint database (jointgen database list)\n";
-    return kInputError;
-  }
-  const auto at = triple(at_text);
-  const auto normal = normal_text.empty() ? std::optional<std::array<double, 3>>{} : triple(normal_text);
-  const auto resolution = database::resolution_from_string(resolution_text);
-  if (!at || (!normal_text.empty() && !normal) || !resolution) {
-    std::cerr << "error: --at and --normal take X,Y,Z; --resolution coarse, medium or fine\n";
+struct Placement {  // what every command that realises joints is told
+  std::string deck, out, resolution = "medium", folder;
+  double tolerance = 5.0;
+};
+
+// Reads the deck, realises `connections` (and records `unsupported`), writes OUT; prints one line
+// per connection and a summary.
+int realise(const Placement& p, const database::JointDatabase& joints, const std::vector<jointgen::Connection>& connections,
+            const std::vector<jointgen::UnsupportedConnection>& unsupported) {
+  const auto resolution = database::resolution_from_string(p.resolution);
+  if (!resolution) {
+    std::cerr << "error: --resolution takes coarse, medium or fine, not '" << p.resolution << "'\n";
     return kInputError;
   }
   keyword::Diagnostics diagnostics;
-  const keyword::Deck deck = keyword::read_deck(deck_path, diagnostics);
+  const keyword::Deck deck = keyword::read_deck(p.deck, diagnostics);
   for (const auto& d : diagnostics.all()) std::cerr << keyword::to_string(d) << '\n';
   if (diagnostics.has_errors()) return kInputError;
+  jointgen::AssemblyOptions options;
+  options.resolution = *resolution, options.tolerance = p.tolerance;
   std::vector<std::string> problems;
-  jointgen::FlangeSearch search(jointgen::shell_surface(deck, problems));
-  for (const std::string& p : problems) std::cerr << deck_path << ": warning: " << p << " (not a flange)\n";
-  jointgen::FlangeQuery query;
-  query.at = *at, query.normal = normal, query.tolerance = tolerance, query.parts = parts;
-  query.patch_radius = entry->patch.solid_radius, query.layers = 2;
-  const jointgen::FlangeResult flanges = search.find(query);
-  if (!flanges.error.empty()) {
-    std::cerr << "error: " << entry->name() << " " << id << " at " << at_text << ": " << flanges.error << '\n';
+  jointgen::Assembly assembly(deck, p.deck, joints, options, p.out, problems);
+  for (const std::string& problem : problems) std::cerr << p.deck << ": warning: " << problem << " (not a flange)\n";
+  std::size_t realized = 0;
+  for (const jointgen::Connection& c : connections) {
+    const jointgen::ConnectionRecord& r = assembly.add(c);
+    realized += r.status == "realized";
+    if (r.status != "realized")
+      std::cerr << (c.source.empty() ? "" : c.source + ": ") << "error: " << r.type << " " << r.size << " " << r.id << ": " << r.detail << '\n';
+    else if (connections.size() <= 20)
+      std::printf("%s %s %lld: sheets of parts %lld and %lld, %s\n", r.type.c_str(), r.size.c_str(), static_cast<long long>(r.id),
+                  static_cast<long long>(r.layers[0]), static_cast<long long>(r.layers[1]), r.detail.c_str());
+  }
+  for (const auto& u : unsupported) {
+    assembly.add_unsupported(u);
+    std::cerr << u.source << ": warning: " << u.kind << ": unsupported type, not realized\n";
+  }
+  assembly.write();
+  const std::size_t asked = connections.size() + unsupported.size();
+  std::printf("%zu of %zu connections realized (%zu meshes made, %zu reused); written to %s, report %s\n", realized, asked,
+              assembly.meshes().meshed(), assembly.meshes().reused(), p.out.c_str(), jointgen::report_csv_path(p.out).string().c_str());
+  return realized == asked ? 0 : kSomeNotRealized;
+}
+
+int remove_joint(const std::string& out, std::int64_t id) {
+  jointgen::ConnectionReport report;
+  try {
+    report = jointgen::read_report_json(jointgen::report_json_path(out));
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << '\n';
     return kInputError;
   }
-  std::map<std::int64_t, std::int64_t> material_of_part;
-  for (const keyword::KeywordBlock& b : deck.blocks())
-    if (b.known() && b.resolved.schema->name == "PART")
-      for (const keyword::CardRecord& c : b.cards)
-        if (c.schema().field_index("pid") >= 0) material_of_part[c.integer("pid")] = c.integer("mid");
-  jointgen::FreeIds ids = free_ids(deck);
-  if (id <= 0) id = ids.domain;
-  const jointgen::FastenerJoint joint =
-      jointgen::realise_fastener(*entry, flanges.layers, entry->spacing_at(*resolution), material_of_part, id, ids);
-  // Written to a temporary name and renamed: nothing half-written.
-  const std::filesystem::path target(out), temporary = target.string() + ".tmp";
-  {
-    std::ofstream file(temporary);
-    file << "*KEYWORD\n$ " << entry->name() << " " << id << " added by jointgen to " << deck_path << "\n*INCLUDE\n"
-         << std::filesystem::absolute(deck_path).string() << "\n" << joint.keywords << "*END\n";
-    if (!file) {
-      std::cerr << "error: cannot write " << temporary << '\n';
-      return 1;
-    }
+  auto it = std::find_if(report.records.begin(), report.records.end(), [&](const auto& r) { return r.id == id && r.status == "realized"; });
+  if (it == report.records.end()) {
+    std::cerr << "error: " << out << " holds no realized joint " << id << '\n';
+    return kInputError;
   }
-  std::filesystem::rename(temporary, target);
-  std::printf("%s %lld: sheets of parts %lld and %lld at %s, %zu nodes, %zu hexahedra, %zu coupling points; written to %s\n",
-              entry->name().c_str(), static_cast<long long>(id), static_cast<long long>(flanges.layers[0].part),
-              static_cast<long long>(flanges.layers[1].part), at_text.c_str(), joint.nodes, joint.hexahedra, joint.coupling_points,
-              out.c_str());
+  const fs::path file = fs::path(out).parent_path() / it->include;
+  report.records.erase(it);
+  // The report and OUT first (all or nothing), then the joint's file.
+  const fs::path csv = jointgen::report_csv_path(out), json = jointgen::report_json_path(out);
+  jointgen::write_report_csv(report, csv.string() + ".new");
+  jointgen::write_report_json(report, json.string() + ".new");
+  fs::rename(csv.string() + ".new", csv), fs::rename(json.string() + ".new", json);
+  jointgen::write_all_or_nothing({{out, jointgen::master_deck(report)}});
+  fs::remove(file);
+  std::printf("joint %lld removed from %s (%zu realized remain)\n", static_cast<long long>(id), out.c_str(), report.count("realized"));
   return 0;
 }
+
+int check(const std::string& out, const database::JointDatabase& joints) {
+  const jointgen::CheckResult r = jointgen::check_assembly(out, joints);
+  for (const std::string& e : r.input_errors) std::cerr << e << '\n';
+  if (!r.input_errors.empty()) return kInputError;
+  for (const std::string& p : r.problems) std::cerr << out << ": " << p << '\n';
+  std::printf("%s: %zu joints checked, %zu problems\n", out.c_str(), r.joints_checked, r.problems.size());
+  return r.problems.empty() ? 0 : kSomeNotRealized;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"jointgen: bolts, flow-drill screws and spot welds from the joint database, in a shell deck"};
   app.require_subcommand(1);
+  std::string folder = database::JointDatabase::default_folder().string(), name;
   auto* db = app.add_subcommand("database", "the joint database");
   db->require_subcommand(1);
-  std::string folder = database::JointDatabase::default_folder().string(), name;
   db->add_option("--folder", folder, "folder of the data files (default: the installed database)");
   auto* list = db->add_subcommand("list", "every entry");
   auto* show_command = db->add_subcommand("show", "one entry in full");
   show_command->add_option("name", name, "entry name as listed (bolt-M6, screw-M5, weld-6)")->required();
-  std::string deck, at, type, normal, resolution = "medium", out;
+  Placement place;
+  auto placement_options = [&](CLI::App* c) {
+    c->add_option("deck", place.deck, "the shell deck")->required()->check(CLI::ExistingFile);
+    c->add_option("--tolerance", place.tolerance, "how far along the axis the sheets are looked for (mm)")->check(CLI::PositiveNumber);
+    c->add_option("--resolution", place.resolution, "coarse, medium or fine particle spacing");
+    c->add_option("--folder", folder, "folder of the joint database");
+  };
+  std::string at, type, normal, connections_file;
   std::int64_t id = 0;
   std::vector<std::int64_t> parts;
-  double tolerance = 5.0;
-  std::vector<CLI::App*> adders;
-  for (const char* family : {"add-bolt", "add-screw"}) {
-    auto* add = app.add_subcommand(family, std::string("realise a ") + (family[4] == 'b' ? "bolt" : "flow-drill screw") + " in a shell deck");
-    add->add_option("deck", deck, "the shell deck")->required()->check(CLI::ExistingFile);
+  std::map<CLI::App*, database::JointFamily> adders;
+  for (const auto& [command, family] : {std::pair{"add-bolt", database::JointFamily::bolt}, std::pair{"add-screw", database::JointFamily::screw},
+                                        std::pair{"add-weld", database::JointFamily::weld}}) {
+    auto* add = app.add_subcommand(command, "realise one " + std::string(database::to_string(family)) + " in a shell deck");
+    placement_options(add);
     add->add_option("--at", at, "X,Y,Z near the joint's axis")->required();
-    add->add_option("--type", type, "size as in the database (M6)")->required();
+    add->add_option("--type", type, "size as in the database (M6; a weld's nugget diameter, 6)")->required();
     add->add_option("--id", id, "joint id (its meso domain); default the next free");
     add->add_option("--parts", parts, "only these shell parts")->delimiter(',');
-    add->add_option("--normal", normal, "NX,NY,NZ: the axis (default the nearest shell's normal)");
-    add->add_option("--tolerance", tolerance, "how far along the axis the sheets are looked for (mm)")->check(CLI::PositiveNumber);
-    add->add_option("--resolution", resolution, "coarse, medium or fine particle spacing");
-    add->add_option("--folder", folder, "folder of the joint database");
-    add->add_option("-o,--output", out, "the deck to write")->required();
-    adders.push_back(add);
+    add->add_option("--normal", normal, "NX,NY,NZ: the axis, from the head into the sheets (default the nearest shell's normal)");
+    add->add_option("-o,--output", place.out, "the deck to write")->required();
+    adders[add] = family;
   }
+  auto* import = app.add_subcommand("import", "realise every connection of an xMCF or CSV file");
+  placement_options(import);
+  import->add_option("connections", connections_file, "xMCF 3.x (.xml) or CSV (id,type,size,x,y,z[,parts])")->required()->check(CLI::ExistingFile);
+  import->add_option("-o,--output", place.out, "the deck to write")->required();
+  std::string target;
+  auto* remove = app.add_subcommand("remove", "take a joint out of a deck jointgen wrote");
+  remove->add_option("deck", target, "the deck jointgen wrote")->required()->check(CLI::ExistingFile);
+  remove->add_option("--id", id, "the joint")->required();
+  auto* check_command = app.add_subcommand("check", "re-verify a deck jointgen wrote");
+  check_command->add_option("deck", target, "the deck jointgen wrote")->required()->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
+  if (remove->parsed()) return remove_joint(target, id);
   std::vector<database::DatabaseProblem> problems;
   const database::JointDatabase joints = database::JointDatabase::load(folder, problems);
   for (const auto& p : problems) std::cerr << p.to_string() << '\n';
   if (!problems.empty()) return kInputError;
-  if (adders[0]->parsed() || adders[1]->parsed())
-    return add_fastener(adders[0]->parsed() ? database::JointFamily::bolt : database::JointFamily::screw, joints, deck, at, type, id,
-                        parts, normal, tolerance, resolution, out);
+  for (const auto& [command, family] : adders) {
+    if (!command->parsed()) continue;
+    jointgen::Connection c;
+    c.id = id, c.family = family, c.size = type, c.parts = parts;
+    const auto position = triple(at);
+    c.normal = normal.empty() ? std::nullopt : triple(normal);
+    if (!position || (!normal.empty() && !c.normal)) {
+      std::cerr << "error: --at and --normal take X,Y,Z\n";
+      return kInputError;
+    }
+    if (!joints.find(family, type)) {
+      std::cerr << "error: no " << database::to_string(family) << " of size " << type << " in the joint database (jointgen database list)\n";
+      return kInputError;
+    }
+    c.at = *position, c.source = "--at " + at;
+    return realise(place, joints, {c}, {});
+  }
+  if (import->parsed()) {
+    const jointgen::ConnectionFile file = jointgen::read_connections(connections_file);
+    for (const std::string& e : file.errors) std::cerr << e << '\n';
+    if (!file.errors.empty()) return kInputError;
+    return realise(place, joints, file.connections, file.unsupported);
+  }
+  if (check_command->parsed()) return check(target, joints);
   if (list->parsed()) {
-    for (const auto& e : joints.entries()) std::printf("%-10s %-6s %-5s %s\n", e.name().c_str(), std::string(to_string(e.family)).c_str(), e.size.c_str(), e.description.c_str());
+    for (const auto& e : joints.entries())
+      std::printf("%-10s %-6s %-5s %s\n", e.name().c_str(), std::string(to_string(e.family)).c_str(), e.size.c_str(), e.description.c_str());
     return 0;
   }
   if (show_command->parsed()) {

@@ -1,127 +1,81 @@
 #include "jointgen/fastener_joint.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
-#include "jointgen/ring_mesh.hpp"
+#include "joint_writer.hpp"
 
 namespace jointgen {
-namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec add(const Vec& a, const Vec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec scale(double s, const Vec& a) { return {s * a[0], s * a[1], s * a[2]}; }
-Vec cross(const Vec& a, const Vec& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-Vec unit(const Vec& a) { return scale(1.0 / std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), a); }
-
-std::string fields(const char* format, auto... values) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, format, values...);
-  return buffer;
-}
-std::string line(const char* format, auto... values) { return fields(format, values...) + "\n"; }
-std::string ids(const std::vector<std::int64_t>& list) {  // eight per card
-  std::string out;
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    out += fields("%10lld", static_cast<long long>(list[k]));
-    if (k % 8 == 7 || k + 1 == list.size()) out += "\n";
-  }
-  return out;
-}
-
-// A ring mesh written at `origin` in the frame (u, v, axis): its nodes and hexahedra, the
-// elements of ring 0 to `part0` and of ring 1 to `part1`. Returns the node ids by mesh index.
-std::vector<std::int64_t> write_rings(const RingMesh& m, const Vec& origin, const Vec& u, const Vec& v, const Vec& axis,
-                                      std::int64_t part0, std::int64_t part1, FreeIds& free, std::string& nodes, std::string& elements) {
-  std::vector<std::int64_t> id(m.nodes.size());
-  for (std::size_t k = 0; k < m.nodes.size(); ++k) {
-    const auto& p = m.nodes[k];
-    const Vec x = add(origin, add(scale(p[0], u), add(scale(p[1], v), scale(p[2], axis))));
-    id[k] = free.node++;
-    nodes += line("%8lld%16.9g%16.9g%16.9g", static_cast<long long>(id[k]), x[0], x[1], x[2]);
-  }
-  for (std::size_t e = 0; e < m.hexahedra.size(); ++e) {
-    elements += fields("%8lld%8lld", static_cast<long long>(free.element++), static_cast<long long>(m.ring[e] == 0 ? part0 : part1));
-    for (int n : m.hexahedra[e]) elements += fields("%8lld", static_cast<long long>(id[static_cast<std::size_t>(n)]));
-    elements += "\n";
-  }
-  return id;
-}
-
-}  // namespace
-
-FastenerJoint realise_fastener(const database::JointEntry& entry, const std::vector<FlangeLayer>& layers, double spacing,
-                               const std::map<std::int64_t, std::int64_t>& material_of_part, std::int64_t id, FreeIds& free) {
+JointKeywords realise_fastener(const database::JointEntry& entry, const std::vector<FlangeLayer>& layers, double spacing,
+                               const std::map<std::int64_t, std::int64_t>& material_of_part, std::int64_t id, FreeIds& ids,
+                               MeshCache& meshes) {
   if (!entry.fastener || layers.size() < 2) throw std::logic_error("realise_fastener: needs a fastener entry and two layers or more");
   const database::Fastener& f = *entry.fastener;
   const database::Patch& patch = entry.patch;
-  FastenerJoint joint;
+  const bool screw = entry.family == database::JointFamily::screw;
+  JointKeywords joint;
+  joint.first = ids;
   // The joint's frame: the mean of the layers' normals, and two directions across it.
   Vec axis{0.0, 0.0, 0.0};
-  for (const FlangeLayer& l : layers) axis = add(axis, l.normal);
-  axis = unit(axis);
-  const Vec u = unit(std::fabs(axis[0]) < 0.9 ? cross(axis, Vec{1.0, 0.0, 0.0}) : cross(axis, Vec{0.0, 1.0, 0.0}));
-  const Vec v = cross(axis, u);
-  const double hole = 0.5 * f.hole_diameter;
-  std::string nodes = "*NODE\n", elements = "*ELEMENT_SOLID\n", parts, sets;
-  const std::int64_t spg_section = free.section++, solid_section = free.section++, rigid_material = free.material++;
-  const std::int64_t bolt_part = free.part++;
-  std::vector<std::int64_t> meso_parts{bolt_part}, hole_nodes;
+  for (const FlangeLayer& l : layers)
+    for (std::size_t k = 0; k < 3; ++k) axis[k] += l.normal[k];
+  const JointFrame frame = JointFrame::about(layers.front().point, axis);
+  const double hole = 0.5 * f.hole_diameter, head = 0.5 * f.head_diameter;
+  JointWriter w(ids);
+  std::string nodes, elements;
   const std::string title = entry.name() + " joint " + std::to_string(id);
+  w.comment(title + " (" + entry.description + ")");
+  const std::int64_t spg_section = w.spg_section(entry.spg, entry.spg.fs), solid_section = w.solid_section();
+  const std::int64_t rigid_material = ids.material++, fastener_part = ids.part++;
+  std::vector<std::int64_t> meso_parts{fastener_part}, tied;
+  std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> bands;  // per sheet: host part, band nodes
   for (std::size_t k = 0; k < layers.size(); ++k) {
     const FlangeLayer& layer = layers[k];
     auto mid = material_of_part.find(layer.part);
     if (mid == material_of_part.end()) throw std::runtime_error("shell part " + std::to_string(layer.part) + " has no *PART with a material");
-    const std::int64_t spg_part = free.part++, solid_part = free.part++;
+    const std::int64_t spg_part = ids.part++, solid_part = ids.part++;
     meso_parts.push_back(spg_part), meso_parts.push_back(solid_part);
-    parts += "*PART\n" + title + ", sheet " + std::to_string(k + 1) + " (part " + std::to_string(layer.part) + "), MC-SPG ring\n" +
-             line("%10lld%10lld%10lld", static_cast<long long>(spg_part), static_cast<long long>(spg_section), static_cast<long long>(mid->second));
-    parts += "*PART\n" + title + ", sheet " + std::to_string(k + 1) + ", solid ring\n" +
-             line("%10lld%10lld%10lld", static_cast<long long>(solid_part), static_cast<long long>(solid_section), static_cast<long long>(mid->second));
-    const RingMesh rings = mesh_rings({hole, patch.spg_radius, patch.solid_radius, layer.thickness, spacing});
-    const std::vector<std::int64_t> id_of = write_rings(rings, layer.point, u, v, axis, spg_part, solid_part, free, nodes, elements);
-    joint.nodes += rings.nodes.size(), joint.hexahedra += rings.hexahedra.size();
-    // The hole's surface, tied to the shank; the outer band, coupled to this sheet's shells.
+    const std::string sheet = title + ", sheet " + std::to_string(k + 1) + " (part " + std::to_string(layer.part) + ")";
+    w.part(spg_part, sheet + ", MC-SPG ring", spg_section, mid->second);
+    w.part(solid_part, sheet + ", solid ring", solid_section, mid->second);
+    const RingMesh& rings = meshes.disc({{hole, patch.spg_radius, patch.solid_radius}, false, layer.thickness, spacing, patch.spg_radius});
+    // The sheet's mid-surface lies at its distance along the axis from the first one's.
+    const double z = layer.distance - layers.front().distance;
+    const std::vector<std::int64_t> id_of = w.place(rings, frame, z, {spg_part, solid_part}, nodes, elements);
+    // What holds the sheet (see the header), and the outer band coupled to its shells.
+    const double tol = 1e-6 * patch.solid_radius, half = 0.5 * layer.thickness;
+    const bool top = k == 0, bottom = k + 1 == layers.size();
     std::vector<std::int64_t> band;
     for (std::size_t n = 0; n < rings.nodes.size(); ++n) {
-      const double r = std::hypot(rings.nodes[n][0], rings.nodes[n][1]);
-      if (r < hole + 1e-6 * hole) hole_nodes.push_back(id_of[n]);
-      if (r > patch.solid_radius - patch.coupling_band - 1e-6 * patch.solid_radius) band.push_back(id_of[n]);
+      const auto& p = rings.nodes[n];
+      const double r = std::hypot(p[0], p[1]);
+      const bool on_hole = r < hole + tol;
+      bool held = on_hole;
+      // The first sheet's face away from the others is at -t/2 (the axis points through the stack).
+      if (screw) held = (top && r <= head + tol && p[2] < -half + tol) || (bottom && on_hole && p[2] < -half + entry.attachment.thread_engagement + tol);
+      if (held) tied.push_back(id_of[n]);
+      if (r > patch.solid_radius - patch.coupling_band - tol) band.push_back(id_of[n]);
     }
     joint.coupling_points += band.size();
-    const std::int64_t band_set = free.set++, host_set = free.set++;
-    sets += "*SET_NODE_LIST\n" + line("%10lld", static_cast<long long>(band_set)) + ids(band);
-    sets += "*SET_PART_LIST\n" + line("%10lld", static_cast<long long>(host_set)) + ids({layer.part});
-    sets += "$      CID       DID      SSID      NSID       TOL      IROT      ITHK\n*TWOSCALE_COUPLING_SHELL\n" +
-            line("%10lld%10lld%10lld%10lld%10.4g%10d%10d", static_cast<long long>(100 * id + static_cast<std::int64_t>(k) + 1),
-                 static_cast<long long>(id), static_cast<long long>(host_set), static_cast<long long>(band_set), 0.0, 1, 1);
+    bands.emplace_back(layer.part, std::move(band));
   }
-  // The rigid shank through all sheets, from the lowest sheet's bottom to the highest's top.
-  const double bottom = layers.front().distance - 0.5 * layers.front().thickness, top = layers.back().distance + 0.5 * layers.back().thickness;
-  const Vec centre = add(layers.front().point, scale(0.5 * (top + bottom) - layers.front().distance, axis));
-  const RingMesh shank = mesh_rings({0.4 * hole, 0.7 * hole, hole, top - bottom, spacing});
-  write_rings(shank, centre, u, v, axis, bolt_part, bolt_part, free, nodes, elements);
-  joint.nodes += shank.nodes.size(), joint.hexahedra += shank.hexahedra.size();
-  parts += "*PART\n" + title + ", rigid " + std::string(database::to_string(entry.family)) + "\n" +
-           line("%10lld%10lld%10lld", static_cast<long long>(bolt_part), static_cast<long long>(solid_section), static_cast<long long>(rigid_material));
-  std::string text = "$ " + title + " (" + entry.description + ")\n" + nodes + elements + parts;
-  text += "*SECTION_SOLID_SPG\n" + line("%10lld%10d", static_cast<long long>(spg_section), 47) +
-          "$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP\n" +
-          line("%10.4g%10.4g%10.4g%10d%10d%10.4g%10d", entry.spg.dx, entry.spg.dx, entry.spg.dx, 0, entry.spg.kernel, 0.0, 15) +
-          "$     IDAM        FS   STRETCH       ITB\n" + line("%10d%10.4g%10.4g%10d", 1, entry.spg.fs, 0.0, 3);
-  text += "*SECTION_SOLID\n" + line("%10lld%10d", static_cast<long long>(solid_section), 1);
-  // A rigid fastener: its density gives the mass; E and nu only its contact stiffness.
-  text += "*MAT_RIGID\n" + line("%10lld%10.4g%10.6g%10.4g", static_cast<long long>(rigid_material), f.density, 210000.0, 0.3);
-  const std::int64_t hole_set = free.set++, domain_parts = free.set++;
-  text += "*SET_NODE_LIST\n" + line("%10lld", static_cast<long long>(hole_set)) + ids(hole_nodes);
-  text += "*CONSTRAINED_EXTRA_NODES_SET\n" + line("%10lld%10lld", static_cast<long long>(bolt_part), static_cast<long long>(hole_set));
-  text += "*SET_PART_LIST\n" + line("%10lld", static_cast<long long>(domain_parts)) + ids(meso_parts);
-  text += "$      DID      PSID\n*TWOSCALE_MESO_DOMAIN\n" + line("%10lld%10lld", static_cast<long long>(id), static_cast<long long>(domain_parts));
-  text += sets;
-  joint.keywords = text;
-  ++free.domain;
+  // The rigid shank through all sheets, from the first sheet's outer face to the last's.
+  const double bottom = -0.5 * layers.front().thickness, top = layers.back().distance - layers.front().distance + 0.5 * layers.back().thickness;
+  const RingMesh& shank = meshes.disc({{0.4 * hole, 0.7 * hole, hole}, false, top - bottom, spacing, 0.7 * hole});
+  w.place(shank, frame, 0.5 * (top + bottom), {fastener_part, fastener_part}, nodes, elements);
+  w.part(fastener_part, title + ", rigid " + std::string(database::to_string(entry.family)), solid_section, rigid_material);
+  // A rigid fastener: its density gives the mass; E and nu only a contact stiffness.
+  w.keyword("MAT_RIGID");
+  w.card("{:10d}{:10.4g}{:10.6g}{:10.4g}", rigid_material, f.density, 210000.0, 0.3);
+  const std::int64_t tied_set = w.set("NODE", tied);
+  w.keyword("CONSTRAINED_EXTRA_NODES_SET");
+  w.card("{:10d}{:10d}", fastener_part, tied_set);
+  w.meso_domain(id, meso_parts);
+  for (std::size_t k = 0; k < bands.size(); ++k) w.coupling(100 * id + static_cast<std::int64_t>(k) + 1, id, bands[k].first, bands[k].second);
+  joint.keywords = "*NODE\n" + nodes + "*ELEMENT_SOLID\n" + elements + w.text();
+  joint.nodes = static_cast<std::size_t>(ids.node - joint.first.node);
+  joint.hexahedra = static_cast<std::size_t>(ids.element - joint.first.element);
   return joint;
 }
 

@@ -1,0 +1,168 @@
+#include "jointgen/assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "jointgen/fastener_joint.hpp"
+#include "jointgen/shell_surface.hpp"
+#include "jointgen/weld_joint.hpp"
+
+namespace jointgen {
+namespace fs = std::filesystem;
+namespace {
+
+// The deck's largest ids, plus one: where the joints' nodes, elements, parts, sections,
+// materials, sets and meso domains start.
+FreeIds free_ids(const keyword::Deck& deck, std::vector<std::int64_t>& domains) {
+  FreeIds f;
+  for (std::int64_t id : deck.mesh().nodes.id) f.node = std::max(f.node, id + 1);
+  for (std::int64_t id : deck.mesh().shells.id) f.element = std::max(f.element, id + 1);
+  for (std::int64_t id : deck.mesh().solids.id) f.element = std::max(f.element, id + 1);
+  for (const keyword::KeywordBlock& b : deck.blocks()) {
+    if (!b.known()) continue;
+    const std::string& name = b.resolved.schema->name;
+    for (const keyword::CardRecord& c : b.cards) {
+      auto take = [&](const char* field, std::int64_t& next) {
+        if (c.schema().field_index(field) < 0) return false;
+        next = std::max(next, c.integer(field) + 1);
+        return true;
+      };
+      if (name == "PART") take("pid", f.part);
+      if (name.starts_with("SECTION_")) take("secid", f.section);
+      if (name.starts_with("MAT_")) take("mid", f.material);
+      if (name.starts_with("SET_")) take("sid", f.set);
+      if (name == "TWOSCALE_MESO_DOMAIN" && take("did", f.domain)) domains.push_back(c.integer("did"));
+    }
+  }
+  return f;
+}
+
+std::string path_from(const fs::path& folder, const fs::path& file) {
+  return fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(folder).lexically_normal()).generic_string();
+}
+
+}  // namespace
+
+Assembly::Assembly(const keyword::Deck& deck, const fs::path& deck_path, const database::JointDatabase& joints, AssemblyOptions options,
+                   const fs::path& out, std::vector<std::string>& problems)
+    : joints_(joints), options_(std::move(options)), deck_path_(deck_path), out_(out) {
+  search_ = std::make_unique<FlangeSearch>(shell_surface(deck, problems));
+  for (const keyword::KeywordBlock& b : deck.blocks())
+    if (b.known() && b.resolved.schema->name == "PART")
+      for (const keyword::CardRecord& c : b.cards)
+        if (c.schema().field_index("pid") >= 0) material_of_part_[c.integer("pid")] = c.integer("mid");
+  free_ = free_ids(deck, taken_domains_);
+  staging_ = out_.parent_path() / (out_.stem().string() + ".joints.tmp");
+  fs::remove_all(staging_);
+  fs::create_directories(staging_);
+}
+
+Assembly::~Assembly() {
+  std::error_code ignored;
+  if (!written_) fs::remove_all(staging_, ignored);
+}
+
+const ConnectionRecord& Assembly::add(const Connection& c) {
+  ConnectionRecord& r = records_.emplace_back();
+  r.id = c.id, r.type = std::string(database::to_string(c.family)), r.size = c.size, r.at = c.at, r.source = c.source, r.label = c.label;
+  auto fail = [&](std::string why) -> const ConnectionRecord& {
+    r.status = "failed", r.detail = std::move(why);
+    return r;
+  };
+  if (r.size.empty()) {
+    r.size = options_.default_size.at(c.family);
+    r.detail = "no size given: " + r.size + " used; ";
+  }
+  const database::JointEntry* entry = joints_.find(c.family, r.size);
+  if (!entry) return fail("no " + r.type + " of size " + r.size + " in the joint database");
+  if (r.id == 0) r.id = free_.domain++;  // kept by a failed connection too: ids in the report stay unique
+  if (std::find(taken_domains_.begin(), taken_domains_.end(), r.id) != taken_domains_.end())
+    return fail("id " + std::to_string(r.id) + " is taken by another joint or meso domain");
+  FlangeQuery query;
+  query.at = c.at, query.normal = c.normal, query.tolerance = options_.tolerance, query.angle = options_.angle, query.parts = c.parts;
+  query.patch_radius = entry->patch.solid_radius, query.layers = 2;
+  const FlangeResult flanges = search_->find(query);
+  for (const FlangeLayer& l : flanges.layers) r.layers.push_back(l.part);
+  if (!flanges.error.empty()) return fail(flanges.error);
+  for (std::size_t k = 0; k < 3; ++k) r.axis[k] = flanges.axis[k] + 0.0;  // no -0 in the report
+  FreeIds ids = free_;
+  JointKeywords joint;
+  try {
+    const double spacing = entry->spacing_at(options_.resolution);
+    joint = entry->family == database::JointFamily::weld ? realise_weld(*entry, flanges.layers, spacing, material_of_part_, r.id, ids, meshes_)
+                                                         : realise_fastener(*entry, flanges.layers, spacing, material_of_part_, r.id, ids, meshes_);
+  } catch (const std::runtime_error& e) {
+    return fail(e.what());
+  }
+  free_ = ids;
+  free_.domain = std::max(free_.domain, r.id + 1);
+  taken_domains_.push_back(r.id);
+  r.status = "realized";
+  r.detail += fmt::format("{} nodes, {} hexahedra, {} coupling points", joint.nodes, joint.hexahedra, joint.coupling_points);
+  r.include = out_.stem().string() + ".joints/joint_" + std::to_string(r.id) + ".k";
+  r.first_node = joint.first.node, r.last_node = ids.node - 1, r.first_element = joint.first.element, r.last_element = ids.element - 1;
+  std::ofstream file(staging_ / ("joint_" + std::to_string(r.id) + ".k"));
+  file << "*KEYWORD\n" << joint.keywords << "*END\n";
+  if (!file) throw std::runtime_error("cannot write the joint file in " + staging_.string());
+  return r;
+}
+
+void Assembly::add_unsupported(const UnsupportedConnection& u) {
+  ConnectionRecord& r = records_.emplace_back();
+  r.type = u.kind, r.status = "unsupported", r.detail = u.detail.empty() ? "jointgen does not realise " + u.kind : u.detail, r.source = u.source;
+}
+
+std::string master_deck(const ConnectionReport& report) {
+  std::string text = fmt::format("*KEYWORD\n$ written by jointgen: {} connections realized, {} failed, {} unsupported (see the connections report)\n",
+                                 report.count("realized"), report.count("failed"), report.count("unsupported"));
+  text += "$ the user's deck, untouched\n*INCLUDE\n" + report.deck + "\n";
+  for (const ConnectionRecord& r : report.records)
+    if (r.status == "realized") text += fmt::format("$ {} {} {}\n*INCLUDE\n{}\n", r.type, r.size, r.id, r.include);
+  return text + "*END\n";
+}
+
+void write_all_or_nothing(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::vector<fs::path> written;
+  auto undo = [&] {
+    std::error_code ignored;
+    for (const fs::path& p : written) fs::remove(p, ignored);
+  };
+  for (const auto& [path, text] : files) {
+    const fs::path temporary = path.string() + ".tmp";
+    std::ofstream f(temporary);
+    f << text;
+    f.close();
+    written.push_back(temporary);
+    if (!f) {
+      undo();
+      throw std::runtime_error("cannot write " + temporary.string());
+    }
+  }
+  for (const auto& [path, text] : files) fs::rename(path.string() + ".tmp", path);
+}
+
+void Assembly::write() {
+  if (written_) throw std::logic_error("Assembly::write: called twice");
+  ConnectionReport report;
+  report.deck = path_from(out_.parent_path().empty() ? fs::path(".") : out_.parent_path(), deck_path_);
+  report.records = records_;
+  const fs::path csv_path = report_csv_path(out_), json_path = report_json_path(out_);
+  // The report files go through temporaries like the rest.
+  write_report_csv(report, csv_path.string() + ".tmp");
+  write_report_json(report, json_path.string() + ".tmp");
+  const fs::path joints = out_.parent_path() / (out_.stem().string() + ".joints"), old = joints.string() + ".old";
+  fs::remove_all(old);
+  if (fs::exists(joints)) fs::rename(joints, old);
+  fs::rename(staging_, joints);
+  fs::remove_all(old);
+  fs::rename(csv_path.string() + ".tmp", csv_path);
+  fs::rename(json_path.string() + ".tmp", json_path);
+  write_all_or_nothing({{out_, master_deck(report)}});
+  written_ = true;
+}
+
+}  // namespace jointgen

@@ -1,0 +1,95 @@
+#include "jointgen/assembly_check.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "jointgen/assembly.hpp"
+#include "jointgen/connection_report.hpp"
+#include "jointgen/flange_search.hpp"
+#include "jointgen/shell_surface.hpp"
+#include "keyword/reader.hpp"
+
+namespace jointgen {
+namespace fs = std::filesystem;
+namespace {
+
+std::string read_text(const fs::path& file) {
+  std::ifstream f(file);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Ids defined more than once, named.
+void duplicates(std::vector<std::int64_t> ids, const char* what, std::vector<std::string>& problems) {
+  std::sort(ids.begin(), ids.end());
+  for (std::size_t k = 1; k < ids.size(); ++k)
+    if (ids[k] == ids[k - 1] && (k < 2 || ids[k - 2] != ids[k])) problems.push_back(std::string(what) + " " + std::to_string(ids[k]) + " is defined twice");
+}
+
+}  // namespace
+
+CheckResult check_assembly(const fs::path& out, const database::JointDatabase& joints, double tolerance) {
+  CheckResult result;
+  ConnectionReport report;
+  try {
+    report = read_report_json(report_json_path(out));
+  } catch (const std::runtime_error& e) {
+    result.input_errors.push_back(e.what());
+    return result;
+  }
+  if (read_text(out) != master_deck(report))
+    result.problems.push_back(out.string() + ": not the master deck its report describes (edited since jointgen wrote it?)");
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck deck = keyword::read_deck(out, diagnostics);
+  for (const auto& d : diagnostics.all())
+    if (d.severity == keyword::Severity::error) result.input_errors.push_back(keyword::to_string(d));
+  if (!result.input_errors.empty()) return result;
+  duplicates(deck.mesh().nodes.id, "node", result.problems);
+  std::vector<std::int64_t> elements = deck.mesh().shells.id;
+  elements.insert(elements.end(), deck.mesh().solids.id.begin(), deck.mesh().solids.id.end());
+  duplicates(std::move(elements), "element", result.problems);
+  // The user's deck alone, for the flange search as it stands now.
+  const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  keyword::Diagnostics user_diagnostics;
+  const keyword::Deck user = keyword::read_deck(folder / report.deck, user_diagnostics);
+  if (user_diagnostics.has_errors()) {
+    result.input_errors.push_back((folder / report.deck).string() + ": the user's deck no longer reads");
+    return result;
+  }
+  std::vector<std::string> ignored;
+  const FlangeSearch search(shell_surface(user, ignored));
+  std::map<std::int64_t, std::size_t> node_index;
+  for (std::size_t n = 0; n < deck.mesh().nodes.id.size(); ++n) node_index.emplace(deck.mesh().nodes.id[n], n);
+  for (const ConnectionRecord& r : report.records) {
+    if (r.status != "realized") continue;
+    ++result.joints_checked;
+    const std::string name = r.type + " " + r.size + " " + std::to_string(r.id);
+    const fs::path file = folder / r.include;
+    const std::string text = read_text(file);
+    if (text.empty()) {
+      result.problems.push_back(name + ": its file " + file.string() + " is missing or empty");
+      continue;
+    }
+    if (text.find("*TWOSCALE_MESO_DOMAIN") == std::string::npos) result.problems.push_back(name + ": its file has no *TWOSCALE_MESO_DOMAIN");
+    for (std::int64_t id : {r.first_node, r.last_node})
+      if (!node_index.count(id)) result.problems.push_back(name + ": node " + std::to_string(id) + " of its recorded range is not in the deck");
+    const database::JointEntry* entry = joints.find(*database::family_from_string(r.type), r.size);
+    if (!entry) {
+      result.problems.push_back(name + ": no longer in the joint database");
+      continue;
+    }
+    FlangeQuery query;
+    query.at = r.at, query.normal = r.axis, query.tolerance = tolerance, query.parts = r.layers, query.patch_radius = entry->patch.solid_radius, query.layers = 2;
+    const FlangeResult now = search.find(query);
+    std::vector<std::int64_t> layers;
+    for (const FlangeLayer& l : now.layers) layers.push_back(l.part);
+    if (!now.error.empty()) result.problems.push_back(name + ": the flange search now says: " + now.error);
+    else if (layers != r.layers) result.problems.push_back(name + ": the sheets at its point are no longer those it joins");
+  }
+  return result;
+}
+
+}  // namespace jointgen

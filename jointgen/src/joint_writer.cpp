@@ -1,0 +1,98 @@
+#include "joint_writer.hpp"
+
+#include <cmath>
+
+namespace jointgen {
+
+JointFrame JointFrame::about(const Vec& origin, const Vec& axis) {
+  auto cross = [](const Vec& a, const Vec& b) { return Vec{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+  auto unit = [](const Vec& a) {
+    const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    return Vec{a[0] / l, a[1] / l, a[2] / l};
+  };
+  JointFrame f;
+  f.origin = origin, f.axis = unit(axis);
+  f.u = unit(std::fabs(f.axis[0]) < 0.9 ? cross(f.axis, Vec{1.0, 0.0, 0.0}) : cross(f.axis, Vec{0.0, 1.0, 0.0}));
+  f.v = cross(f.axis, f.u);
+  return f;
+}
+
+void JointWriter::id_list(const std::vector<std::int64_t>& list) {
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    fmt::format_to(std::back_inserter(text_), "{:10d}", list[k]);
+    if (k % 8 == 7 || k + 1 == list.size()) text_ += '\n';
+  }
+}
+
+void JointWriter::part(std::int64_t pid, std::string_view title, std::int64_t section, std::int64_t material) {
+  keyword("PART");
+  card("{}", title);
+  card("{:10d}{:10d}{:10d}", pid, section, material);
+}
+
+std::int64_t JointWriter::set(std::string_view kind, const std::vector<std::int64_t>& members) {
+  const std::int64_t id = ids_.set++;
+  fmt::format_to(std::back_inserter(text_), "*SET_{}_LIST\n{:10d}\n", kind, id);
+  id_list(members);
+  return id;
+}
+
+std::int64_t JointWriter::spg_section(const database::SpgSettings& spg, double fs) {
+  const std::int64_t id = ids_.section++;
+  keyword("SECTION_SOLID_SPG");
+  card("{:10d}{:10d}", id, 47);
+  card("$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP");
+  card("{:10.4g}{:10.4g}{:10.4g}{:10d}{:10d}{:10.4g}{:10d}", spg.dx, spg.dx, spg.dx, 0, spg.kernel, 0.0, 15);
+  card("$     IDAM        FS   STRETCH       ITB");
+  card("{:10d}{:10.4g}{:10.4g}{:10d}", 1, fs, 0.0, 3);
+  return id;
+}
+
+std::int64_t JointWriter::solid_section() {
+  const std::int64_t id = ids_.section++;
+  keyword("SECTION_SOLID");
+  card("{:10d}{:10d}", id, 1);
+  return id;
+}
+
+void JointWriter::meso_domain(std::int64_t did, const std::vector<std::int64_t>& parts) {
+  const std::int64_t set_id = set("PART", parts);
+  keyword("TWOSCALE_MESO_DOMAIN");
+  card("$      DID      PSID");
+  card("{:10d}{:10d}", did, set_id);
+}
+
+void JointWriter::coupling(std::int64_t cid, std::int64_t did, std::int64_t host_part, const std::vector<std::int64_t>& band) {
+  const std::int64_t band_set = set("NODE", band), host_set = set("PART", {host_part});
+  keyword("TWOSCALE_COUPLING_SHELL");
+  card("$      CID       DID      SSID      NSID       TOL      IROT      ITHK");
+  card("{:10d}{:10d}{:10d}{:10d}{:10.4g}{:10d}{:10d}", cid, did, host_set, band_set, 0.0, 1, 1);
+}
+
+std::int64_t JointWriter::node(const Vec& x, std::string& nodes) {
+  const std::int64_t id = ids_.node++;
+  fmt::format_to(std::back_inserter(nodes), "{:8d}{:16.9g}{:16.9g}{:16.9g}\n", id, x[0], x[1], x[2]);
+  return id;
+}
+
+void JointWriter::hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n, std::string& elements) {
+  fmt::format_to(std::back_inserter(elements), "{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", ids_.element++, part, n[0], n[1], n[2], n[3],
+                 n[4], n[5], n[6], n[7]);
+}
+
+std::vector<std::int64_t> JointWriter::place(const RingMesh& mesh, const JointFrame& frame, double z, const std::vector<std::int64_t>& part_of_ring,
+                                             std::string& nodes, std::string& elements) {
+  std::vector<std::int64_t> id(mesh.nodes.size());
+  for (std::size_t k = 0; k < mesh.nodes.size(); ++k) {
+    const auto& p = mesh.nodes[k];
+    id[k] = node(frame.place({p[0], p[1], p[2] + z}), nodes);
+  }
+  for (std::size_t e = 0; e < mesh.hexahedra.size(); ++e) {
+    std::array<std::int64_t, 8> n;
+    for (std::size_t k = 0; k < 8; ++k) n[k] = id[static_cast<std::size_t>(mesh.hexahedra[e][k])];
+    hexahedron(part_of_ring.at(static_cast<std::size_t>(mesh.ring[e])), n, elements);
+  }
+  return id;
+}
+
+}  // namespace jointgen

@@ -1,0 +1,253 @@
+// Joints realised in a deck and written out: spot welds fused through the nugget, bolts meshed
+// once per shape, the same bytes for the same input, failures reported beside the rest, and
+// `check` finding a deck that moved since.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "jointgen/assembly.hpp"
+#include "jointgen/assembly_check.hpp"
+#include "keyword/reader.hpp"
+
+using namespace jointgen;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Two 1 mm sheets of `size` x `size` mm in 2 mm shells, part 1 at z = 0 and part 2 at z = z2.
+void write_plates(const fs::path& file, double z2, double size = 24.0) {
+  std::ofstream f(file);
+  const int n = static_cast<int>(std::lround(size / 2.0));
+  f << "*KEYWORD\n*NODE\n";
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) f << fmt::format("{:8d}{:16.8g}{:16.8g}{:16.8g}\n", 1 + s * 10000 + j * (n + 1) + i, 2.0 * i, 2.0 * j, s * z2);
+  f << "*ELEMENT_SHELL\n";
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = 1 + s * 10000 + j * (n + 1) + i;
+        f << fmt::format("{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", 1 + s * 10000 + j * n + i, s + 1, a, a + 1, a + n + 2, a + n + 1);
+      }
+  f << "*PART\nsheet 1\n         1         1         1\n*PART\nsheet 2\n         2         1         1\n";
+  f << "*SECTION_SHELL\n         1         2\n       1.0       1.0       1.0       1.0\n";
+  f << "*MAT_PLASTIC_KINEMATIC\n         1  7.85e-03  210000.0       0.3     200.0   20000.0\n*END\n";
+}
+
+struct Workspace {
+  fs::path dir;
+  Workspace() {
+    dir = fs::temp_directory_path() / ("jointgen_assembly_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Workspace() { fs::remove_all(dir); }
+};
+
+const database::JointDatabase& joint_database() {
+  static const database::JointDatabase db = [] {
+    std::vector<database::DatabaseProblem> problems;
+    auto loaded = database::JointDatabase::load(database::JointDatabase::default_folder(), problems);
+    EXPECT_TRUE(problems.empty());
+    return loaded;
+  }();
+  return db;
+}
+
+keyword::Deck read(const fs::path& file) {
+  keyword::Diagnostics d;
+  keyword::Deck deck = keyword::read_deck(file, d);
+  EXPECT_FALSE(d.has_errors()) << file;
+  return deck;
+}
+
+// Realises `connections` in `deck_file`, writes `out`, returns the records.
+std::vector<ConnectionRecord> realise(const fs::path& deck_file, const fs::path& out, const std::vector<Connection>& connections,
+                                      std::size_t* meshed = nullptr, std::size_t* reused = nullptr) {
+  const keyword::Deck deck = read(deck_file);
+  std::vector<std::string> problems;
+  AssemblyOptions options;
+  options.resolution = database::Resolution::coarse;
+  Assembly assembly(deck, deck_file, joint_database(), options, out, problems);
+  for (const Connection& c : connections) assembly.add(c);
+  assembly.write();
+  if (meshed) *meshed = assembly.meshes().meshed();
+  if (reused) *reused = assembly.meshes().reused();
+  return assembly.records();
+}
+
+Connection at(database::JointFamily family, std::string size, double x, double y, double z) {
+  Connection c;
+  c.family = family, c.size = std::move(size), c.at = {x, y, z};
+  return c;
+}
+
+// The solids of the deck written, by part: node ids per element, and the deck's node positions.
+struct Solids {
+  std::map<std::int64_t, std::vector<std::array<std::int64_t, 8>>> by_part;
+  std::map<std::int64_t, std::array<double, 3>> x;
+};
+Solids solids(const keyword::Deck& deck) {
+  Solids s;
+  const auto& m = deck.mesh();
+  for (std::size_t n = 0; n < m.nodes.id.size(); ++n) s.x[m.nodes.id[n]] = {m.nodes.xyz[3 * n], m.nodes.xyz[3 * n + 1], m.nodes.xyz[3 * n + 2]};
+  for (std::size_t e = 0; e < m.solids.id.size(); ++e) {
+    std::array<std::int64_t, 8> hex;
+    for (std::size_t k = 0; k < 8; ++k) hex[k] = m.solids.nodes[8 * e + k];
+    s.by_part[m.solids.part[e]].push_back(hex);
+  }
+  return s;
+}
+
+// The nugget: the one part whose nodes all lie within `radius` of the axis through (cx, cy).
+std::int64_t nugget_part(const Solids& s, double cx, double cy, double radius) {
+  std::int64_t found = 0;
+  int count = 0;
+  for (const auto& [part, hexes] : s.by_part) {
+    double r = 0.0;
+    for (const auto& h : hexes)
+      for (std::int64_t n : h) r = std::max(r, std::hypot(s.x.at(n)[0] - cx, s.x.at(n)[1] - cy));
+    if (r < radius + 1e-6) found = part, ++count;
+  }
+  EXPECT_EQ(count, 1);
+  return found;
+}
+
+// Elements sharing a node are connected; the number of connected pieces.
+std::size_t pieces(const std::vector<std::array<std::int64_t, 8>>& hexes) {
+  std::vector<std::size_t> parent(hexes.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<std::size_t(std::size_t)> root = [&](std::size_t k) { return parent[k] == k ? k : parent[k] = root(parent[k]); };
+  std::map<std::int64_t, std::size_t> first;
+  for (std::size_t e = 0; e < hexes.size(); ++e)
+    for (std::int64_t n : hexes[e]) {
+      auto [it, added] = first.emplace(n, e);
+      if (!added) parent[root(e)] = root(it->second);
+    }
+  std::set<std::size_t> roots;
+  for (std::size_t e = 0; e < hexes.size(); ++e) roots.insert(root(e));
+  return roots.size();
+}
+
+double z_extent(const Solids& s, const std::vector<std::array<std::int64_t, 8>>& hexes, bool top) {
+  double z = top ? -1e30 : 1e30;
+  for (const auto& h : hexes)
+    for (std::int64_t n : h) z = top ? std::max(z, s.x.at(n)[2]) : std::min(z, s.x.at(n)[2]);
+  return z;
+}
+
+}  // namespace
+
+// A 6 mm spot weld between touching sheets (mid-surfaces 1 mm apart, 1 mm thick): the nugget is
+// one connected piece of hexahedra through both sheets, from the lower sheet's bottom (z = -0.5)
+// to the upper one's top (z = 1.5), the two sheets' cores sharing their nodes at z = 0.5.
+TEST(Assembly, SpotWeldNuggetIsFusedThroughBothSheets) {
+  Workspace w;
+  write_plates(w.dir / "plates.k", 1.0);
+  const auto records = realise(w.dir / "plates.k", w.dir / "welded.k", {at(database::JointFamily::weld, "6", 12.0, 12.0, 0.5)});
+  ASSERT_EQ(records[0].status, "realized") << records[0].detail;
+  EXPECT_EQ(records[0].layers, (std::vector<std::int64_t>{1, 2}));
+  const Solids s = solids(read(w.dir / "welded.k"));
+  const auto& nugget = s.by_part.at(nugget_part(s, 12.0, 12.0, 3.0));
+  EXPECT_EQ(pieces(nugget), 1u);
+  EXPECT_NEAR(z_extent(s, nugget, false), -0.5, 1e-6);
+  EXPECT_NEAR(z_extent(s, nugget, true), 1.5, 1e-6);
+  // Four sheet parts per sheet side (heat-affected, SPG, solid) plus the nugget: 7 parts.
+  EXPECT_EQ(s.by_part.size(), 7u);
+}
+
+// The same weld between sheets 0.5 mm apart (z2 = 1.5): nugget hexahedra bridge the gap, so the
+// nugget is still one piece, from -0.5 to 2.0.
+TEST(Assembly, SpotWeldNuggetBridgesAGapBetweenTheSheets) {
+  Workspace w;
+  write_plates(w.dir / "plates.k", 1.5);
+  const auto records = realise(w.dir / "plates.k", w.dir / "welded.k", {at(database::JointFamily::weld, "6", 12.0, 12.0, 0.75)});
+  ASSERT_EQ(records[0].status, "realized") << records[0].detail;
+  const Solids s = solids(read(w.dir / "welded.k"));
+  const auto& nugget = s.by_part.at(nugget_part(s, 12.0, 12.0, 3.0));
+  EXPECT_EQ(pieces(nugget), 1u);
+  EXPECT_NEAR(z_extent(s, nugget, false), -0.5, 1e-6);
+  EXPECT_NEAR(z_extent(s, nugget, true), 2.0, 1e-6);
+}
+
+// Four M6 bolts in 48 x 48 mm sheets: gmsh meshes the sheet's rings and the shank once (the two
+// sheets have the same thickness), every other use comes from the cache (2 made, 10 reused); the
+// ids of the joints follow each other above the deck's; a second run writes the same bytes.
+TEST(Assembly, IdenticalBoltsAreMeshedOnceAndWrittenDeterministically) {
+  Workspace w;
+  write_plates(w.dir / "plates.k", 1.0, 48.0);
+  std::vector<Connection> bolts;
+  for (double x : {12.0, 36.0})
+    for (double y : {12.0, 36.0}) bolts.push_back(at(database::JointFamily::bolt, "M6", x, y, 0.5));
+  std::size_t meshed = 0, reused = 0;
+  const auto records = realise(w.dir / "plates.k", w.dir / "a.k", bolts, &meshed, &reused);
+  EXPECT_EQ(meshed, 2u);
+  EXPECT_EQ(reused, 10u);
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    EXPECT_EQ(records[k].status, "realized") << records[k].detail;
+    EXPECT_EQ(records[k].id, static_cast<std::int64_t>(k + 1));
+    EXPECT_GT(records[k].first_node, 10000 + 25 * 25) << "above the deck's node ids";
+    if (k) EXPECT_EQ(records[k].first_node, records[k - 1].last_node + 1);
+  }
+  realise(w.dir / "plates.k", w.dir / "b.k", bolts);
+  auto text = [](const fs::path& p) {
+    std::ifstream f(p);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  for (int id = 1; id <= 4; ++id) {
+    const std::string name = "joint_" + std::to_string(id) + ".k";
+    EXPECT_EQ(text(w.dir / "a.joints" / name), text(w.dir / "b.joints" / name)) << name;
+  }
+  std::string a = text(w.dir / "a.k"), b = text(w.dir / "b.k");
+  for (std::size_t p; (p = b.find("b.joints")) != std::string::npos;) b.replace(p, 8, "a.joints");
+  EXPECT_EQ(a, b);
+}
+
+// A connection with no flange pair under it fails and says why; the others are still written,
+// and the report lists both; a taken id fails.
+TEST(Assembly, FailedConnectionsAreReportedAndTheRestWritten) {
+  Workspace w;
+  write_plates(w.dir / "plates.k", 1.0);
+  Connection outside = at(database::JointFamily::bolt, "M6", 100.0, 100.0, 0.5), good = at(database::JointFamily::bolt, "M6", 12.0, 12.0, 0.5);
+  Connection twice = good;
+  good.id = 7, twice.id = 7;
+  const auto records = realise(w.dir / "plates.k", w.dir / "out.k", {outside, good, twice});
+  EXPECT_EQ(records[0].status, "failed");
+  EXPECT_FALSE(records[0].detail.empty());
+  EXPECT_EQ(records[1].status, "realized");
+  EXPECT_EQ(records[2].status, "failed");
+  EXPECT_NE(records[2].detail.find("id 7 is taken"), std::string::npos) << records[2].detail;
+  const ConnectionReport report = read_report_json(report_json_path(w.dir / "out.k"));
+  EXPECT_EQ(report.count("realized"), 1u);
+  EXPECT_EQ(report.count("failed"), 2u);
+  EXPECT_TRUE(fs::exists(w.dir / "out.joints" / "joint_7.k"));
+  EXPECT_FALSE(fs::exists(w.dir / "out.joints.tmp"));
+}
+
+// check: a freshly written deck holds; after the user's upper sheet moved 10 mm away, the joint no
+// longer finds its two sheets and check says so.
+TEST(Assembly, CheckFindsADeckThatMovedSince) {
+  Workspace w;
+  write_plates(w.dir / "plates.k", 1.0);
+  realise(w.dir / "plates.k", w.dir / "out.k", {at(database::JointFamily::bolt, "M6", 12.0, 12.0, 0.5)});
+  CheckResult fresh = check_assembly(w.dir / "out.k", joint_database());
+  EXPECT_TRUE(fresh.input_errors.empty());
+  EXPECT_TRUE(fresh.problems.empty()) << fresh.problems.front();
+  EXPECT_EQ(fresh.joints_checked, 1u);
+  write_plates(w.dir / "plates.k", 11.0);
+  CheckResult moved = check_assembly(w.dir / "out.k", joint_database());
+  ASSERT_EQ(moved.problems.size(), 1u);
+  EXPECT_NE(moved.problems[0].find("bolt M6 1"), std::string::npos) << moved.problems[0];
+}
