@@ -89,6 +89,12 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   for (const FlangeLayer& l : flanges.layers) r.layers.push_back(l.part);
   if (!flanges.error.empty()) return fail(flanges.error);
   for (std::size_t k = 0; k < 3; ++k) r.axis[k] = flanges.axis[k] + 0.0;  // no -0 in the report
+  const Point centre = flanges.layers.front().point;
+  for (const Placed& other : placed_) {
+    const double d = std::hypot(centre[0] - other.centre[0], centre[1] - other.centre[1], centre[2] - other.centre[2]);
+    if (d < entry->patch.solid_radius + other.radius)
+      return fail(fmt::format("its patch (radius {:g} mm) overlaps joint {}'s, {:.3g} mm away", entry->patch.solid_radius, other.id, d));
+  }
   FreeIds ids = free_;
   JointKeywords joint;
   try {
@@ -101,6 +107,7 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   free_ = ids;
   free_.domain = std::max(free_.domain, r.id + 1);
   taken_domains_.push_back(r.id);
+  placed_.push_back({centre, entry->patch.solid_radius, r.id});
   r.status = "realized";
   r.detail += fmt::format("{} nodes, {} hexahedra, {} coupling points", joint.nodes, joint.hexahedra, joint.coupling_points);
   r.include = out_.stem().string() + ".joints/joint_" + std::to_string(r.id) + ".k";

@@ -27,6 +27,8 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const std::string title = entry.name() + " joint " + std::to_string(id);
   w.comment(title + " (" + entry.description + ")");
   const std::int64_t spg_section = w.spg_section(entry.spg, entry.spg.fs), solid_section = w.solid_section();
+  // The sheets' meso parts are of the host part's material, unless the entry gives its own.
+  const std::int64_t own_material = entry.material ? w.material(*entry.material) : 0;
   const std::int64_t rigid_material = ids.material++, fastener_part = ids.part++;
   std::vector<std::int64_t> meso_parts{fastener_part}, tied;
   std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> bands;  // per sheet: host part, band nodes
@@ -37,8 +39,9 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     const std::int64_t spg_part = ids.part++, solid_part = ids.part++;
     meso_parts.push_back(spg_part), meso_parts.push_back(solid_part);
     const std::string sheet = title + ", sheet " + std::to_string(k + 1) + " (part " + std::to_string(layer.part) + ")";
-    w.part(spg_part, sheet + ", MC-SPG ring", spg_section, mid->second);
-    w.part(solid_part, sheet + ", solid ring", solid_section, mid->second);
+    const std::int64_t sheet_material = entry.material ? own_material : mid->second;
+    w.part(spg_part, sheet + ", MC-SPG ring", spg_section, sheet_material);
+    w.part(solid_part, sheet + ", solid ring", solid_section, sheet_material);
     const RingMesh& rings = meshes.disc({{hole, patch.spg_radius, patch.solid_radius}, false, layer.thickness, spacing, patch.spg_radius});
     // The sheet's mid-surface lies at its distance along the axis from the first one's.
     const double z = layer.distance - layers.front().distance;

@@ -48,6 +48,14 @@ std::int64_t JointWriter::spg_section(const database::SpgSettings& spg, double f
   return id;
 }
 
+std::int64_t JointWriter::material(const database::Material& m) {
+  const std::int64_t id = ids_.material++;
+  keyword("MAT_PLASTIC_KINEMATIC");
+  card("$      MID        RO         E        PR      SIGY      ETAN      BETA");
+  card("{:10d}{:10.4g}{:10.6g}{:10.4g}{:10.6g}{:10.6g}{:10.4g}", id, m.density, m.youngs_modulus, m.poisson_ratio, m.yield_stress, m.tangent_modulus, 0.0);
+  return id;
+}
+
 std::int64_t JointWriter::solid_section() {
   const std::int64_t id = ids_.section++;
   keyword("SECTION_SOLID");

@@ -53,6 +53,8 @@ class JointWriter {
   /// *SECTION_SOLID_SPG (ELFORM 47, MC-SPG with ITB 3) with the entry's DX and KERNEL and failure
   /// strain `fs`; returns its new id.
   std::int64_t spg_section(const database::SpgSettings& spg, double fs);
+  /// *MAT_PLASTIC_KINEMATIC of `m` (no hardening mix, no rate effect); returns its new id.
+  std::int64_t material(const database::Material& m);
   /// *SECTION_SOLID ELFORM 1; returns its new id.
   std::int64_t solid_section();
   /// The joint's meso domain `did` of `parts`, and one coupling `cid` of the nodes `band` to the

@@ -40,11 +40,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   const std::int64_t spg_section = w.spg_section(entry.spg, entry.spg.fs);
   const std::int64_t haz_section = w.spg_section(entry.spg, entry.spg.fs * weld.haz_failure_factor);
   const std::int64_t solid_section = w.solid_section();
-  const std::int64_t nugget_mid = ids.material++, nugget_part = ids.part++;
-  w.keyword("MAT_PLASTIC_KINEMATIC");
-  w.card("$      MID        RO         E        PR      SIGY      ETAN      BETA");
-  w.card("{:10d}{:10.4g}{:10.6g}{:10.4g}{:10.6g}{:10.6g}{:10.4g}", nugget_mid, nugget_material.density, nugget_material.youngs_modulus,
-         nugget_material.poisson_ratio, nugget_material.yield_stress, nugget_material.tangent_modulus, 0.0);
+  const std::int64_t nugget_mid = w.material(nugget_material), nugget_part = ids.part++;
   w.part(nugget_part, title + ", nugget", solid_section, nugget_mid);
   std::vector<std::int64_t> meso_parts{nugget_part};
   std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> bands;

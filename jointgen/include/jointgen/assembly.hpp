@@ -53,7 +53,8 @@ class Assembly {
   Assembly& operator=(const Assembly&) = delete;
 
   /// Realises one connection, or records why it could not be (status "failed"). An id of 0 takes
-  /// the next free one; an id already taken fails.
+  /// the next free one; an id already taken fails, and so does a joint whose patch would overlap
+  /// one realised before (their solid radii together exceed the distance between them).
   const ConnectionRecord& add(const Connection& connection);
   /// Records a connection of a kind jointgen does not realise.
   void add_unsupported(const UnsupportedConnection& connection);
@@ -75,6 +76,12 @@ class Assembly {
   std::vector<std::int64_t> taken_domains_;
   MeshCache meshes_;
   std::vector<ConnectionRecord> records_;
+  struct Placed {
+    Point centre;
+    double radius;
+    std::int64_t id;
+  };
+  std::vector<Placed> placed_;  ///< the patches realised so far
   bool written_ = false;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // One rigid fastener (bolt or flow-drill screw) realised as a meso-scale joint: for each sheet the
 // flange search found, the SPG and solid rings of its patch placed in the sheet's local frame,
-// made of the sheet's own material; a rigid shank through the sheets; one meso domain holding
+// made of the sheet's own material (or the entry's, when it gives one); a rigid shank through the sheets; one meso domain holding
 // them and, per sheet, a coupling of the patch's outer band to that sheet's shells.
 //
 // How the fastener holds the sheets (head and nut contact are tied, not in contact):
