@@ -188,6 +188,7 @@ int main(int argc, char** argv) {
   remove->add_option("--id", id, "the joint")->required();
   auto* check_command = app.add_subcommand("check", "re-verify a deck jointgen wrote");
   check_command->add_option("deck", target, "the deck jointgen wrote")->required()->check(CLI::ExistingFile);
+  check_command->add_option("--folder", folder, "folder of the joint database");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

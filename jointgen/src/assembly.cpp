@@ -73,13 +73,18 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
     r.status = "failed", r.detail = std::move(why);
     return r;
   };
+  if (r.id == 0) r.id = free_.domain++;  // kept by a failed connection too: ids in the report stay unique
   if (r.size.empty()) {
     r.size = options_.default_size.at(c.family);
     r.detail = "no size given: " + r.size + " used; ";
   }
   const database::JointEntry* entry = joints_.find(c.family, r.size);
-  if (!entry) return fail("no " + r.type + " of size " + r.size + " in the joint database");
-  if (r.id == 0) r.id = free_.domain++;  // kept by a failed connection too: ids in the report stay unique
+  if (!entry) {
+    std::string sizes;
+    for (const database::JointEntry& e : joints_.entries())
+      if (e.family == c.family) sizes += (sizes.empty() ? "" : ", ") + e.size;
+    return fail("no " + r.type + " of size " + r.size + " in the joint database (it has " + (sizes.empty() ? "none" : sizes) + ")");
+  }
   if (std::find(taken_domains_.begin(), taken_domains_.end(), r.id) != taken_domains_.end())
     return fail("id " + std::to_string(r.id) + " is taken by another joint or meso domain");
   FlangeQuery query;
@@ -121,6 +126,7 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
 void Assembly::add_unsupported(const UnsupportedConnection& u) {
   ConnectionRecord& r = records_.emplace_back();
   r.type = u.kind, r.status = "unsupported", r.detail = u.detail.empty() ? "jointgen does not realise " + u.kind : u.detail, r.source = u.source;
+  if (u.at) r.at = *u.at;
 }
 
 std::string master_deck(const ConnectionReport& report) {

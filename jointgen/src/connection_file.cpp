@@ -127,11 +127,11 @@ struct XmcfMapper {
   double scale = 1.0;
   ConnectionFile& out;
 
-  void unsupported(const xmlNode* c, const xmlNode* kind, std::string detail) {
+  void unsupported(const xmlNode* c, const xmlNode* kind, std::string detail, std::optional<Point> at = std::nullopt) {
     const std::string label = connection_label(c);
     if (!label.empty()) detail = "'" + label + "' " + detail;
     out.unsupported.push_back(
-        {at_line(file, xmcf::line(c)), kind != nullptr ? human(xmcf::name(kind)) : "2-D connection", detail});
+        {at_line(file, xmcf::line(c)), kind != nullptr ? human(xmcf::name(kind)) : "2-D connection", detail, at});
   }
 
   void zero_d(const xmlNode* c, const std::vector<std::int64_t>& parts) {
@@ -159,7 +159,7 @@ struct XmcfMapper {
       const xmlNode* sub = subkind(kind);
       std::string detail;
       if (sub != nullptr) detail.append("(").append(xmcf::name(sub)).append(") ");
-      return unsupported(c, kind, detail.append("at ").append(where).append(" mm"));
+      return unsupported(c, kind, detail.append("at ").append(where).append(" mm"), at);
     }
     if (!std::isfinite(at[0]) || !std::isfinite(at[1]) || !std::isfinite(at[2])) {
       out.errors.push_back(at_line(file, xmcf::line(loc)) + ": error: loc: the location must be finite (" +

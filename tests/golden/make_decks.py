@@ -10,7 +10,10 @@ Et 20 GPa; mid-surfaces of touching sheets 1 mm apart):
                             plate held at x = 0 and the hat pulled at x = 60; hat_flange.csv:
                             three 4 mm welds along each flange
 
-Usage: make_decks.py OUTDIR (writes OUTDIR/lap_plates/... and OUTDIR/hat_flange/...)
+  xmcf_plates/xmcf_plates.k (only with --xmcf-plates) parts 1 and 2 at z = 0 and 1 over the point
+                            where the xMCF suite's connections lie (12.1, 37.1), for the import tests
+
+Usage: make_decks.py OUTDIR [--xmcf-plates]
 """
 import os
 import sys
@@ -100,11 +103,20 @@ def hat_flange():
     return d.text([(1, "closing plate"), (2, "hat section")], held, pulled), csv
 
 
+def xmcf_plates():
+    d = Deck("two plates under the xMCF test suite's connections")
+    for part, z in ((1, 0.0), (2, 1.0)):
+        d.strip(part, [(0, 20, z), (40, 20, z), (40, 60, z), (0, 60, z)], (16, 16))
+    return d.text([(1, "plate 1"), (2, "plate 2")], d.ids_at_x(0.0, 1), d.ids_at_x(40.0, 2)), ""
+
+
 if __name__ == "__main__":
     root = sys.argv[1]
-    for name, (deck, csv) in (("lap_plates", lap_plates()), ("hat_flange", hat_flange())):
+    cases = (("xmcf_plates", xmcf_plates()),) if "--xmcf-plates" in sys.argv else (("lap_plates", lap_plates()), ("hat_flange", hat_flange()))
+    for name, (deck, csv) in cases:
         os.makedirs(os.path.join(root, name), exist_ok=True)
         with open(os.path.join(root, name, name + ".k"), "w") as f:
             f.write(deck)
-        with open(os.path.join(root, name, name + ".csv"), "w") as f:
-            f.write(csv)
+        if csv:
+            with open(os.path.join(root, name, name + ".csv"), "w") as f:
+                f.write(csv)

@@ -69,3 +69,9 @@ add_test(NAME jointgen_add_bolt_runs
          COMMAND ${CMAKE_COMMAND} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale> -DPYTHON=${DEBIAN_PYTHON3_FOR_DECKS}
                  -DDECKS=${decks} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/jointgen_add_bolt -P ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_add_bolt.cmake)
 set_tests_properties(jointgen_add_bolt_runs PROPERTIES LABELS fast)
+# jointgen import (the xMCF suite's files, a CSV), remove and check.
+add_test(NAME jointgen_import_remove_check
+         COMMAND ${CMAKE_COMMAND} -DJOINTGEN=$<TARGET_FILE:jointgen> -DPYTHON=${DEBIAN_PYTHON3_FOR_DECKS} -DGOLDEN=${CMAKE_SOURCE_DIR}/tests/golden
+                 -DXMCF=${CMAKE_SOURCE_DIR}/../shared/connections/xmcf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/jointgen_import
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_import.cmake)
+set_tests_properties(jointgen_import_remove_check PROPERTIES LABELS fast)

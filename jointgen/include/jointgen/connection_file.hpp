@@ -49,6 +49,7 @@ struct Connection {
 /// A connection of a kind jointgen does not realise (kind e.g. "rivet", "seam weld", "adhesive line").
 struct UnsupportedConnection {
   std::string source, kind, detail;
+  std::optional<Point> at;  ///< mm, for a 0-D connection
 };
 
 struct ConnectionFile {

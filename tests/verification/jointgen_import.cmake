@@ -1,0 +1,58 @@
+# jointgen import, remove and check from the command line (cmake -P; JOINTGEN, PYTHON, GOLDEN (the
+# golden tests' folder), XMCF (the xMCF suite), OUT):
+#  - the xMCF suite's bolt.xml on plates under its point: one bolt realized (no size given: the
+#    default M6), the two others at the same point refused as overlapping (exit 1, the report
+#    says both); spotweld.xml likewise, its 5.6 mm weld not in the database; rivet.xml: every
+#    connection unsupported (exit 1); an invalid file: exit 2, its file:line named, nothing written;
+#  - a CSV import of the golden lap plates (exit 0), then `remove --id 2`: the master deck and the
+#    report lose joint 2, its file goes, `check` passes on the two left; a joint that is not there
+#    is an input error; a master deck edited by hand fails `check` (exit 1).
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${PYTHON} ${GOLDEN}/make_decks.py ${OUT} --xmcf-plates RESULT_VARIABLE rc)
+set(plates ${OUT}/xmcf_plates/xmcf_plates.k)
+function(run_jointgen expect)
+  execute_process(COMMAND ${JOINTGEN} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL expect)
+    message(FATAL_ERROR "jointgen ${ARGN}: exit ${rc}, expected ${expect}\n${out}${err}")
+  endif()
+  set(output "${out}${err}" PARENT_SCOPE)
+endfunction()
+function(expect_match text pattern what)
+  if(NOT text MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: '${pattern}' not found in\n${text}")
+  endif()
+endfunction()
+
+run_jointgen(1 import ${plates} ${XMCF}/valid/bolt.xml --resolution coarse -o ${OUT}/bolts.k)
+file(READ ${OUT}/bolts.connections.csv report)
+expect_match("${report}" "1,bolt,M6,12.1058,37.1065,0.881963,2;1,realized,\"no size given: M6 used" "bolt.xml report")
+expect_match("${report}" "3,bolt,M6,[^\n]*,failed,\"its patch \\(radius 9.5 mm\\) overlaps joint 1's" "bolt.xml report")
+expect_match("${output}" "bolt.xml:23: error: bolt M6 2: its patch" "bolt.xml messages")
+run_jointgen(1 import ${plates} ${XMCF}/valid/spotweld.xml --resolution coarse -o ${OUT}/welds.k)
+file(READ ${OUT}/welds.connections.csv report)
+expect_match("${report}" "1,weld,6,[^\n]*,realized," "spotweld.xml report")
+expect_match("${report}" "2,weld,5.6,[^\n]*,failed,\"no weld of size 5.6 in the joint database \\(it has 4, 5, 6, 7\\)\"" "spotweld.xml report")
+run_jointgen(1 import ${plates} ${XMCF}/valid/rivet.xml -o ${OUT}/rivets.k)
+file(READ ${OUT}/rivets.connections.csv report)
+expect_match("${report}" "0,rivet,,12.1058,37.1065,0.881963,,unsupported," "rivet.xml report")
+run_jointgen(2 import ${plates} ${XMCF}/invalid/adhesive_face_invalid_base.xml -o ${OUT}/invalid.k)
+expect_match("${output}" "adhesive_face_invalid_base.xml:[0-9]+: error: adhesive_face:" "an invalid xMCF file")
+if(EXISTS ${OUT}/invalid.k OR EXISTS ${OUT}/invalid.connections.csv OR EXISTS ${OUT}/invalid.joints.tmp)
+  message(FATAL_ERROR "an invalid connection file left files behind")
+endif()
+
+file(COPY ${GOLDEN}/lap_plates/lap_plates.k ${GOLDEN}/lap_plates/lap_plates.csv DESTINATION ${OUT})
+run_jointgen(0 import ${OUT}/lap_plates.k ${OUT}/lap_plates.csv --folder ${GOLDEN}/database --resolution coarse -o ${OUT}/lap.k)
+run_jointgen(0 remove ${OUT}/lap.k --id 2)
+file(READ ${OUT}/lap.k master)
+file(READ ${OUT}/lap.connections.csv report)
+if(master MATCHES "joint_2.k" OR report MATCHES "\n2,screw" OR EXISTS ${OUT}/lap.joints/joint_2.k OR NOT master MATCHES "joint_3.k")
+  message(FATAL_ERROR "remove --id 2 left joint 2 behind:\n${master}\n${report}")
+endif()
+run_jointgen(0 check ${OUT}/lap.k --folder ${GOLDEN}/database)
+expect_match("${output}" "2 joints checked, 0 problems" "check after remove")
+run_jointgen(2 remove ${OUT}/lap.k --id 2)
+file(APPEND ${OUT}/lap.k "$ edited by hand\n")
+run_jointgen(1 check ${OUT}/lap.k --folder ${GOLDEN}/database)
+expect_match("${output}" "not the master deck its report describes" "check of an edited deck")
