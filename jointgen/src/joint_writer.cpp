@@ -1,8 +1,30 @@
 #include "joint_writer.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace jointgen {
+namespace {
+
+// Fixed columns, right-aligned: the bulk of a joint's text is nodes and hexahedra, written
+// through to_chars (a third of the time fmt's format strings take).
+void column(std::string& out, std::int64_t value, int width) {
+  char buffer[24];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  const auto length = static_cast<int>(end - buffer);
+  if (length < width) out.append(static_cast<std::size_t>(width - length), ' ');
+  out.append(buffer, end);
+}
+void column(std::string& out, double value, int width) {  // %16.9g
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value + 0.0, std::chars_format::general, 9).ptr;
+  const auto length = static_cast<int>(end - buffer);
+  if (length < width) out.append(static_cast<std::size_t>(width - length), ' ');
+  out.append(buffer, end);
+}
+
+}  // namespace
 
 JointFrame JointFrame::about(const Vec& origin, const Vec& axis) {
   auto cross = [](const Vec& a, const Vec& b) { return Vec{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
@@ -19,7 +41,7 @@ JointFrame JointFrame::about(const Vec& origin, const Vec& axis) {
 
 void JointWriter::id_list(const std::vector<std::int64_t>& list) {
   for (std::size_t k = 0; k < list.size(); ++k) {
-    fmt::format_to(std::back_inserter(text_), "{:10d}", list[k]);
+    column(text_, list[k], 10);
     if (k % 8 == 7 || k + 1 == list.size()) text_ += '\n';
   }
 }
@@ -79,13 +101,17 @@ void JointWriter::coupling(std::int64_t cid, std::int64_t did, std::int64_t host
 
 std::int64_t JointWriter::node(const Vec& x, std::string& nodes) {
   const std::int64_t id = ids_.node++;
-  fmt::format_to(std::back_inserter(nodes), "{:8d}{:16.9g}{:16.9g}{:16.9g}\n", id, x[0], x[1], x[2]);
+  column(nodes, id, 8);
+  for (double c : x) column(nodes, c, 16);
+  nodes += '\n';
   return id;
 }
 
 void JointWriter::hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n, std::string& elements) {
-  fmt::format_to(std::back_inserter(elements), "{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", ids_.element++, part, n[0], n[1], n[2], n[3],
-                 n[4], n[5], n[6], n[7]);
+  column(elements, ids_.element++, 8);
+  column(elements, part, 8);
+  for (std::int64_t node : n) column(elements, node, 8);
+  elements += '\n';
 }
 
 std::vector<std::int64_t> JointWriter::place(const RingMesh& mesh, const JointFrame& frame, double z, const std::vector<std::int64_t>& part_of_ring,

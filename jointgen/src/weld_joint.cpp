@@ -109,7 +109,8 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   }
   w.meso_domain(id, meso_parts);
   for (std::size_t k = 0; k < bands.size(); ++k) w.coupling(100 * id + static_cast<std::int64_t>(k) + 1, id, bands[k].first, bands[k].second);
-  joint.keywords = "*NODE\n" + nodes + "*ELEMENT_SOLID\n" + elements + w.text();
+  joint.keywords.reserve(nodes.size() + elements.size() + w.text().size() + 32);
+  joint.keywords.append("*NODE\n").append(nodes).append("*ELEMENT_SOLID\n").append(elements).append(w.text());
   joint.nodes = static_cast<std::size_t>(ids.node - joint.first.node);
   joint.hexahedra = static_cast<std::size_t>(ids.element - joint.first.element);
   return joint;

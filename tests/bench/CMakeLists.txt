@@ -5,6 +5,7 @@
 #   build/bin/bench_shell_crush          (52,000-shell tube crush, 1 and 2 threads, cost split)
 #   build/bin/bench_hex_block            (64,000 one-point hexahedra compressed, 1 and 2 threads)
 #   build/bin/bench_spg_block            (29,791 MC-SPG particles compressed, 1 and 2 threads)
+#   build/bin/bench_jointgen             (1,000 M6 bolts realised in a 200,000-shell deck)
 if(NOT TWOSCALE_BENCHMARKS)
   return()
 endif()
@@ -20,6 +21,11 @@ target_link_libraries(bench_hex_block PRIVATE solver)
 
 add_executable(bench_spg_block bench_spg_block.cpp)
 target_link_libraries(bench_spg_block PRIVATE solver)
+
+add_executable(bench_jointgen bench_jointgen.cpp)
+target_link_libraries(bench_jointgen PRIVATE jointgen_geometry keyword fmt::fmt)
+add_test(NAME bench_jointgen_smoke COMMAND bench_jointgen --shells 2000 --bolts 4)
+set_tests_properties(bench_jointgen_smoke PROPERTIES LABELS fast)
 
 add_executable(bench_numbers bench_numbers.cpp)
 target_link_libraries(bench_numbers PRIVATE keyword benchmark::benchmark)
