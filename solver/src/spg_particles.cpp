@@ -4,6 +4,7 @@
 #include <numeric>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include <Eigen/LU>
 
@@ -23,6 +24,7 @@ constexpr double largest_deformation_between_updates = 0.2;
 // bonds within a layer lengthen by 1e-4 while everything is in compression; e_IJ > 1 alone
 // would break them.
 constexpr double stretched = 1e-4;
+constexpr double kTornFraction = 0.4;  // see break_bonds
 
 std::uint64_t pair_key(std::size_t i, std::size_t j) {
   const auto a = static_cast<std::uint64_t>(std::min(i, j)), b = static_cast<std::uint64_t>(std::max(i, j));
@@ -211,6 +213,29 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
     }
   }
   if (found.empty()) return false;
+  // A particle left with fewer than kTornFraction of the bonds it started with is torn off: its
+  // other bonds break too, which may tear off its neighbours in turn. The RK gradient of what is
+  // left (a few neighbours on one side) is regular but steep, and such particles were measured to
+  // blow up a torn joint (the single joint example, energy x150 in 0.002 ms after 5,000 broken bonds).
+  std::unordered_set<std::uint64_t> breaking(found.begin(), found.end());
+  std::vector<double> intact(size());
+  for (std::size_t i = 0; i < size(); ++i) intact[i] = static_cast<double>(lists.count(i)) - 1.0;
+  for (std::uint64_t key : breaking) intact[static_cast<std::size_t>(key >> 32)] -= 1.0, intact[static_cast<std::size_t>(key & 0xffffffffu)] -= 1.0;
+  auto tearing = [&](std::size_t i) { return intact[i] > 0.0 && intact[i] < kTornFraction * (static_cast<double>(bonds_.count(i)) - 1.0); };
+  std::vector<std::size_t> torn;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (tearing(i)) torn.push_back(i);
+  while (!torn.empty()) {
+    const std::size_t i = torn.back();
+    torn.pop_back();
+    for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(lists.index[k]);
+      if (j == i || !breaking.insert(pair_key(i, j)).second) continue;
+      intact[i] -= 1.0, intact[j] -= 1.0;
+      if (tearing(j)) torn.push_back(j);
+    }
+  }
+  found.assign(breaking.begin(), breaking.end());
   std::vector<std::uint64_t> merged;
   merged.reserve(broken_.size() + found.size());
   std::sort(found.begin(), found.end());

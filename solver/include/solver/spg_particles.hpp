@@ -29,6 +29,9 @@
 // Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
 // in tension (longer than at the start, by 1e-4, with a mean stress that is not compressive; see
 // the source for why both), or when its stretch passes STRETCH; no kernel update makes it again.
+// A particle left with less than 40 % of the bonds it started with is torn off: its other bonds
+// break with them (a few one-sided neighbours give a regular but steep gradient that blew up the
+// torn single joint).
 // SPG parts that share nodes are one body (a weld's heat-affected ring and the ring around it):
 // their particles bond across the parts, a node's particle has the volume of every SPG element at
 // it, and a pair across two parts breaks at the smaller FS (and STRETCH) of the two. Particles of
