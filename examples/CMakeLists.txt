@@ -59,3 +59,18 @@ add_test(NAME example_tension_coupon_compare
                  --twoscale $<TARGET_FILE:twoscale> --single ${CMAKE_CURRENT_BINARY_DIR}/coupon_single
                  --two ${CMAKE_CURRENT_BINARY_DIR}/coupon_two -o ${CMAKE_CURRENT_BINARY_DIR}/coupon_force.png)
 set_tests_properties(example_tension_coupon_compare PROPERTIES LABELS slow)
+
+# The paper's single joint (examples/single_joint): the bolt made by jointgen and the first
+# 0.01 ms on every push; the whole 0.2 ms to pull-out, checked and drawn (about 2 minutes, slow).
+foreach(kind start run)
+  set(end_time 0.01)
+  if(kind STREQUAL "run")
+    set(end_time "")
+  endif()
+  add_test(NAME example_single_joint_${kind}
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/single_joint -DOUT=${CMAKE_CURRENT_BINARY_DIR}/single_joint_${kind}
+                   -DEND_TIME=${end_time} -P ${CMAKE_CURRENT_SOURCE_DIR}/single_joint/run_single_joint.cmake)
+endforeach()
+set_tests_properties(example_single_joint_start PROPERTIES LABELS fast)
+set_tests_properties(example_single_joint_run PROPERTIES LABELS slow)

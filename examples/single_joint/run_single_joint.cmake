@@ -1,0 +1,33 @@
+# The single-joint example as the README runs it (cmake -P; PYTHON, JOINTGEN, TWOSCALE, SOURCE
+# (this folder), OUT, END_TIME (empty: the deck's 0.2 ms)): the committed shell deck is what
+# make_shells.py writes, jointgen add-bolt realises the bolt, twoscale runs it; run to the end,
+# check_single_joint.py checks the physics and render_joint.py draws the pictures.
+include(${SOURCE}/../../cmake/GeneratedIsCurrent.cmake)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+require_generated(${PYTHON} ${SOURCE}/make_shells.py "" ${OUT}/single_joint_shells.k ${SOURCE}/single_joint_shells.k)
+execute_process(COMMAND ${JOINTGEN} add-bolt ${SOURCE}/single_joint_shells.k --at 45,15,0.5 --type M6 --resolution coarse -o ${OUT}/single_joint.k
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "jointgen add-bolt: exit ${rc}\n${out}${err}")
+endif()
+set(end)
+if(END_TIME)
+  set(end --end-time ${END_TIME})
+endif()
+execute_process(COMMAND ${TWOSCALE} run ${OUT}/single_joint.k -o ${OUT}/results ${end} --quiet RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "twoscale run: exit ${rc} (see ${OUT}/results/messages.log)")
+endif()
+if(END_TIME)
+  return()
+endif()
+foreach(script check_single_joint.py "render_joint.py;--frame;6;-o;${OUT}")
+  list(GET script 0 name)
+  list(REMOVE_AT script 0)
+  execute_process(COMMAND ${PYTHON} ${SOURCE}/${name} ${OUT}/results ${script} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name}: exit ${rc}")
+  endif()
+endforeach()
