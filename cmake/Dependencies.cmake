@@ -69,3 +69,7 @@ endif()
 
 message(STATUS "twoscale: Eigen ${Eigen3_VERSION}, gmsh ${GMSH_LIBRARY}, CGAL ${CGAL_VERSION}, "
                "MPI ${MPI_CXX_VERSION}, HDF5 ${HDF5_VERSION} (parallel), OpenMP ${OpenMP_CXX_VERSION}")
+
+# libxml2 parses jointgen's xMCF connection files.
+find_package(LibXml2 QUIET)
+twoscale_require(LibXml2_FOUND libxml2-dev "libxml2")

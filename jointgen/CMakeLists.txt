@@ -1,8 +1,7 @@
-# jointgen: the joint database's command line (database list | show) and the geometry library
-# that realises joints: flange search with CGAL, the meso rings meshed with gmsh. CGAL and gmsh
-# stay inside this folder (linked PRIVATE: CGAL adds -frounding-math to whatever links it).
-# libxml2 parses the xMCF connection files (connection_file.cpp and its xmcf_* rules).
-find_package(LibXml2 REQUIRED)
+# jointgen: the command (database, add-*, import, remove, check) and the library that realises
+# joints: connection files (libxml2 for xMCF), flange search (CGAL), the meso patches (gmsh), the
+# output. CGAL, gmsh and libxml2 stay inside this folder (linked PRIVATE: CGAL adds
+# -frounding-math to whatever links it).
 add_library(jointgen_geometry
   src/connection_file.cpp src/xmcf_tree.cpp src/xmcf_values.cpp src/xmcf_schema.cpp src/xmcf_constraints.cpp
   src/flange_search.cpp src/shell_surface.cpp src/ring_mesh.cpp src/mesh_cache.cpp src/joint_writer.cpp
