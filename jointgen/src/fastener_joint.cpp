@@ -17,10 +17,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   JointKeywords joint;
   joint.first = ids;
   // The joint's frame: the mean of the layers' normals, and two directions across it.
-  Vec axis{0.0, 0.0, 0.0};
-  for (const FlangeLayer& l : layers)
-    for (std::size_t k = 0; k < 3; ++k) axis[k] += l.normal[k];
-  const JointFrame frame = JointFrame::about(layers.front().point, axis);
+  const JointFrame frame = JointFrame::of_layers(layers);
   const double hole = 0.5 * f.hole_diameter, head = 0.5 * f.head_diameter;
   JointWriter w(ids);
   std::string nodes, elements;
@@ -31,7 +28,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const std::int64_t own_material = entry.material ? w.material(*entry.material) : 0;
   const std::int64_t rigid_material = ids.material++, fastener_part = ids.part++;
   std::vector<std::int64_t> meso_parts{fastener_part}, tied;
-  std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> bands;  // per sheet: host part, band nodes
+  std::vector<JointWriter::Band> bands;  // per sheet: host part, band nodes
   for (std::size_t k = 0; k < layers.size(); ++k) {
     const FlangeLayer& layer = layers[k];
     auto mid = material_of_part.find(layer.part);
@@ -60,7 +57,6 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
       if (held) tied.push_back(id_of[n]);
       if (r > patch.solid_radius - patch.coupling_band - tol) band.push_back(id_of[n]);
     }
-    joint.coupling_points += band.size();
     bands.emplace_back(layer.part, std::move(band));
   }
   // The rigid shank through all sheets, from the first sheet's outer face to the last's.
@@ -74,12 +70,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const std::int64_t tied_set = w.set("NODE", tied);
   w.keyword("CONSTRAINED_EXTRA_NODES_SET");
   w.card("{:10d}{:10d}", fastener_part, tied_set);
-  w.meso_domain(id, meso_parts);
-  for (std::size_t k = 0; k < bands.size(); ++k) w.coupling(100 * id + static_cast<std::int64_t>(k) + 1, id, bands[k].first, bands[k].second);
-  joint.keywords.reserve(nodes.size() + elements.size() + w.text().size() + 32);
-  joint.keywords.append("*NODE\n").append(nodes).append("*ELEMENT_SOLID\n").append(elements).append(w.text());
-  joint.nodes = static_cast<std::size_t>(ids.node - joint.first.node);
-  joint.hexahedra = static_cast<std::size_t>(ids.element - joint.first.element);
+  w.finish(id, meso_parts, bands, nodes, elements, joint);
   return joint;
 }
 

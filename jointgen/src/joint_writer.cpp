@@ -39,6 +39,26 @@ JointFrame JointFrame::about(const Vec& origin, const Vec& axis) {
   return f;
 }
 
+JointFrame JointFrame::of_layers(const std::vector<FlangeLayer>& layers) {
+  Vec axis{0.0, 0.0, 0.0};
+  for (const FlangeLayer& l : layers)
+    for (std::size_t k = 0; k < 3; ++k) axis[k] += l.normal[k];
+  return about(layers.front().point, axis);
+}
+
+void JointWriter::finish(std::int64_t id, const std::vector<std::int64_t>& meso_parts, const std::vector<Band>& bands, const std::string& nodes,
+                         const std::string& elements, JointKeywords& joint) {
+  meso_domain(id, meso_parts);
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    coupling(100 * id + static_cast<std::int64_t>(k) + 1, id, bands[k].first, bands[k].second);
+    joint.coupling_points += bands[k].second.size();
+  }
+  joint.keywords.reserve(nodes.size() + elements.size() + text_.size() + 32);
+  joint.keywords.append("*NODE\n").append(nodes).append("*ELEMENT_SOLID\n").append(elements).append(text_);
+  joint.nodes = static_cast<std::size_t>(ids_.node - joint.first.node);
+  joint.hexahedra = static_cast<std::size_t>(ids_.element - joint.first.element);
+}
+
 void JointWriter::id_list(const std::vector<std::int64_t>& list) {
   for (std::size_t k = 0; k < list.size(); ++k) {
     column(text_, list[k], 10);

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "database/joint_database.hpp"
+#include "jointgen/flange_search.hpp"
 #include "jointgen/joint_keywords.hpp"
 #include "jointgen/ring_mesh.hpp"
 
@@ -30,6 +31,8 @@ struct JointFrame {
   }
   /// Frame about `axis` (any length > 0) at `origin`, u and v chosen deterministically.
   static JointFrame about(const Vec& origin, const Vec& axis);
+  /// A joint's frame: at the first layer's point, about the mean of the layers' normals.
+  static JointFrame of_layers(const std::vector<FlangeLayer>& layers);
 };
 
 class JointWriter {
@@ -61,6 +64,13 @@ class JointWriter {
   /// shells of part `host_part` (through-thickness and rotation constraints on).
   void meso_domain(std::int64_t did, const std::vector<std::int64_t>& parts);
   void coupling(std::int64_t cid, std::int64_t did, std::int64_t host_part, const std::vector<std::int64_t>& band);
+
+  /// The end of every joint: its meso domain `id` of `meso_parts`, one coupling per sheet (ids
+  /// 100 id + 1, + 2, ...; `bands` holds each sheet's host part and coupled nodes), and `joint`'s
+  /// text (the nodes, the hexahedra, the rest) and counts.
+  using Band = std::pair<std::int64_t, std::vector<std::int64_t>>;
+  void finish(std::int64_t id, const std::vector<std::int64_t>& meso_parts, const std::vector<Band>& bands, const std::string& nodes,
+              const std::string& elements, JointKeywords& joint);
 
   /// Nodes and hexahedra of `mesh` placed by `frame` (local z along its axis, shifted by `z`): the
   /// elements of ring k go to part_of_ring[k]. Returns the node ids by mesh index. The nodes go to

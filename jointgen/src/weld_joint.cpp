@@ -29,10 +29,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
                              std::to_string(-gap) + " mm: their shells are closer than half their thicknesses");
   JointKeywords joint;
   joint.first = ids;
-  Vec axis{0.0, 0.0, 0.0};
-  for (const FlangeLayer& l : layers)
-    for (std::size_t k = 0; k < 3; ++k) axis[k] += l.normal[k];
-  const JointFrame frame = JointFrame::about(layers.front().point, axis);
+  const JointFrame frame = JointFrame::of_layers(layers);
   JointWriter w(ids);
   std::string nodes, elements;
   const std::string title = entry.name() + " joint " + std::to_string(id);
@@ -43,7 +40,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   const std::int64_t nugget_mid = w.material(nugget_material), nugget_part = ids.part++;
   w.part(nugget_part, title + ", nugget", solid_section, nugget_mid);
   std::vector<std::int64_t> meso_parts{nugget_part};
-  std::vector<std::pair<std::int64_t, std::vector<std::int64_t>>> bands;
+  std::vector<JointWriter::Band> bands;
   // The first sheet's top core face (its node ids by in-plane position), the quads on it, and
   // the second sheet's disc with its bottom core face taken from there (fused) or bridged.
   std::map<std::pair<long, long>, std::int64_t> first_top;
@@ -104,15 +101,9 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
     std::vector<std::int64_t> band;
     for (std::size_t n = 0; n < disc.nodes.size(); ++n)
       if (std::hypot(disc.nodes[n][0], disc.nodes[n][1]) > patch.solid_radius - patch.coupling_band - tol) band.push_back(id_of[n]);
-    joint.coupling_points += band.size();
     bands.emplace_back(layer.part, std::move(band));
   }
-  w.meso_domain(id, meso_parts);
-  for (std::size_t k = 0; k < bands.size(); ++k) w.coupling(100 * id + static_cast<std::int64_t>(k) + 1, id, bands[k].first, bands[k].second);
-  joint.keywords.reserve(nodes.size() + elements.size() + w.text().size() + 32);
-  joint.keywords.append("*NODE\n").append(nodes).append("*ELEMENT_SOLID\n").append(elements).append(w.text());
-  joint.nodes = static_cast<std::size_t>(ids.node - joint.first.node);
-  joint.hexahedra = static_cast<std::size_t>(ids.element - joint.first.element);
+  w.finish(id, meso_parts, bands, nodes, elements, joint);
   return joint;
 }
 
