@@ -74,3 +74,11 @@ foreach(kind start run)
 endforeach()
 set_tests_properties(example_single_joint_start PROPERTIES LABELS fast)
 set_tests_properties(example_single_joint_run PROPERTIES LABELS slow)
+
+# The crash tube (examples/crash_tube): its mesh is what make_tube.py writes, jointgen realises
+# all ten joints, and the joined deck starts (0.002 ms).
+add_test(NAME example_crash_tube_start
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/crash_tube -DOUT=${CMAKE_CURRENT_BINARY_DIR}/crash_tube_start
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_tube/check_start.cmake)
+set_tests_properties(example_crash_tube_start PROPERTIES LABELS fast)
