@@ -1,6 +1,6 @@
 // twoscale: the explicit two-scale solver.
 //
-//   twoscale run DECK -o DIR [--threads N] [--end-time T] [--quiet]
+//   twoscale run DECK -o DIR [--threads N] [--end-time T] [--tssfac F] [--quiet]
 //   mpirun -np N twoscale run DECK -o DIR ...   (rank 0: the macro domain; meso domains spread over the ranks)
 //
 // Exit codes: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
   double end_time = 0.0;
   run->add_option("--end-time", end_time, "stop at this time instead of *CONTROL_TERMINATION ENDTIM (a quick look at a deck)")
       ->check(CLI::PositiveNumber);
+  double tssfac = 0.0;
+  run->add_option("--tssfac", tssfac, "time step scale factor instead of *CONTROL_TIMESTEP TSSFAC (and of the meso domains' TSSFM unless "
+                                      "*CONTROL_TWOSCALE sets one)")
+      ->check(CLI::Range(1e-3, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +76,12 @@ int main(int argc, char** argv) {
     note << "--end-time " << end_time << " replaces *CONTROL_TERMINATION ENDTIM " << model.end_time;
     warnings.push_back(note.str());
     model.end_time = end_time;
+  }
+  if (tssfac > 0.0) {
+    std::ostringstream note;
+    note << "--tssfac " << tssfac << " replaces *CONTROL_TIMESTEP TSSFAC " << model.time_step_scale;
+    warnings.push_back(note.str());
+    model.time_step_scale = tssfac;
   }
   std::error_code ec;
   std::filesystem::create_directories(output, ec);
