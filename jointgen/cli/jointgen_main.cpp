@@ -10,13 +10,18 @@
 //
 // Exit codes: 0 every connection realized (check: everything holds), 1 some were not (the rest
 // is written and the report says why; check: something no longer holds), 2 input errors (bad
-// deck, data file, connection file, options), nothing written.
+// deck, data file, connection file, options, an OUT that cannot be written), nothing written.
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -57,10 +62,11 @@ void show(const database::JointEntry& e) {
     std::printf("  material: the host sheet's\n");
 }
 
-std::optional<std::array<double, 3>> triple(const std::string& text) {
+std::optional<std::array<double, 3>> triple(const std::string& text) {  // X,Y,Z, finite
   std::array<double, 3> v{};
   char extra = 0;
   if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &extra) != 3) return std::nullopt;
+  if (!std::all_of(v.begin(), v.end(), [](double c) { return std::isfinite(c); })) return std::nullopt;
   return v;
 }
 
@@ -73,6 +79,15 @@ struct Placement {  // what every command that realises joints is told
 // per connection and a summary.
 int realise(const Placement& p, const database::JointDatabase& joints, const std::vector<jointgen::Connection>& connections,
             const std::vector<jointgen::UnsupportedConnection>& unsupported) {
+  std::error_code ec;
+  if (fs::weakly_canonical(p.out, ec) == fs::weakly_canonical(p.deck, ec)) {
+    std::cerr << "error: -o " << p.out << " is the deck itself: give another name\n";
+    return kInputError;
+  }
+  if (fs::is_directory(p.out)) {
+    std::cerr << "error: -o " << p.out << " is a folder\n";
+    return kInputError;
+  }
   const auto resolution = database::resolution_from_string(p.resolution);
   if (!resolution) {
     std::cerr << "error: --resolution takes coarse, medium or fine, not '" << p.resolution << "'\n";
@@ -87,6 +102,10 @@ int realise(const Placement& p, const database::JointDatabase& joints, const std
   std::vector<std::string> problems;
   jointgen::Assembly assembly(deck, p.deck, joints, options, p.out, problems);
   for (const std::string& problem : problems) std::cerr << p.deck << ": warning: " << problem << " (not a flange)\n";
+  std::vector<std::int64_t> asked_ids;
+  for (const jointgen::Connection& c : connections)
+    if (c.id != 0) asked_ids.push_back(c.id);
+  assembly.reserve(asked_ids);
   std::size_t realized = 0;
   for (const jointgen::Connection& c : connections) {
     const jointgen::ConnectionRecord& r = assembly.add(c);
@@ -121,14 +140,19 @@ int remove_joint(const std::string& out, std::int64_t id) {
     std::cerr << "error: " << out << " holds no realized joint " << id << '\n';
     return kInputError;
   }
-  const fs::path file = fs::path(out).parent_path() / it->include;
+  const fs::path joints = fs::path(out).parent_path() / (fs::path(out).stem().string() + ".joints");
+  const fs::path file = (fs::path(out).parent_path() / it->include).lexically_normal();
+  if (file.parent_path() != joints.lexically_normal()) {
+    std::cerr << "error: the report names " << file << " for joint " << id << ", not a file in " << joints << '\n';
+    return kInputError;
+  }
   report.records.erase(it);
-  // The report and OUT first (all or nothing), then the joint's file.
+  // The report and OUT under temporary names first, then renamed; the joint's file last.
   const fs::path csv = jointgen::report_csv_path(out), json = jointgen::report_json_path(out);
-  jointgen::write_report_csv(report, csv.string() + ".new");
-  jointgen::write_report_json(report, json.string() + ".new");
-  fs::rename(csv.string() + ".new", csv), fs::rename(json.string() + ".new", json);
+  jointgen::write_report_csv(report, csv.string() + ".tmp");
+  jointgen::write_report_json(report, json.string() + ".tmp");
   jointgen::write_all_or_nothing({{out, jointgen::master_deck(report)}});
+  fs::rename(csv.string() + ".tmp", csv), fs::rename(json.string() + ".tmp", json);
   fs::remove(file);
   std::printf("joint %lld removed from %s (%zu realized remain)\n", static_cast<long long>(id), out.c_str(), report.count("realized"));
   return 0;
@@ -194,47 +218,59 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
-  if (remove->parsed()) return remove_joint(target, id);
-  std::vector<database::DatabaseProblem> problems;
-  const database::JointDatabase joints = database::JointDatabase::load(folder, problems);
-  for (const auto& p : problems) std::cerr << p.to_string() << '\n';
-  if (!problems.empty()) return kInputError;
-  for (const auto& [command, family] : adders) {
-    if (!command->parsed()) continue;
-    jointgen::Connection c;
-    c.id = id, c.family = family, c.size = type, c.parts = parts;
-    const auto position = triple(at);
-    c.normal = normal.empty() ? std::nullopt : triple(normal);
-    if (!position || (!normal.empty() && !c.normal)) {
-      std::cerr << "error: --at and --normal take X,Y,Z\n";
-      return kInputError;
+  auto dispatch = [&]() -> int {
+    if (remove->parsed()) return remove_joint(target, id);
+    std::vector<database::DatabaseProblem> problems;
+    const database::JointDatabase joints = database::JointDatabase::load(folder, problems);
+    for (const auto& p : problems) std::cerr << p.to_string() << '\n';
+    if (!problems.empty()) return kInputError;
+    for (const auto& [command, family] : adders) {
+      if (!command->parsed()) continue;
+      jointgen::Connection c;
+      c.id = id, c.family = family, c.size = type, c.parts = parts;
+      if (id < 0 || id > 99'999'999) {
+        std::cerr << "error: --id " << id << ": a joint id lies in 1-99999999 (0 or none: the next free)\n";
+        return kInputError;
+      }
+      const auto position = triple(at);
+      c.normal = normal.empty() ? std::nullopt : triple(normal);
+      if (!position || (!normal.empty() && !c.normal)) {
+        std::cerr << "error: --at and --normal take X,Y,Z\n";
+        return kInputError;
+      }
+      if (!joints.find(family, type)) {
+        std::cerr << "error: no " << database::to_string(family) << " of size " << type << " in the joint database (jointgen database list)\n";
+        return kInputError;
+      }
+      c.at = *position, c.source = "--at " + at;
+      return realise(place, joints, {c}, {});
     }
-    if (!joints.find(family, type)) {
-      std::cerr << "error: no " << database::to_string(family) << " of size " << type << " in the joint database (jointgen database list)\n";
-      return kInputError;
+    if (import->parsed()) {
+      const jointgen::ConnectionFile file = jointgen::read_connections(connections_file);
+      for (const std::string& e : file.errors) std::cerr << e << '\n';
+      if (!file.errors.empty()) return kInputError;
+      return realise(place, joints, file.connections, file.unsupported);
     }
-    c.at = *position, c.source = "--at " + at;
-    return realise(place, joints, {c}, {});
-  }
-  if (import->parsed()) {
-    const jointgen::ConnectionFile file = jointgen::read_connections(connections_file);
-    for (const std::string& e : file.errors) std::cerr << e << '\n';
-    if (!file.errors.empty()) return kInputError;
-    return realise(place, joints, file.connections, file.unsupported);
-  }
-  if (check_command->parsed()) return check(target, joints);
-  if (list->parsed()) {
-    for (const auto& e : joints.entries())
-      std::printf("%-10s %-6s %-5s %s\n", e.name().c_str(), std::string(to_string(e.family)).c_str(), e.size.c_str(), e.description.c_str());
+    if (check_command->parsed()) return check(target, joints);
+    if (list->parsed()) {
+      for (const auto& e : joints.entries())
+        std::printf("%-10s %-6s %-5s %s\n", e.name().c_str(), std::string(to_string(e.family)).c_str(), e.size.c_str(), e.description.c_str());
+      return 0;
+    }
+    if (show_command->parsed()) {
+      const database::JointEntry* e = joints.find(name);
+      if (!e) {
+        std::cerr << "error: no joint '" << name << "' in " << folder << " (jointgen database list shows them)\n";
+        return kInputError;
+      }
+      show(*e);
+    }
     return 0;
+  };
+  try {
+    return dispatch();
+  } catch (const std::exception& e) {  // OUT in a folder that cannot be written: nothing is replaced
+    std::cerr << "error: " << e.what() << '\n';
+    return kInputError;
   }
-  if (show_command->parsed()) {
-    const database::JointEntry* e = joints.find(name);
-    if (!e) {
-      std::cerr << "error: no joint '" << name << "' in " << folder << " (jointgen database list shows them)\n";
-      return kInputError;
-    }
-    show(*e);
-  }
-  return 0;
 }

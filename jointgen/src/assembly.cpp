@@ -1,6 +1,7 @@
 #include "jointgen/assembly.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -23,7 +24,23 @@ FreeIds free_ids(const keyword::Deck& deck, std::vector<std::int64_t>& domains) 
   for (std::int64_t id : deck.mesh().shells.id) f.element = std::max(f.element, id + 1);
   for (std::int64_t id : deck.mesh().solids.id) f.element = std::max(f.element, id + 1);
   for (const keyword::KeywordBlock& b : deck.blocks()) {
-    if (!b.known()) continue;
+    if (!b.known()) {
+      // A keyword the schema does not know (one of LS-DYNA's hundreds of *MAT_ cards): its id is
+      // the first field of its first card (after the title line of *PART).
+      const bool part = b.name.starts_with("PART");
+      std::int64_t* next = part ? &f.part : b.name.starts_with("MAT_") ? &f.material : b.name.starts_with("SECTION_") ? &f.section
+                                      : b.name.starts_with("SET_") ? &f.set : nullptr;
+      int skip = part || b.name.ends_with("_TITLE") ? 1 : 0;
+      for (const keyword::Line& l : b.lines) {
+        if (!next || l.kind != keyword::LineKind::card || skip-- > 0) continue;
+        const std::string field(l.text.substr(0, 10));
+        char* end = nullptr;
+        const long long id = std::strtoll(field.c_str(), &end, 10);
+        if (end != field.c_str()) *next = std::max<std::int64_t>(*next, id + 1);
+        break;
+      }
+      continue;
+    }
     const std::string& name = b.resolved.schema->name;
     for (const keyword::CardRecord& c : b.cards) {
       auto take = [&](const char* field, std::int64_t& next) {
@@ -40,6 +57,8 @@ FreeIds free_ids(const keyword::Deck& deck, std::vector<std::int64_t>& domains) 
   }
   return f;
 }
+
+constexpr std::int64_t kLargestId = 99'999'999;
 
 std::string path_from(const fs::path& folder, const fs::path& file) {
   return fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(folder).lexically_normal()).generic_string();
@@ -69,11 +88,20 @@ Assembly::~Assembly() {
 const ConnectionRecord& Assembly::add(const Connection& c) {
   ConnectionRecord& r = records_.emplace_back();
   r.id = c.id, r.type = std::string(database::to_string(c.family)), r.size = c.size, r.at = c.at, r.source = c.source, r.label = c.label;
-  auto fail = [&](std::string why) -> const ConnectionRecord& {
-    r.status = "failed", r.detail = std::move(why);
+  auto fail = [&](const std::string& why) -> const ConnectionRecord& {
+    r.status = "failed", r.detail += why;
     return r;
   };
-  if (r.id == 0) r.id = free_.domain++;  // kept by a failed connection too: ids in the report stay unique
+  if (r.id == 0) {  // the next free id no connection asks for: kept by a failed one too, so ids in the report stay unique
+    while (std::find(taken_domains_.begin(), taken_domains_.end(), free_.domain) != taken_domains_.end() ||
+           std::find(reserved_.begin(), reserved_.end(), free_.domain) != reserved_.end())
+      ++free_.domain;
+    r.id = free_.domain++;
+  } else if (r.id < 1 || r.id > kLargestId) {
+    return fail(fmt::format("id {} is outside 1-{} (the 8 and 10 columns its keywords give it)", r.id, kLargestId));
+  } else if (std::find(taken_domains_.begin(), taken_domains_.end(), r.id) == taken_domains_.end()) {
+    reserved_.erase(std::remove(reserved_.begin(), reserved_.end(), r.id), reserved_.end());
+  }
   if (r.size.empty()) {
     r.size = options_.default_size.at(c.family);
     r.detail = "no size given: " + r.size + " used; ";
@@ -87,6 +115,7 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   }
   if (std::find(taken_domains_.begin(), taken_domains_.end(), r.id) != taken_domains_.end())
     return fail("id " + std::to_string(r.id) + " is taken by another joint or meso domain");
+  taken_domains_.push_back(r.id);  // taken from here on, realised or not
   FlangeQuery query;
   query.at = c.at, query.normal = c.normal, query.tolerance = options_.tolerance, query.angle = options_.angle, query.parts = c.parts;
   query.patch_radius = entry->patch.solid_radius, query.layers = 2;
@@ -106,12 +135,15 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
     const double spacing = entry->spacing_at(options_.resolution);
     joint = entry->family == database::JointFamily::weld ? realise_weld(*entry, flanges.layers, spacing, material_of_part_, r.id, ids, meshes_)
                                                          : realise_fastener(*entry, flanges.layers, spacing, material_of_part_, r.id, ids, meshes_);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     return fail(e.what());
+  } catch (const std::string& e) {  // gmsh throws its messages as strings
+    return fail("gmsh: " + e);
   }
+  if (ids.node - 1 > kLargestId || ids.element - 1 > kLargestId)
+    return fail(fmt::format("its node or element ids pass {}, the most *NODE and *ELEMENT_SOLID's 8 columns hold", kLargestId));
   free_ = ids;
   free_.domain = std::max(free_.domain, r.id + 1);
-  taken_domains_.push_back(r.id);
   placed_.push_back({centre, entry->patch.solid_radius, r.id});
   r.status = "realized";
   r.detail += fmt::format("{} nodes, {} hexahedra, {} coupling points", joint.nodes, joint.hexahedra, joint.coupling_points);
@@ -139,7 +171,7 @@ std::string master_deck(const ConnectionReport& report) {
 }
 
 void write_all_or_nothing(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<fs::path> written;
+  std::vector<fs::path> written;  // only what this call created
   auto undo = [&] {
     std::error_code ignored;
     for (const fs::path& p : written) fs::remove(p, ignored);
@@ -147,9 +179,9 @@ void write_all_or_nothing(const std::vector<std::pair<fs::path, std::string>>& f
   for (const auto& [path, text] : files) {
     const fs::path temporary = path.string() + ".tmp";
     std::ofstream f(temporary);
+    if (f) written.push_back(temporary);
     f << text;
     f.close();
-    written.push_back(temporary);
     if (!f) {
       undo();
       throw std::runtime_error("cannot write " + temporary.string());
@@ -162,19 +194,30 @@ void Assembly::write() {
   if (written_) throw std::logic_error("Assembly::write: called twice");
   ConnectionReport report;
   report.deck = path_from(out_.parent_path().empty() ? fs::path(".") : out_.parent_path(), deck_path_);
+  report.tolerance = options_.tolerance, report.angle = options_.angle;
   report.records = records_;
-  const fs::path csv_path = report_csv_path(out_), json_path = report_json_path(out_);
-  // The report files go through temporaries like the rest.
-  write_report_csv(report, csv_path.string() + ".tmp");
-  write_report_json(report, json_path.string() + ".tmp");
+  // Every file under its temporary name first; then the renames, OUT last.
+  const fs::path csv = report_csv_path(out_), json = report_json_path(out_), master = out_.string() + ".tmp";
+  try {
+    write_report_csv(report, csv.string() + ".tmp");
+    write_report_json(report, json.string() + ".tmp");
+    std::ofstream f(master);
+    f << master_deck(report);
+    f.close();
+    if (!f) throw std::runtime_error("cannot write " + master.string());
+  } catch (...) {
+    std::error_code ignored;
+    for (const fs::path& p : {fs::path(csv.string() + ".tmp"), fs::path(json.string() + ".tmp"), fs::path(master)}) fs::remove(p, ignored);
+    throw;
+  }
   const fs::path joints = out_.parent_path() / (out_.stem().string() + ".joints"), old = joints.string() + ".old";
   fs::remove_all(old);
   if (fs::exists(joints)) fs::rename(joints, old);
   fs::rename(staging_, joints);
   fs::remove_all(old);
-  fs::rename(csv_path.string() + ".tmp", csv_path);
-  fs::rename(json_path.string() + ".tmp", json_path);
-  write_all_or_nothing({{out_, master_deck(report)}});
+  fs::rename(csv.string() + ".tmp", csv);
+  fs::rename(json.string() + ".tmp", json);
+  fs::rename(master, out_);
   written_ = true;
 }
 

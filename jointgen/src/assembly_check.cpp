@@ -31,7 +31,7 @@ void duplicates(std::vector<std::int64_t> ids, const char* what, std::vector<std
 
 }  // namespace
 
-CheckResult check_assembly(const fs::path& out, const database::JointDatabase& joints, double tolerance) {
+CheckResult check_assembly(const fs::path& out, const database::JointDatabase& joints) {
   CheckResult result;
   ConnectionReport report;
   try {
@@ -42,6 +42,14 @@ CheckResult check_assembly(const fs::path& out, const database::JointDatabase& j
   }
   if (read_text(out) != master_deck(report))
     result.problems.push_back(out.string() + ": not the master deck its report describes (edited since jointgen wrote it?)");
+  const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  bool missing = false;
+  for (const ConnectionRecord& r : report.records)
+    if (r.status == "realized" && read_text(folder / r.include).empty()) {
+      result.problems.push_back(r.type + " " + r.size + " " + std::to_string(r.id) + ": its file " + (folder / r.include).string() + " is missing or empty");
+      missing = true;
+    }
+  if (missing) return result;  // the deck cannot be read without them
   keyword::Diagnostics diagnostics;
   const keyword::Deck deck = keyword::read_deck(out, diagnostics);
   for (const auto& d : diagnostics.all())
@@ -52,7 +60,6 @@ CheckResult check_assembly(const fs::path& out, const database::JointDatabase& j
   elements.insert(elements.end(), deck.mesh().solids.id.begin(), deck.mesh().solids.id.end());
   duplicates(std::move(elements), "element", result.problems);
   // The user's deck alone, for the flange search as it stands now.
-  const fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   keyword::Diagnostics user_diagnostics;
   const keyword::Deck user = keyword::read_deck(folder / report.deck, user_diagnostics);
   if (user_diagnostics.has_errors()) {
@@ -61,28 +68,32 @@ CheckResult check_assembly(const fs::path& out, const database::JointDatabase& j
   }
   std::vector<std::string> ignored;
   const FlangeSearch search(shell_surface(user, ignored));
-  std::map<std::int64_t, std::size_t> node_index;
+  std::map<std::int64_t, std::size_t> node_index, element_index;
   for (std::size_t n = 0; n < deck.mesh().nodes.id.size(); ++n) node_index.emplace(deck.mesh().nodes.id[n], n);
+  for (std::size_t e = 0; e < deck.mesh().solids.id.size(); ++e) element_index.emplace(deck.mesh().solids.id[e], e);
+  std::vector<std::int64_t> domains;
+  for (const keyword::KeywordBlock& b : deck.blocks())
+    if (b.known() && b.resolved.schema->name == "TWOSCALE_MESO_DOMAIN")
+      for (const keyword::CardRecord& c : b.cards) domains.push_back(c.integer("did"));
   for (const ConnectionRecord& r : report.records) {
     if (r.status != "realized") continue;
     ++result.joints_checked;
     const std::string name = r.type + " " + r.size + " " + std::to_string(r.id);
     const fs::path file = folder / r.include;
-    const std::string text = read_text(file);
-    if (text.empty()) {
-      result.problems.push_back(name + ": its file " + file.string() + " is missing or empty");
-      continue;
-    }
-    if (text.find("*TWOSCALE_MESO_DOMAIN") == std::string::npos) result.problems.push_back(name + ": its file has no *TWOSCALE_MESO_DOMAIN");
+    if (std::find(domains.begin(), domains.end(), r.id) == domains.end())
+      result.problems.push_back(name + ": no *TWOSCALE_MESO_DOMAIN " + std::to_string(r.id) + " in " + file.string());
     for (std::int64_t id : {r.first_node, r.last_node})
       if (!node_index.count(id)) result.problems.push_back(name + ": node " + std::to_string(id) + " of its recorded range is not in the deck");
-    const database::JointEntry* entry = joints.find(*database::family_from_string(r.type), r.size);
+    for (std::int64_t id : {r.first_element, r.last_element})
+      if (!element_index.count(id)) result.problems.push_back(name + ": solid " + std::to_string(id) + " of its recorded range is not in the deck");
+    const auto family = database::family_from_string(r.type);
+    const database::JointEntry* entry = family ? joints.find(*family, r.size) : nullptr;
     if (!entry) {
       result.problems.push_back(name + ": no longer in the joint database");
       continue;
     }
     FlangeQuery query;
-    query.at = r.at, query.normal = r.axis, query.tolerance = tolerance, query.parts = r.layers, query.patch_radius = entry->patch.solid_radius, query.layers = 2;
+    query.at = r.at, query.normal = r.axis, query.tolerance = report.tolerance, query.angle = report.angle, query.parts = r.layers, query.patch_radius = entry->patch.solid_radius, query.layers = 2;
     const FlangeResult now = search.find(query);
     std::vector<std::int64_t> layers;
     for (const FlangeLayer& l : now.layers) layers.push_back(l.part);

@@ -49,6 +49,7 @@ void write_report_csv(const ConnectionReport& report, const std::filesystem::pat
 void write_report_json(const ConnectionReport& report, const std::filesystem::path& file) {
   nlohmann::ordered_json j;
   j["deck"] = report.deck;
+  j["tolerance"] = report.tolerance, j["angle"] = report.angle;
   j["realized"] = report.count("realized"), j["failed"] = report.count("failed"), j["unsupported"] = report.count("unsupported");
   j["connections"] = nlohmann::ordered_json::array();
   for (const ConnectionRecord& r : report.records) {
@@ -73,6 +74,7 @@ ConnectionReport read_report_json(const std::filesystem::path& file) {
   try {
     const nlohmann::json j = nlohmann::json::parse(f);
     report.deck = j.at("deck").get<std::string>();
+    report.tolerance = j.value("tolerance", 5.0), report.angle = j.value("angle", 15.0);
     for (const auto& c : j.at("connections")) {
       ConnectionRecord r;
       r.id = c.at("id").get<std::int64_t>(), r.type = c.at("type").get<std::string>(), r.size = c.at("size").get<std::string>();

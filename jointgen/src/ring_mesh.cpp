@@ -37,7 +37,20 @@ double signed_volume(const RingMesh& m, const std::array<int, 8>& hex) {
 
 }  // namespace
 
+namespace {
+RingMesh mesh_disc_with_gmsh(const DiscSizes& s);
+}
+
 RingMesh mesh_disc(const DiscSizes& s) {
+  try {
+    return mesh_disc_with_gmsh(s);
+  } catch (const std::string& message) {  // gmsh throws its errors as strings
+    throw std::runtime_error("gmsh: " + message);
+  }
+}
+
+namespace {
+RingMesh mesh_disc_with_gmsh(const DiscSizes& s) {
   const std::size_t n = s.radii.size();
   bool increasing = n >= (s.core ? 1u : 2u) && s.radii[0] > 0.0;
   for (std::size_t i = 1; i < n; ++i) increasing = increasing && s.radii[i] > s.radii[i - 1];
@@ -135,6 +148,8 @@ RingMesh mesh_disc(const DiscSizes& s) {
     if (signed_volume(m, hex) < 0.0) std::swap(hex[1], hex[3]), std::swap(hex[5], hex[7]);
   return m;
 }
+
+}  // namespace
 
 RingMesh mesh_rings(const RingSizes& s) {
   if (!(s.hole_radius > 0.0 && s.spg_radius > s.hole_radius && s.solid_radius > s.spg_radius))

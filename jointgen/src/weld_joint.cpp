@@ -62,9 +62,17 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
     std::vector<std::int64_t> id_of(disc.nodes.size());
     for (std::size_t n = 0; n < disc.nodes.size(); ++n) {
       const auto& p = disc.nodes[n];
-      const bool core = std::hypot(p[0], p[1]) < nugget + tol;
-      if (k == 1 && bridge_layers == 0 && core && p[2] < -half + tol) id_of[n] = first_top.at(in_plane(p));
-      else id_of[n] = w.node(frame.place({p[0], p[1], p[2] + z}), nodes);
+      // Fused inside the nugget only: its rim stays each sheet's own, so that the sheets' SPG
+      // rings share no node (they would be one SPG body bonded across the faying surface).
+      const double r = std::hypot(p[0], p[1]);
+      const bool core = r < nugget + tol, inside = r < nugget - tol;
+      const auto fused = first_top.find(in_plane(p));
+      if (k == 1 && bridge_layers == 0 && inside && p[2] < -half + tol) {
+        if (fused == first_top.end()) throw std::runtime_error("weld: the sheets' nugget meshes do not match in the plane");
+        id_of[n] = fused->second;
+      } else {
+        id_of[n] = w.node(frame.place({p[0], p[1], p[2] + z}), nodes);
+      }
       if (k == 0 && core && p[2] > half - tol) first_top[in_plane(p)] = id_of[n];
     }
     const std::vector<std::int64_t> part_of_ring{nugget_part, haz_part, spg_part, solid_part};

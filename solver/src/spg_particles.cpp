@@ -137,6 +137,8 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
   }
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
+  initial_bonds_.resize(n);
+  for (std::size_t p = 0; p < n; ++p) initial_bonds_[p] = static_cast<double>(kernel_.neighbours().count(p)) - 1.0;
 }
 
 NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) const {
@@ -217,23 +219,41 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
   // other bonds break too, which may tear off its neighbours in turn. The RK gradient of what is
   // left (a few neighbours on one side) is regular but steep, and such particles were measured to
   // blow up a torn joint (the single joint example, energy x150 in 0.002 ms after 5,000 broken bonds).
+  // Rows need not hold each other (supports differ): a pair counts against a particle only when
+  // its row holds it, and a torn particle's pairs are found in its row and in its column.
+  const std::size_t n = size();
+  auto in_row = [&](std::size_t i, std::size_t j) {
+    const auto first = lists.index.begin() + static_cast<std::ptrdiff_t>(lists.offset[i]);
+    return std::binary_search(first, lists.index.begin() + static_cast<std::ptrdiff_t>(lists.offset[i + 1]), static_cast<int>(j));
+  };
   std::unordered_set<std::uint64_t> breaking(found.begin(), found.end());
-  std::vector<double> intact(size());
-  for (std::size_t i = 0; i < size(); ++i) intact[i] = static_cast<double>(lists.count(i)) - 1.0;
-  for (std::uint64_t key : breaking) intact[static_cast<std::size_t>(key >> 32)] -= 1.0, intact[static_cast<std::size_t>(key & 0xffffffffu)] -= 1.0;
-  auto tearing = [&](std::size_t i) { return intact[i] > 0.0 && intact[i] < kTornFraction * (static_cast<double>(bonds_.count(i)) - 1.0); };
+  std::vector<double> intact(n);
+  for (std::size_t i = 0; i < n; ++i) intact[i] = static_cast<double>(lists.count(i)) - 1.0;
+  auto lose = [&](std::size_t i, std::size_t j) {
+    if (in_row(i, j)) intact[i] -= 1.0;
+    if (in_row(j, i)) intact[j] -= 1.0;
+  };
+  for (std::uint64_t key : breaking) lose(static_cast<std::size_t>(key >> 32), static_cast<std::size_t>(key & 0xffffffffu));
+  auto tearing = [&](std::size_t i) { return intact[i] > 0.0 && intact[i] < kTornFraction * initial_bonds_[i]; };
   std::vector<std::size_t> torn;
-  for (std::size_t i = 0; i < size(); ++i)
+  for (std::size_t i = 0; i < n; ++i)
     if (tearing(i)) torn.push_back(i);
+  std::vector<std::vector<int>> column;  // who holds a particle in its row: built when one tears
+  if (!torn.empty()) {
+    column.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k) column[static_cast<std::size_t>(lists.index[k])].push_back(static_cast<int>(i));
+  }
   while (!torn.empty()) {
     const std::size_t i = torn.back();
     torn.pop_back();
-    for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(lists.index[k]);
-      if (j == i || !breaking.insert(pair_key(i, j)).second) continue;
-      intact[i] -= 1.0, intact[j] -= 1.0;
+    auto cut = [&](std::size_t j) {
+      if (j == i || !breaking.insert(pair_key(i, j)).second) return;
+      lose(i, j);
       if (tearing(j)) torn.push_back(j);
-    }
+    };
+    for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k) cut(static_cast<std::size_t>(lists.index[k]));
+    for (int j : column[i]) cut(static_cast<std::size_t>(j));
   }
   found.assign(breaking.begin(), breaking.end());
   std::vector<std::uint64_t> merged;

@@ -53,9 +53,13 @@ class Assembly {
   Assembly& operator=(const Assembly&) = delete;
 
   /// Realises one connection, or records why it could not be (status "failed"). An id of 0 takes
-  /// the next free one; an id already taken fails, and so does a joint whose patch would overlap
-  /// one realised before (their solid radii together exceed the distance between them).
+  /// the next free one not reserved; an id already taken or outside 1-99,999,999 fails, and so
+  /// does a joint whose patch would overlap one realised before (their solid radii together
+  /// exceed the distance between them) or whose ids would not fit their columns. Throws only when
+  /// its file cannot be written.
   const ConnectionRecord& add(const Connection& connection);
+  /// Ids that connections to come ask for: an automatic id never takes one of them.
+  void reserve(const std::vector<std::int64_t>& ids) { reserved_.insert(reserved_.end(), ids.begin(), ids.end()); }
   /// Records a connection of a kind jointgen does not realise.
   void add_unsupported(const UnsupportedConnection& connection);
 
@@ -73,7 +77,7 @@ class Assembly {
   std::unique_ptr<FlangeSearch> search_;
   std::map<std::int64_t, std::int64_t> material_of_part_;
   FreeIds free_;
-  std::vector<std::int64_t> taken_domains_;
+  std::vector<std::int64_t> taken_domains_, reserved_;
   MeshCache meshes_;
   std::vector<ConnectionRecord> records_;
   struct Placed {

@@ -3,9 +3,10 @@
 // include (keyword errors are input errors) and its report, and checks that
 //  - OUT is the master deck its report describes (not edited since, no include missing);
 //  - no node or element id is defined twice across the user's deck and the joints;
-//  - every realized joint's file holds its ids in the recorded ranges and its meso domain;
-//  - the flange search, run again on the user's deck as it is now, finds the same sheets for
-//    every realized joint (the deck may have moved since).
+//  - every realized joint's file is there, its meso domain is in the deck and so are the first
+//    and last of its recorded node and solid ids;
+//  - the flange search, run again on the user's deck as it is now (with the tolerance and angle
+//    the joints were made with), finds the same sheets for every realized joint.
 //
 // Ownership: returns its findings by value. Units: the deck's.
 
@@ -23,6 +24,6 @@ struct CheckResult {
   std::size_t joints_checked = 0;
 };
 
-CheckResult check_assembly(const std::filesystem::path& out, const database::JointDatabase& joints, double tolerance = 5.0);
+CheckResult check_assembly(const std::filesystem::path& out, const database::JointDatabase& joints);
 
 }  // namespace jointgen

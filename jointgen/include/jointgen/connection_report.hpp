@@ -29,7 +29,8 @@ struct ConnectionRecord {
 
 struct ConnectionReport {
   std::string deck;                      ///< the user's deck, relative to OUT's folder
-  std::vector<ConnectionRecord> records; ///< in the order asked for
+  double tolerance = 5.0, angle = 15.0;  ///< the flange search's, mm and degrees (check repeats it with them)
+  std::vector<ConnectionRecord> records; ///< the realisable ones in the order asked for, then the unsupported
 
   [[nodiscard]] std::size_t count(const std::string& status) const;
 };

@@ -3,8 +3,8 @@
 // gmsh mesh, which every instance then places in its own frame. A deck with a thousand bolts of
 // three sizes calls gmsh a handful of times.
 //
-// Ownership: the cache owns its meshes; references stay valid while it lives (std::map nodes do
-// not move). Not thread-safe.
+// Units: mm, as the sizes given. Ownership: the cache owns its meshes; references stay valid
+// while it lives (std::map nodes do not move). Not thread-safe.
 
 #include <cstddef>
 #include <map>

@@ -3,8 +3,9 @@
 // (ring_mesh's butterfly core) whose core is the nugget (one-point hexahedra of the entry's nugget
 // material), then the heat-affected ring (MC-SPG with the entry's FS times its HAZ factor), the
 // SPG ring (the entry's FS) and the solid ring, all but the nugget of the sheet's own material.
-// The nugget is fused to both sheets: the two cores share their nodes where the sheets touch, or
-// are bridged by nugget hexahedra across the gap between them. One meso domain holds it all and
+// The nugget is fused to both sheets: the two cores share their nodes inside the nugget's rim
+// where the sheets touch (the rim stays each sheet's, so the sheets' rings share no node), or are
+// bridged by nugget hexahedra across the gap between them. One meso domain holds it all and
 // each sheet's outer band is coupled to that sheet's shells.
 //
 // Units: the deck's (mm, g/mm^3, MPa). Ownership: returns its text and counts by value.

@@ -118,6 +118,7 @@ class SpgParticles {
   bool break_bonds(std::span<const Vec3> x);
 
   std::vector<int> node_, particle_of_node_, part_, law_;
+  std::vector<double> initial_bonds_;            // per particle: its bonds at the start (the torn-off rule)
   std::vector<int> member_body_;                // the SPG bodies (parts sharing nodes), and per body its particles
   std::vector<std::vector<int>> members_;
   std::vector<const SpgSection*> section_;

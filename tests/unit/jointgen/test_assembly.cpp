@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <algorithm>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -162,8 +164,21 @@ TEST(Assembly, SpotWeldNuggetIsFusedThroughBothSheets) {
   EXPECT_EQ(pieces(nugget), 1u);
   EXPECT_NEAR(z_extent(s, nugget, false), -0.5, 1e-6);
   EXPECT_NEAR(z_extent(s, nugget, true), 1.5, 1e-6);
-  // Four sheet parts per sheet side (heat-affected, SPG, solid) plus the nugget: 7 parts.
+  // Three sheet parts per sheet (heat-affected, SPG, solid) plus the nugget: 7 parts. Outside the
+  // nugget the two sheets share no node: their SPG rings must not be one body bonded across the
+  // faying surface (z = 0.5).
   EXPECT_EQ(s.by_part.size(), 7u);
+  const std::int64_t nugget_id = nugget_part(s, 12.0, 12.0, 3.0);
+  std::set<std::int64_t> lower, upper;
+  for (const auto& [part, hexes] : s.by_part) {
+    if (part == nugget_id) continue;
+    const bool below = z_extent(s, hexes, true) < 0.5 + 1e-6;
+    for (const auto& h : hexes) (below ? lower : upper).insert(h.begin(), h.end());
+  }
+  std::vector<std::int64_t> shared;
+  std::set_intersection(lower.begin(), lower.end(), upper.begin(), upper.end(), std::back_inserter(shared));
+  EXPECT_FALSE(lower.empty());
+  EXPECT_TRUE(shared.empty()) << shared.size() << " nodes shared by the two sheets' rings";
 }
 
 // The same weld between sheets 0.5 mm apart (z2 = 1.5): nugget hexahedra bridge the gap, so the
@@ -197,7 +212,9 @@ TEST(Assembly, IdenticalBoltsAreMeshedOnceAndWrittenDeterministically) {
     EXPECT_EQ(records[k].status, "realized") << records[k].detail;
     EXPECT_EQ(records[k].id, static_cast<std::int64_t>(k + 1));
     EXPECT_GT(records[k].first_node, 10000 + 25 * 25) << "above the deck's node ids";
-    if (k) EXPECT_EQ(records[k].first_node, records[k - 1].last_node + 1);
+    if (k) {
+      EXPECT_EQ(records[k].first_node, records[k - 1].last_node + 1);
+    }
   }
   realise(w.dir / "plates.k", w.dir / "b.k", bolts);
   auto text = [](const fs::path& p) {
