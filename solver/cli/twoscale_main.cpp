@@ -2,8 +2,12 @@
 //
 //   twoscale run DECK -o DIR [--threads N] [--end-time T] [--tssfac F] [--quiet]
 //   mpirun -np N twoscale run DECK -o DIR ...   (rank 0: the macro domain; meso domains spread over the ranks)
+//   twoscale batch CASES -o DIR [--jobs N] [--resolution coarse|medium|fine] [--force]
+//   twoscale report DIR
 //
-// Exit codes: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
+// Exit codes of run: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
+// batch: 0 every case finished, 1 some failed, 2 input error (nothing run), 130 interrupted;
+// report: 0 written, 1 some part not written, 2 DIR holds no study (batch/README.md).
 
 #include <filesystem>
 #include <iostream>
@@ -11,8 +15,12 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <omp.h>
+
+#include "batch/batch_runner.hpp"
 
 #include "keyword/reader.hpp"
 #include "solver/model_builder.hpp"
@@ -52,11 +60,24 @@ int main(int argc, char** argv) {
   run->add_option("--tssfac", tssfac, "time step scale factor instead of *CONTROL_TIMESTEP TSSFAC (and of the meso domains' TSSFM unless "
                                       "*CONTROL_TWOSCALE sets one)")
       ->check(CLI::Range(1e-3, 1.0));
+  batch::BatchOptions batch_options;
+  auto* batch_command = app.add_subcommand("batch", "run a design study's cases through jointgen and the solver, then report");
+  batch_command->add_option("cases", batch_options.cases_file, "CASES file (TOML, batch/README.md)")->required()->check(CLI::ExistingFile);
+  batch_command->add_option("-o,--output", batch_options.output, "output folder: one folder per case, the report")->required();
+  batch_command->add_option("-j,--jobs", batch_options.jobs, "cases run at the same time (default 1)")->check(CLI::PositiveNumber);
+  batch_command->add_option("--resolution", batch_options.resolution, "every case's jointgen resolution, whatever the CASES file says")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  batch_command->add_flag("--force", batch_options.force, "run the cases that are up to date too");
+  std::string report_folder;
+  auto* report_command = app.add_subcommand("report", "write a batch's report again from its cases' results");
+  report_command->add_option("folder", report_folder, "the batch's output folder")->required()->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
+  if (batch_command->parsed()) return batch::run_batch(batch_options, std::cerr, isatty(STDERR_FILENO) != 0);
+  if (report_command->parsed()) return batch::run_report(report_folder, std::cerr);
 
   if (threads > 0) omp_set_num_threads(threads);
   keyword::Diagnostics diagnostics;
