@@ -19,6 +19,10 @@
 #endif
 
 namespace batch {
+
+// Below a microjoule (1e-3 N mm) a case has not absorbed energy to compare: what a run shows before
+// it crushes anything is round-off (1e-21 N mm at 0.01 ms in the crash tube).
+constexpr double kNoEnergy = 1e-3;
 namespace fs = std::filesystem;
 namespace {
 
@@ -137,7 +141,8 @@ std::string summary_md(const Study& study, const std::vector<CaseRow>& rows) {
       const std::string& name = r.definition->name;
       if (!e0) s += fmt::format("- {}: no comparison ({} has no energy: {})\n", name, base, first.results.status);
       else if (!e) s += fmt::format("- {}: no comparison ({})\n", name, r.results.status);
-      else if (*e0 == 0.0) s += fmt::format("- {}: no comparison ({} absorbs no energy)\n", name, base);
+      else if (std::fabs(*e0) < kNoEnergy)  // round-off of a run that has not started to crush
+        s += fmt::format("- {}: no comparison ({} has absorbed no energy yet: {:.3g} N mm)\n", name, base, *e0);
       else
         s += fmt::format("- {} absorbs {} energy than {}: {:.4g} against {:.4g} N mm ({:+.1f} %)\n", name, *e >= *e0 ? "more" : "less", base,
                          *e, *e0, 100.0 * (*e - *e0) / std::fabs(*e0));
