@@ -124,7 +124,12 @@ def check(run_dir, rc):
         m = re.search(r"numerical failure: (.*)", log)
         note = m.group(1)[:120] if m else "exit 3 without a diagnosis"
     ok = finite and worst <= 0.02 and (rc == 0 or (rc == 3 and "numerical failure:" in log))
-    return ok, worst, end, int(final), note if ok or rc == 3 else (note or f"exit {rc}") + ("" if finite else "; not finite")
+    if not ok:
+        why = [] if rc in (0, 3) else [f"exit {rc}"]
+        why += [] if finite else ["not finite"]
+        why += [f"energy off by {worst:.2g}"] if worst > 0.02 else []
+        note = "; ".join(why + ([note] if note else []))
+    return ok, worst, end, int(final), note
 
 
 def main():
