@@ -1,0 +1,26 @@
+# For cmake -P test scripts that drive the command-line programs:
+#   run_checked(EXPECT PROGRAM ARGS...)  runs PROGRAM (in RUN_IN when it is set), fails unless it exits
+#                                        EXPECT, and leaves its stdout and stderr in `output`;
+#   expect_match(TEXT PATTERN WHAT), expect_no_match(TEXT PATTERN WHAT)  fail naming WHAT.
+function(run_checked expect program)
+  set(where)
+  if(RUN_IN)
+    set(where WORKING_DIRECTORY ${RUN_IN})
+  endif()
+  execute_process(COMMAND ${program} ${ARGN} ${where} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL expect)
+    get_filename_component(name ${program} NAME)
+    message(FATAL_ERROR "${name} ${ARGN}: exit ${rc}, expected ${expect}\n${out}${err}")
+  endif()
+  set(output "${out}${err}" PARENT_SCOPE)
+endfunction()
+function(expect_match text pattern what)
+  if(NOT text MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: '${pattern}' not found in\n${text}")
+  endif()
+endfunction()
+function(expect_no_match text pattern what)
+  if(text MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: '${pattern}' found in\n${text}")
+  endif()
+endfunction()
