@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
-#include <map>
+#include <unordered_set>
 #include <sstream>
 
 #include "jointgen/assembly.hpp"
@@ -59,18 +59,12 @@ CheckResult check_assembly(const fs::path& out, const database::JointDatabase& j
   std::vector<std::int64_t> elements = deck.mesh().shells.id;
   elements.insert(elements.end(), deck.mesh().solids.id.begin(), deck.mesh().solids.id.end());
   duplicates(std::move(elements), "element", result.problems);
-  // The user's deck alone, for the flange search as it stands now.
-  keyword::Diagnostics user_diagnostics;
-  const keyword::Deck user = keyword::read_deck(folder / report.deck, user_diagnostics);
-  if (user_diagnostics.has_errors()) {
-    result.input_errors.push_back((folder / report.deck).string() + ": the user's deck no longer reads");
-    return result;
-  }
+  // The flange search over the shells as they stand now: OUT's are the user's deck's (the joints
+  // add solids only), read with it above.
   std::vector<std::string> ignored;
-  const FlangeSearch search(shell_surface(user, ignored));
-  std::map<std::int64_t, std::size_t> node_index, element_index;
-  for (std::size_t n = 0; n < deck.mesh().nodes.id.size(); ++n) node_index.emplace(deck.mesh().nodes.id[n], n);
-  for (std::size_t e = 0; e < deck.mesh().solids.id.size(); ++e) element_index.emplace(deck.mesh().solids.id[e], e);
+  const FlangeSearch search(shell_surface(deck, ignored));
+  const std::unordered_set<std::int64_t> node_ids(deck.mesh().nodes.id.begin(), deck.mesh().nodes.id.end());
+  const std::unordered_set<std::int64_t> solid_ids(deck.mesh().solids.id.begin(), deck.mesh().solids.id.end());
   std::vector<std::int64_t> domains;
   for (const keyword::KeywordBlock& b : deck.blocks())
     if (b.known() && b.resolved.schema->name == "TWOSCALE_MESO_DOMAIN")
@@ -83,9 +77,9 @@ CheckResult check_assembly(const fs::path& out, const database::JointDatabase& j
     if (std::find(domains.begin(), domains.end(), r.id) == domains.end())
       result.problems.push_back(name + ": no *TWOSCALE_MESO_DOMAIN " + std::to_string(r.id) + " in " + file.string());
     for (std::int64_t id : {r.first_node, r.last_node})
-      if (!node_index.count(id)) result.problems.push_back(name + ": node " + std::to_string(id) + " of its recorded range is not in the deck");
+      if (!node_ids.count(id)) result.problems.push_back(name + ": node " + std::to_string(id) + " of its recorded range is not in the deck");
     for (std::int64_t id : {r.first_element, r.last_element})
-      if (!element_index.count(id)) result.problems.push_back(name + ": solid " + std::to_string(id) + " of its recorded range is not in the deck");
+      if (!solid_ids.count(id)) result.problems.push_back(name + ": solid " + std::to_string(id) + " of its recorded range is not in the deck");
     const auto family = database::family_from_string(r.type);
     const database::JointEntry* entry = family ? joints.find(*family, r.size) : nullptr;
     if (!entry) {
