@@ -35,21 +35,6 @@ double signed_volume(const RingMesh& m, const std::array<int, 8>& hex) {
   return tet(1, 2, 6) + tet(2, 3, 6) + tet(3, 7, 6) + tet(7, 4, 6) + tet(4, 5, 6) + tet(5, 1, 6);
 }
 
-}  // namespace
-
-namespace {
-RingMesh mesh_disc_with_gmsh(const DiscSizes& s);
-}
-
-RingMesh mesh_disc(const DiscSizes& s) {
-  try {
-    return mesh_disc_with_gmsh(s);
-  } catch (const std::string& message) {  // gmsh throws its errors as strings
-    throw std::runtime_error("gmsh: " + message);
-  }
-}
-
-namespace {
 RingMesh mesh_disc_with_gmsh(const DiscSizes& s) {
   const std::size_t n = s.radii.size();
   bool increasing = n >= (s.core ? 1u : 2u) && s.radii[0] > 0.0;
@@ -151,13 +136,12 @@ RingMesh mesh_disc_with_gmsh(const DiscSizes& s) {
 
 }  // namespace
 
-RingMesh mesh_rings(const RingSizes& s) {
-  if (!(s.hole_radius > 0.0 && s.spg_radius > s.hole_radius && s.solid_radius > s.spg_radius))
-    throw std::runtime_error("joint rings: need 0 < hole radius < SPG radius < solid radius");
-  DiscSizes disc;
-  disc.radii = {s.hole_radius, s.spg_radius, s.solid_radius};
-  disc.thickness = s.thickness, disc.spacing = s.spacing, disc.round_radius = s.spg_radius;
-  return mesh_disc(disc);
+RingMesh mesh_disc(const DiscSizes& s) {
+  try {
+    return mesh_disc_with_gmsh(s);
+  } catch (const std::string& message) {  // gmsh throws its errors as strings
+    throw std::runtime_error("gmsh: " + message);
+  }
 }
 
 }  // namespace jointgen

@@ -20,7 +20,7 @@ namespace jointgen {
 struct RingMesh {
   std::vector<std::array<double, 3>> nodes;
   std::vector<std::array<int, 8>> hexahedra;  ///< node indices in *ELEMENT_SOLID order, positive volume
-  std::vector<int> ring;                      ///< per hexahedron: which ring (see mesh_disc, mesh_rings)
+  std::vector<int> ring;                      ///< per hexahedron: which ring (see mesh_disc)
 };
 
 struct DiscSizes {
@@ -36,14 +36,5 @@ struct DiscSizes {
 /// Precondition: radii increasing, radii[0] > 0, two or more radii without a core, thickness > 0,
 /// spacing > 0. Throws std::runtime_error when gmsh fails.
 RingMesh mesh_disc(const DiscSizes& sizes);
-
-struct RingSizes {
-  double hole_radius = 0.0, spg_radius = 0.0, solid_radius = 0.0, thickness = 0.0;
-  double spacing = 0.5;  ///< target element size: radial, through the thickness, along the circle at spg_radius
-};
-
-/// A fastener's patch: ring 0 the SPG ring, ring 1 the solid ring.
-/// Precondition: 0 < hole_radius < spg_radius < solid_radius, thickness > 0, spacing > 0.
-RingMesh mesh_rings(const RingSizes& sizes);
 
 }  // namespace jointgen

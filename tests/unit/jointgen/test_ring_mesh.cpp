@@ -28,9 +28,10 @@ double hexahedron_volume(const RingMesh& m, std::size_t e) {
 // structured rings; the volume that of the polygonal annulus the nodes span (the circles are
 // chords between nodes): pi (R^2 - r^2) t sin(2 pi / n) n / (2 pi) for n elements round.
 TEST(RingMesh, StructuredHexahedraInTwoRings) {
-  RingSizes sizes;
-  sizes.hole_radius = 3.3, sizes.spg_radius = 6.5, sizes.solid_radius = 9.5, sizes.thickness = 1.0, sizes.spacing = 0.5;
-  const RingMesh m = mesh_rings(sizes);
+  DiscSizes sizes;
+  sizes.radii = {3.3, 6.5, 9.5};
+  sizes.thickness = 1.0, sizes.spacing = 0.5, sizes.round_radius = 6.5;
+  const RingMesh m = mesh_disc(sizes);
   const int inner = 6, outer = 6, through = 2, round = 4 * 20;  // lround(3.2/0.5), lround(3/0.5), 1/0.5, 4 lround(pi 6.5 / 2 / 0.5)
   EXPECT_EQ(m.hexahedra.size(), static_cast<std::size_t>((inner + outer) * through * round));
   EXPECT_EQ(m.nodes.size(), static_cast<std::size_t>((inner + outer + 1) * (through + 1) * round));
