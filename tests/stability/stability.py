@@ -98,11 +98,7 @@ def bad_shells_deck(source, target):
 def finite_csv(path):
     if not os.path.exists(path):
         return True
-    for row in csv.reader(open(path)):
-        for v in row:
-            if v.lower() in ("nan", "inf", "-inf", "+inf") or "nan" in v.lower():
-                return False
-    return True
+    return not any(v.strip().lower().lstrip("+-") in ("nan", "inf", "infinity") for row in csv.reader(open(path)) for v in row)
 
 
 def check(run_dir, rc):
