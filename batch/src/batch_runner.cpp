@@ -136,7 +136,7 @@ int usable_cores() {
 
 int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal) {
   std::vector<InputProblem> problems;
-  Study study = read_study(options.cases_file, options.resolution, problems);
+  Study study = read_study(options.cases_file, {options.resolution, options.end_time}, problems);
   ConnectionTable connections;
   DeckTemplate deck;
   if (problems.empty()) {
@@ -186,9 +186,9 @@ int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal
   int finished_here = 0;
   auto show = [&] {
     counts.running = static_cast<int>(running.size());
-    double running_seconds = 0.0;
-    for (const CaseJob* j : running) running_seconds += j->seconds();
-    progress.show(progress_text(counts, finished_here > 0 ? std::optional(finished_seconds / finished_here) : std::nullopt, running_seconds,
+    std::vector<RunningCase> running_cases;
+    for (const CaseJob* j : running) running_cases.push_back({j->seconds(), j->seconds_left()});
+    progress.show(progress_text(counts, finished_here > 0 ? std::optional(finished_seconds / finished_here) : std::nullopt, running_cases,
                                 options.jobs));
   };
   auto over = [&](CaseJob& job) {  // a case that has just ended, one way or the other

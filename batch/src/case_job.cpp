@@ -72,6 +72,41 @@ double CaseJob::seconds() const {
   return std::chrono::duration<double>(end - started_).count();
 }
 
+namespace {
+
+// The simulated time of a results folder's last glstat.csv row (its first field), if any.
+std::optional<double> last_glstat_time(const fs::path& glstat) {
+  std::ifstream in(glstat, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);  // one row is a few hundred bytes
+  in.seekg(size - tail);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.read(text.data(), tail);
+  const std::size_t end = text.find_last_of('\n');  // a row being written is not used
+  if (end == std::string::npos || end == 0) return std::nullopt;
+  const std::size_t begin = text.find_last_of('\n', end - 1);
+  if (begin == std::string::npos) return std::nullopt;
+  const std::string row = text.substr(begin + 1, end - begin - 1);
+  try {
+    return std::stod(row.substr(0, row.find(',')));
+  } catch (const std::exception&) {
+    return std::nullopt;  // the header row
+  }
+}
+
+}  // namespace
+
+std::optional<double> CaseJob::seconds_left() const {
+  if (state_ != CaseState::running || stage_ != "run" || !definition_.end_time) return std::nullopt;
+  const std::optional<double> t = last_glstat_time(folder_ / "results" / "glstat.csv");
+  if (!t) return std::nullopt;
+  const double done = std::min(1.0, *t / *definition_.end_time);
+  if (done < 0.01) return std::nullopt;
+  const double run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count();
+  return run_seconds * (1.0 - done) / done;
+}
+
 void CaseJob::start() {
   started_ = std::chrono::steady_clock::now();
   state_ = CaseState::running;
@@ -110,6 +145,7 @@ void CaseJob::start_run() {
   arguments.push_back("--quiet");
   try {
     stage_ = "run";
+    run_started_ = std::chrono::steady_clock::now();
     child_.emplace(ChildProcess::start(setup_.twoscale, arguments, {{"OMP_NUM_THREADS", std::to_string(setup_.threads)}},
                                        folder_ / "run.log"));
   } catch (const std::runtime_error& e) {

@@ -52,7 +52,7 @@ class StudyReader {
  public:
   StudyReader(fs::path file, std::vector<InputProblem>& problems) : file_(std::move(file)), problems_(problems) {}
 
-  Study read(const std::string& resolution_override) {
+  Study read(const StudyOverrides& overrides) {
     Study study;
     study.cases_file = fs::absolute(file_);
     toml::table root;
@@ -109,8 +109,9 @@ class StudyReader {
         continue;
       }
       CaseDefinition c = case_definition(*t, at);
-      c.resolution = !resolution_override.empty() ? resolution_override : resolution_of(*t, "resolution", at + ".", resolution);
-      if (!c.end_time) c.end_time = end_time;
+      c.resolution = !overrides.resolution.empty() ? overrides.resolution : resolution_of(*t, "resolution", at + ".", resolution);
+      if (overrides.end_time) c.end_time = overrides.end_time;
+      else if (!c.end_time) c.end_time = end_time;
       if (!c.speed) c.speed = speed;
       if (!c.name.empty() && !names.insert(c.name).second)
         problem(line(t->get("name"), c.line), at + ".name", "case '" + c.name + "' is named twice");
@@ -255,8 +256,8 @@ class StudyReader {
 
 }  // namespace
 
-Study read_study(const fs::path& cases_file, const std::string& resolution_override, std::vector<InputProblem>& problems) {
-  return StudyReader(cases_file, problems).read(resolution_override);
+Study read_study(const fs::path& cases_file, const StudyOverrides& overrides, std::vector<InputProblem>& problems) {
+  return StudyReader(cases_file, problems).read(overrides);
 }
 
 }  // namespace batch

@@ -81,14 +81,15 @@ if(PART STREQUAL "study")
   file(READ ${WORK}/out/weld4/joined.connections.csv realized)
   expect_match("${realized}" "\n3,weld,4,[^\n]*,realized," "jointgen's report of weld4")
   file(READ ${WORK}/out/summary.md summary)
-  # The crush displacement: 10 mm/ms times the time of glstat.csv's last row (one every 0.002 ms: t = 0.0041...).
-  expect_match("${summary}" "\\| base \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.041[0-9]* \\|" "summary.md")
+  # The crush displacement: 10 mm/ms times the time of glstat.csv's last row (the state before the
+  # run's last step, t = 0.0048...: a step is 1.3e-4 ms, the end 0.005).
+  expect_match("${summary}" "\\| base \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.048[0-9]* \\|" "summary.md")
   expect_match("${summary}" "\\| weld4 \\| finished \\|" "summary.md")
   expect_match("${summary}" "- weld4 absorbs (more|less) energy than base: ${number} against ${number} N mm \\([+-][0-9.]+ %\\)" "summary.md")
   file(READ ${WORK}/out/summary.csv summary_csv)
   expect_match("${summary_csv}" "^case,status,peak_crush_force,mean_crush_force,energy_absorbed,crush_displacement,joints_failed,wall_time,peak_force_bolt,time_of_peak_bolt,"
                "summary.csv header")
-  expect_match("${summary_csv}" "\nbase,finished,${number},${number},${number},0.041[0-9]*,[0-3],${number}," "summary.csv")
+  expect_match("${summary_csv}" "\nbase,finished,${number},${number},${number},0.048[0-9]*,[0-3],${number}," "summary.csv")
   foreach(png crush_force energy joint_forces_base joint_forces_weld4)
     expect_png(${WORK}/out/${png}.png)
   endforeach()
@@ -121,7 +122,7 @@ if(PART STREQUAL "study")
     expect_png(${WORK}/out/${png}.png)
   endforeach()
   file(READ ${WORK}/out/summary.md summary)
-  expect_match("${summary}" "\\| weld4 \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.02[0-9]* \\|" "summary.md redrawn")
+  expect_match("${summary}" "\\| weld4 \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.03[89][0-9]* \\|" "summary.md redrawn")
   run_twoscale(2 report .)  # not a batch's folder
 
 elseif(PART STREQUAL "failures")
@@ -176,7 +177,7 @@ elseif(PART STREQUAL "parameters")
   expect_match("${deck}" "\\*INCLUDE\n${WORK}/decks/lap_body.k\n" "fast's deck includes the original body")
   file(READ ${WORK}/out/summary.md summary)
   expect_match("${summary}" "- fast absorbs more energy than slow" "twice the speed")
-  expect_match("${summary}" "\\| fast \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.08[0-9]* \\|" "fast's crush displacement")
+  expect_match("${summary}" "\\| fast \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.09[6-9][0-9]* \\|" "fast's crush displacement")
 
   file(WRITE ${WORK}/cases_bad_parameter.toml "${vel_header}[[case]]\nname = \"a\"\nparameters = { velocity = 3.0 }\n")
   run_twoscale(2 batch cases_bad_parameter.toml -o bad_parameter)

@@ -77,10 +77,17 @@ TEST(ChildProcess, AProgramThatIsNotThereThrowsNamingIt) {
 }
 
 TEST(ProgressLine, CountsAndEta) {
-  EXPECT_EQ(batch::progress_text({3, 2, 1, 4}, std::nullopt, 0.0, 2), "cases: 3 done, 2 running, 1 failed, 4 to go; ETA --");
+  EXPECT_EQ(batch::progress_text({3, 2, 1, 4}, std::nullopt, {{10.0, {}}, {5.0, {}}}, 2),
+            "cases: 3 done, 2 running, 1 failed, 4 to go; ETA --");
   // 6 cases of 60 s left, 30 s of them run already, over 2 jobs: 165 s.
-  EXPECT_EQ(batch::progress_text({3, 2, 1, 4}, 60.0, 30.0, 2), "cases: 3 done, 2 running, 1 failed, 4 to go; ETA 3 min");
-  EXPECT_EQ(batch::progress_text({1, 1, 0, 0}, 20.0, 5.0, 4), "cases: 1 done, 1 running, 0 failed, 0 to go; ETA 15 s");
+  EXPECT_EQ(batch::progress_text({3, 2, 1, 4}, 60.0, {{10.0, {}}, {20.0, {}}}, 2), "cases: 3 done, 2 running, 1 failed, 4 to go; ETA 3 min");
+  EXPECT_EQ(batch::progress_text({1, 1, 0, 0}, 20.0, {{5.0, {}}}, 4), "cases: 1 done, 1 running, 0 failed, 0 to go; ETA 15 s");
+  // Before any case has finished, the running cases' own estimates: 40 s and 20 s left of cases
+  // of 60 s and 40 s, one more of their mean 50 s to go, over 2 jobs: 55 s.
+  EXPECT_EQ(batch::progress_text({0, 2, 0, 1}, std::nullopt, {{20.0, 40.0}, {20.0, 20.0}}, 2),
+            "cases: 0 done, 2 running, 0 failed, 1 to go; ETA 55 s");
+  // A running case's own estimate wins over the finished cases' mean.
+  EXPECT_EQ(batch::progress_text({1, 1, 0, 0}, 20.0, {{5.0, 300.0}}, 1), "cases: 1 done, 1 running, 0 failed, 0 to go; ETA 5 min");
   EXPECT_EQ(batch::duration_text(7200.0), "2.0 h");
 }
 

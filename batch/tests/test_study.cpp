@@ -55,7 +55,7 @@ end_time = 1.0
 speed = 12
 )");
   std::vector<batch::InputProblem> problems;
-  const batch::Study study = batch::read_study(file, "", problems);
+  const batch::Study study = batch::read_study(file, {}, problems);
   ASSERT_TRUE(problems.empty()) << all(problems);
   EXPECT_EQ(study.deck, file.parent_path() / "tube.k");
   EXPECT_EQ(study.database, file.parent_path() / "db");
@@ -81,10 +81,12 @@ speed = 12
   EXPECT_EQ(std::get<std::int64_t>(second.parameters.at("n").value), 3);
   EXPECT_EQ(std::get<std::string>(second.parameters.at("label").value), "fast");
 
-  // --resolution replaces every case's.
-  const batch::Study coarse = batch::read_study(file, "coarse", problems);
+  // --resolution and --end-time replace every case's.
+  const batch::Study coarse = batch::read_study(file, {"coarse", 0.125}, problems);
   EXPECT_EQ(coarse.cases[0].resolution, "coarse");
   EXPECT_EQ(coarse.cases[1].resolution, "coarse");
+  EXPECT_EQ(coarse.cases[0].end_time, 0.125);
+  EXPECT_EQ(coarse.cases[1].end_time, 0.125);
 }
 
 TEST(Study, DefinitionTextChangesWithEveryResolvedValue) {
@@ -106,7 +108,7 @@ TEST(Study, DefinitionTextChangesWithEveryResolvedValue) {
 TEST(Study, UnknownKeyIsReportedWithFileLineAndKey) {
   const fs::path file = study_folder("bad_key", kHeader + "speeed = 10.0\n[[case]]\nname = \"a\"\nvelocity = 3\n");
   std::vector<batch::InputProblem> problems;
-  batch::read_study(file, "", problems);
+  batch::read_study(file, {}, problems);
   ASSERT_EQ(problems.size(), 2U) << all(problems);
   EXPECT_EQ(problems[0].line, 4);
   EXPECT_EQ(problems[0].field, "speeed");
@@ -131,7 +133,7 @@ joints = { 3 = "rivet-5", x = "weld-5" }
 name = "ok"
 )");
   std::vector<batch::InputProblem> problems;
-  batch::read_study(file, "", problems);
+  batch::read_study(file, {}, problems);
   std::map<int, std::string> at;
   for (const auto& p : problems) at[p.line] += p.field + ";";
   EXPECT_EQ(at[2], "deck;");
@@ -147,7 +149,7 @@ name = "ok"
 TEST(Study, SyntaxErrorNamesItsLine) {
   const fs::path file = study_folder("syntax", kHeader + "[[case]]\nname = \"a\nresolution = \"fine\"\n");
   std::vector<batch::InputProblem> problems;
-  batch::read_study(file, "", problems);
+  batch::read_study(file, {}, problems);
   ASSERT_EQ(problems.size(), 1U);
   EXPECT_EQ(problems[0].line, 5) << problems[0].to_string();
 }
@@ -155,7 +157,7 @@ TEST(Study, SyntaxErrorNamesItsLine) {
 TEST(Study, NoCasesIsAProblem) {
   const fs::path file = study_folder("no_cases", kHeader);
   std::vector<batch::InputProblem> problems;
-  batch::read_study(file, "", problems);
+  batch::read_study(file, {}, problems);
   ASSERT_EQ(problems.size(), 1U);
   EXPECT_EQ(problems[0].field, "case");
 }

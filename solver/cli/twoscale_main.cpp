@@ -2,7 +2,7 @@
 //
 //   twoscale run DECK -o DIR [--threads N] [--end-time T] [--tssfac F] [--quiet]
 //   mpirun -np N twoscale run DECK -o DIR ...   (rank 0: the macro domain; meso domains spread over the ranks)
-//   twoscale batch CASES -o DIR [--jobs N] [--resolution coarse|medium|fine] [--force]
+//   twoscale batch CASES -o DIR [--jobs N] [--resolution coarse|medium|fine] [--end-time T] [--force]
 //   twoscale report DIR
 //
 // Exit codes of run: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
   batch_command->add_option("-j,--jobs", batch_options.jobs, "cases run at the same time (default 1)")->check(CLI::PositiveNumber);
   batch_command->add_option("--resolution", batch_options.resolution, "every case's jointgen resolution, whatever the CASES file says")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  batch_command->add_option("--end-time", batch_options.end_time, "every case's termination time (ms), whatever the CASES file says")
+      ->check(CLI::PositiveNumber);
   batch_command->add_flag("--force", batch_options.force, "run the cases that are up to date too");
   std::string report_folder;
   auto* report_command = app.add_subcommand("report", "write a batch's report again from its cases' results");

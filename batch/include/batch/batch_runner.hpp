@@ -8,6 +8,7 @@
 // running children get SIGTERM, their cases stay unfinished, and the next batch resumes them.
 
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -20,6 +21,7 @@ struct BatchOptions {
   std::filesystem::path output;      ///< DIR: one folder per case, the report, cases.json
   int jobs = 1;                      ///< cases run at the same time, >= 1
   std::string resolution;            ///< replaces every case's resolution when not empty
+  std::optional<double> end_time;    ///< replaces every case's termination time (ms) when set
   bool force = false;                ///< run the cases that are up to date too
 };
 

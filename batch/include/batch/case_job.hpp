@@ -62,6 +62,9 @@ class CaseJob {
   [[nodiscard]] const CaseDefinition& definition() const { return definition_; }
   /// Seconds since `start` (the whole case once it is over).
   [[nodiscard]] double seconds() const;
+  /// While the solver runs a case with an end time: the seconds it still needs, from the time its
+  /// glstat.csv has reached and the wall time of the run so far; nullopt before 1 % is done.
+  [[nodiscard]] std::optional<double> seconds_left() const;
   /// One paragraph: how it failed (stage, exit, jointgen's reasons) and the last lines of its log.
   [[nodiscard]] const std::string& failure() const { return failure_; }
 
@@ -79,7 +82,7 @@ class CaseJob {
   std::string stage_;  // "jointgen" or "run" while running
   std::optional<ChildProcess> child_;
   std::optional<ExitStatus> last_status_;  // of the child that ended last
-  std::chrono::steady_clock::time_point started_{}, ended_{};
+  std::chrono::steady_clock::time_point started_{}, run_started_{}, ended_{};
   std::string failure_, reason_;
 };
 

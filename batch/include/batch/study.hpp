@@ -64,12 +64,16 @@ struct Study {
   [[nodiscard]] std::string joint_name(std::int64_t id) const;
 };
 
+/// What the command line replaces in every case, whatever the CASES file says.
+struct StudyOverrides {
+  std::string resolution;         ///< every case's resolution when not empty
+  std::optional<double> end_time; ///< every case's termination time (ms) when set; > 0
+};
+
 /// Reads and checks the CASES file: TOML syntax, known keys only, types and ranges, files that
-/// exist, case names (unique, usable as folder names). `resolution_override` (when not empty)
-/// replaces every case's resolution. Appends every problem found; the Study is only meaningful
-/// when none was.
-Study read_study(const std::filesystem::path& cases_file, const std::string& resolution_override,
-                 std::vector<InputProblem>& problems);
+/// exist, case names (unique, usable as folder names), then applies `overrides`. Appends every
+/// problem found; the Study is only meaningful when none was.
+Study read_study(const std::filesystem::path& cases_file, const StudyOverrides& overrides, std::vector<InputProblem>& problems);
 
 [[nodiscard]] char axis_letter(Axis axis);
 
