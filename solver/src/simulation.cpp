@@ -38,12 +38,14 @@ File open_csv(const std::string& folder, const char* name, const char* header) {
   return f;
 }
 
-// Output at fixed intervals: due() is true once per interval crossed.
+// Output at fixed intervals: due() is true once per interval crossed, and at the run's last step
+// (`last`) unless that very time was written: a history ends with the end of the run.
 struct Schedule {
-  double interval = 0.0, next = 0.0;
-  bool due(double t) {
-    if (interval <= 0.0 || t < next - 1e-9 * interval) return false;
+  double interval = 0.0, next = 0.0, written = -std::numeric_limits<double>::infinity();
+  bool due(double t, bool last = false) {
+    if (interval <= 0.0 || (t < next - 1e-9 * interval && !(last && t > written))) return false;
     while (next <= t + 1e-9 * interval) next += interval;
+    written = t;
     return true;
   }
 };
@@ -382,6 +384,10 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
       }
     }
     const GlobalState g = system.global();
+    // The histories' time is the state's (t^n, one step behind the fields'): the last step's row
+    // would otherwise be left out.
+    const bool last = (model.end_time > 0 && system.time() >= model.end_time * (1.0 - 1e-12)) ||
+                      (model.end_cycle > 0 && system.cycle() >= model.end_cycle);
     if (initial_energy < 0.0) initial_energy = g.kinetic + g.internal;
     // An unstable integration shows as energy from nowhere: more than half again what came in.
     const double reference = initial_energy + g.external_work;  // what came in: initial energy plus work
@@ -393,7 +399,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
                        describe_controlling(system, controlling);
       break;
     }
-    if (glstat && glstat_at.due(g.time)) {
+    if (glstat && glstat_at.due(g.time, last)) {
       const double total = g.kinetic + g.internal + g.contact;
       const double ratio = reference != 0.0 ? total / reference : 1.0;
       std::fprintf(glstat.get(), "%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu\n", g.time,
@@ -412,14 +418,14 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
         std::fflush(jntforc.get());
       }
     }
-    if (bndout && bndout_at.due(g.time)) {
+    if (bndout && bndout_at.due(g.time, last)) {
       for (const Reaction& r : system.reactions())
         std::fprintf(bndout.get(), "%.9g,%s,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", g.time, r.kind.c_str(),
                      static_cast<long long>(r.set), r.force.x(), r.force.y(), r.force.z(), r.moment.x(), r.moment.y(),
                      r.moment.z());
       std::fflush(bndout.get());
     }
-    if (nodout && nodout_at.due(system.time())) {
+    if (nodout && nodout_at.due(system.time(), last)) {
       for (int n : model.output.history_nodes) {
         if (!system.holds(n)) continue;  // in a meso domain on another rank (messages.log says so)
         const auto i = static_cast<std::size_t>(n);
