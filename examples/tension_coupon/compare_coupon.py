@@ -2,7 +2,7 @@
 """Runs the single-scale and the two-scale coupon (or reads runs already made) and compares them:
 the resultant force at the right end (bndout.csv, set 2) against the elongation in one PNG, the
 largest difference of the two curves up to the peak force and up to the first broken bond (from
-5 microseconds on: the ends start at full speed and the first microseconds ring), and
+5 microseconds on: the first microseconds of the start ring), and
 where each bar separated (the mean x of the particles flagged failed in the last frame).
 
 Usage: compare_coupon.py [--twoscale BIN] [--single DIR] [--two DIR] [--run] [-o coupon_force.png]
@@ -24,8 +24,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SPEED = 20.0  # mm/ms at each end: the elongation is 2 x 20 x t
-START = 0.005  # ms: the ends start at full speed; the first microseconds ring (inertia), not compared
+SPEED = 20.0  # mm/ms at each end, reached over the first RAMP
+RAMP = 0.01  # ms
+START = 0.005  # ms: the first microseconds of the start ring (inertia), not compared
+
+
+def elongation(t):
+    """Both ends' displacement at times t: a ramp to SPEED over RAMP, then SPEED."""
+    t = np.asarray(t, dtype=float)
+    return 2.0 * np.where(t < RAMP, SPEED * t * t / (2.0 * RAMP), SPEED * (t - 0.5 * RAMP))
 
 
 def force_curve(folder):
@@ -83,10 +90,10 @@ def main():
     to_peak, to_onset = largest_difference(peak_time), largest_difference(onset)
     places = separation_place(args.single), separation_place(args.two)
     figure, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
-    ax.plot(2 * SPEED * ts, fs / 1000.0, label="single scale (solids and MC-SPG)")
-    ax.plot(2 * SPEED * tt, ft / 1000.0, "--", label="two scale (shells, meso solids and MC-SPG)")
+    ax.plot(elongation(ts), fs / 1000.0, label="single scale (solids and MC-SPG)")
+    ax.plot(elongation(tt), ft / 1000.0, "--", label="two scale (shells, meso solids and MC-SPG)")
     if np.isfinite(onset):
-        ax.axvline(2 * SPEED * onset, color="0.6", linewidth=0.8, label=f"first broken bond, t = {onset:.3f} ms")
+        ax.axvline(elongation(onset), color="0.6", linewidth=0.8, label=f"first broken bond, t = {onset:.3f} ms")
     ax.set_xlabel("elongation [mm]")
     ax.set_ylabel("resultant force at the pulled end [kN]")
     ax.set_title("tension coupon: single-scale and two-scale models")

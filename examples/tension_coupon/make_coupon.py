@@ -102,7 +102,10 @@ def deck(h, perturb=0.0, two_scale=False):
                 "*TWOSCALE_COUPLING_SHELL", f"{1:10d}{1:10d}{3:10d}{0:10d}{0.0:10.4g}{1:10d}{1:10d}"]
     out += ["*BOUNDARY_PRESCRIBED_MOTION_SET", f"{1:10d}{1:10d}{0:10d}{1:10d}{-1.0:10.4g}",
             "*BOUNDARY_PRESCRIBED_MOTION_SET", f"{2:10d}{1:10d}{0:10d}{1:10d}{1.0:10.4g}",
-            "*DEFINE_CURVE", f"{1:10d}", f"{0.0:20.6g}{20.0:20.6g}", f"{1.0:20.6g}{20.0:20.6g}", "*END"]
+            # 20 mm/ms at each end, reached over the first 0.01 ms: a sudden start from rest costs
+            # an O(dt) energy error that the still small external work does not dilute.
+            "*DEFINE_CURVE", f"{1:10d}", f"{0.0:20.6g}{0.0:20.6g}", f"{0.01:20.6g}{20.0:20.6g}", f"{1.0:20.6g}{20.0:20.6g}",
+            "*END"]
     return "\n".join(out) + "\n"
 
 

@@ -13720,6 +13720,7 @@ $     IDAM        FS   STRETCH       ITB
          2         1         0         1         1
 *DEFINE_CURVE
          1
-                   0                  20
+                   0                   0
+                0.01                  20
                    1                  20
 *END

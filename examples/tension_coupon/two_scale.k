@@ -7184,6 +7184,7 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
          2         1         0         1         1
 *DEFINE_CURVE
          1
-                   0                  20
+                   0                   0
+                0.01                  20
                    1                  20
 *END
