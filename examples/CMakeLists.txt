@@ -82,3 +82,11 @@ add_test(NAME example_crash_tube_start
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/crash_tube -DOUT=${CMAKE_CURRENT_BINARY_DIR}/crash_tube_start
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_tube/check_start.cmake)
 set_tests_properties(example_crash_tube_start PROPERTIES LABELS fast)
+
+# The demo's study (scripts/demo): cases I and II as cases.toml has them (0.3 ms, coarse), checked for the
+# paper's findings (check_study.py). About 12 minutes on two cores: label slow.
+add_test(NAME example_crash_tube_study
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DTWOSCALE=$<TARGET_FILE:twoscale>
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/crash_tube -DOUT=${CMAKE_CURRENT_BINARY_DIR}/crash_tube_study
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/crash_tube/run_study.cmake)
+set_tests_properties(example_crash_tube_study PROPERTIES LABELS slow TIMEOUT 3600)

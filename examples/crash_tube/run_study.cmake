@@ -1,0 +1,14 @@
+# The crash-tube study as the demo runs it (cmake -P; PYTHON, TWOSCALE, SOURCE (this folder), OUT):
+# both cases through `twoscale batch` at coarse resolution, two jobs, then
+# check_study.py checks the paper's findings and the report.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TWOSCALE} batch ${SOURCE}/cases.toml -o ${OUT} --jobs 2
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "twoscale batch of the crash tube: exit ${rc}\n${out}${err}")
+endif()
+execute_process(COMMAND ${PYTHON} ${SOURCE}/check_study.py ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the crash-tube study does not show the paper's findings")
+endif()
