@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The numerical stability stress suite: runs every example at TSSFAC 0.5, 0.7 and 0.9, the
-single joint with its particles moved by 10 % of their spacing, and the single joint in badly
-shaped shells (aspect ratio 10 and warped, next to the joint), then checks each run:
+"""The numerical stability stress suite: runs every example at TSSFAC 0.5, 0.7 and 0.9, both
+crash-tube cases at 1.5 times the study's end time (examples/crash_tube/cases.toml), the single
+joint with its particles moved by 10 % of their spacing, and the single joint in badly shaped
+shells (aspect ratio 10 and warped, next to the joint), then checks each run:
 
   - it ends normally (exit 0) or stops with a numerical failure (exit 3) whose diagnosis in
     messages.log names what failed; any other exit fails the scenario;
@@ -23,6 +24,7 @@ import re
 import subprocess
 import sys
 import time
+import tomllib
 
 TSSFACS = (0.5, 0.7, 0.9)
 
@@ -95,6 +97,20 @@ def bad_shells_deck(source, target):
     open(target, "w").write("\n".join(out))
 
 
+def crash_tube_deck(jointgen, tube, folder, case):
+    """The crash tube with its joints realised (coarse): case I as joints.csv has them, case II with
+    joints 3 and 3' (ids 3 and 8) flow-drill screws, as cases.toml swaps them."""
+    rows = open(os.path.join(tube, "joints.csv")).read().split("\n")
+    if case == "II":
+        rows = [r.replace(",bolt,", ",screw,") if r.split(",")[0] in ("3", "8") else r for r in rows]
+    connections = os.path.join(folder, f"joints_case_{case}.csv")
+    open(connections, "w").write("\n".join(rows))
+    deck = os.path.join(folder, f"case_{case}.k")
+    subprocess.run([jointgen, "import", os.path.join(tube, "tube.k"), connections, "--resolution", "coarse", "-o", deck], check=True,
+                   stdout=subprocess.DEVNULL)
+    return deck
+
+
 def finite_csv(path):
     if not os.path.exists(path):
         return True
@@ -128,6 +144,15 @@ def check(run_dir, rc):
     return ok, worst, end, int(final), note
 
 
+def make_single_joint(args, joint_dir, deck, shells, perturb):
+    """The single joint's bolt in `shells` (coarse), its particles moved by `perturb` of the spacing."""
+    subprocess.run([args.jointgen, "add-bolt", shells, "--at", "45,15,0.5", "--type", "M6", "--resolution", "coarse", "-o", deck],
+                   check=True, stdout=subprocess.DEVNULL)
+    if perturb:
+        stem = os.path.splitext(os.path.basename(deck))[0]
+        perturb_particles(os.path.join(joint_dir, f"{stem}.joints", "joint_1.k"), perturb)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--twoscale", required=True)
@@ -143,33 +168,44 @@ def main():
     joint_dir = os.path.join(args.out, "single_joint")
     os.makedirs(joint_dir, exist_ok=True)
     shells = os.path.join(ex, "single_joint", "single_joint_shells.k")
+    tube = os.path.join(ex, "crash_tube")
+    tube_dir = os.path.join(args.out, "crash_tube")
+    os.makedirs(tube_dir, exist_ok=True)
+    tube_end = tomllib.load(open(os.path.join(tube, "cases.toml"), "rb"))["end_time"]
+    # (name, TSSFAC, deck, what makes the deck or None, end time or None: the deck's)
+    add_bolt = lambda deck, shells, perturb: lambda: make_single_joint(args, joint_dir, deck, shells, perturb)  # noqa: E731
+    tube_case = lambda case: lambda: crash_tube_deck(args.jointgen, tube, tube_dir, case)  # noqa: E731
     scenarios = []
     for t in TSSFACS:
-        scenarios.append((f"square tube", t, os.path.join(ex, "square_tube", "tube.k"), None))
-        scenarios.append((f"tension coupon, single scale", t, os.path.join(ex, "tension_coupon", "single_scale.k"), None))
-        scenarios.append((f"tension coupon, two scales", t, os.path.join(ex, "tension_coupon", "two_scale.k"), None))
-        scenarios.append((f"single joint", t, os.path.join(joint_dir, "single_joint.k"), ("add-bolt", shells, None)))
-    scenarios.append(("single joint, particles moved 10 %", 0.9, os.path.join(joint_dir, "perturbed.k"), ("add-bolt", shells, 0.1)))
-    scenarios.append(("single joint in bad shells (aspect 10, warped)", 0.9, os.path.join(joint_dir, "bad_shells.k"),
-                      ("add-bolt", os.path.join(joint_dir, "bad_shells_shells.k"), None)))
-    bad_shells_deck(args.source, os.path.join(joint_dir, "bad_shells_shells.k"))
+        scenarios.append(("square tube", t, os.path.join(ex, "square_tube", "tube.k"), None, None))
+        scenarios.append(("tension coupon, single scale", t, os.path.join(ex, "tension_coupon", "single_scale.k"), None, None))
+        scenarios.append(("tension coupon, two scales", t, os.path.join(ex, "tension_coupon", "two_scale.k"), None, None))
+        single = os.path.join(joint_dir, "single_joint.k")
+        scenarios.append(("single joint", t, single, add_bolt(single, shells, None), None))
+        if t < 0.9:  # at 0.9, below: the same run, longer
+            scenarios.append(("crash tube, case I", t, os.path.join(tube_dir, "case_I.k"), tube_case("I"), tube_end))
+    for case in ("I", "II"):
+        scenarios.append((f"crash tube, case {case}, 1.5 x its end time", 0.9, os.path.join(tube_dir, f"case_{case}.k"),
+                          tube_case(case), 1.5 * tube_end))
+    perturbed, bad = os.path.join(joint_dir, "perturbed.k"), os.path.join(joint_dir, "bad_shells.k")
+    scenarios.append(("single joint, particles moved 10 %", 0.9, perturbed, add_bolt(perturbed, shells, 0.1), None))
+    bad_shells = os.path.join(joint_dir, "bad_shells_shells.k")
+    scenarios.append(("single joint in bad shells (aspect 10, warped)", 0.9, bad, add_bolt(bad, bad_shells, None), None))
+    bad_shells_deck(args.source, bad_shells)
     made = set()
     table = ["| scenario | TSSFAC | exit | reached (ms) | worst energy error | broken bonds | wall | verdict |",
              "|---|---|---|---|---|---|---|---|"]
     failures = 0
-    for name, tssfac, deck, joint in scenarios:
+    for name, tssfac, deck, make, end_time in scenarios:
         if args.only and not any(s in name for s in args.only):
             continue
-        if joint and deck not in made:
-            subprocess.run([args.jointgen, joint[0], joint[1], "--at", "45,15,0.5", "--type", "M6", "--resolution", "coarse", "-o", deck],
-                           check=True, stdout=subprocess.DEVNULL)
-            if joint[2]:
-                stem = os.path.splitext(os.path.basename(deck))[0]
-                perturb_particles(os.path.join(joint_dir, f"{stem}.joints", "joint_1.k"), joint[2])
+        if make and deck not in made:
+            make()
             made.add(deck)
         run_dir = os.path.join(args.out, re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_") + f"_tssfac_{tssfac}")
         start = time.time()
-        rc = subprocess.run([args.twoscale, "run", deck, "-o", run_dir, "--tssfac", str(tssfac), "--quiet"],
+        until = ["--end-time", str(end_time)] if end_time else []
+        rc = subprocess.run([args.twoscale, "run", deck, "-o", run_dir, "--tssfac", str(tssfac), "--quiet"] + until,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
         wall = time.time() - start
         ok, worst, end, broken, note = check(run_dir, rc)
