@@ -171,17 +171,21 @@ struct SqueezeResult {
   std::size_t broken_bonds = 0, failed_particles = 0;
   double largest_plastic_strain = 0.0, energy_ratio = 0.0, worst_energy_ratio = 1.0;
   std::vector<Vec3> positions;  // of every node at the end
+  std::vector<int> lost_bonds;  // per particle: bonds at the start less those at the end
+  std::vector<double> initial_z;  // per particle
+  std::vector<bool> upper;      // per particle: in the upper part
 };
 
 // A 4 x 4 x 8 mm particle block (1 mm spacing, steel with a 200 MPa yield, FS `fs`), its end
 // layers z = 0 and z = 8 driven along z at `speed` towards each other (`sign` = -1) or apart
 // (+1) for 0.25 ms (12.5 % of its length at 2 mm/ms), free in x and y everywhere (frictionless
-// platens), so that squeezing is a uniform uniaxial compression. With `upper_fs` > 0 the upper
-// half (z > 4) is a second SPG part of that FS, sharing the mid-plane's nodes with the first.
-SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double upper_fs = 0.0, double end = 0.25) {
+// platens), so that squeezing is a uniform uniaxial compression. With `upper_fs` > 0 the element
+// layers from `upper_from` up (z > upper_from) are a second SPG part of that FS, sharing the
+// nodes of the plane between with the first.
+SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double upper_fs = 0.0, double end = 0.25, int upper_from = 4) {
   const Block block{4, 4, 8, 1.0};
   std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" +
-                  block.mesh([&](int, int, int k) { return upper_fs > 0.0 && k >= 4 ? 2 : 1; });
+                  block.mesh([&](int, int, int k) { return upper_fs > 0.0 && k >= upper_from ? 2 : 1; });
   d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, fs) + steel(1, 200.0, 2000.0);
   if (upper_fs > 0.0) d += part(2, 2, 1) + spg_section(2, 1.5, 0, 15, upper_fs);
   std::string bottom, top;
@@ -201,6 +205,13 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double 
   const Model model = build(d);
   Domain domain(model);
   SqueezeResult r;
+  const SpgParticles& at_start = domain.particles();
+  const int lower_part = at_start.part(0);  // node 1 is at z = 0
+  for (std::size_t p = 0; p < at_start.size(); ++p) {
+    r.lost_bonds.push_back(at_start.intact_bonds(p));
+    r.initial_z.push_back(model.position[static_cast<std::size_t>(at_start.nodes()[p])].z());
+    r.upper.push_back(at_start.part(p) != lower_part);
+  }
   while (domain.time() < end - 1e-12) {
     const auto failure = domain.step(std::min(domain.stable_time_step(), end - domain.time()));
     if (failure) ADD_FAILURE() << failure->message;
@@ -214,7 +225,10 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double 
   const SpgParticles& particles = domain.particles();
   r.broken_bonds = particles.broken_bonds();
   r.failed_particles = particles.n_failed();
-  for (std::size_t p = 0; p < particles.size(); ++p) r.largest_plastic_strain = std::max(r.largest_plastic_strain, particles.point(p).plastic_strain);
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    r.largest_plastic_strain = std::max(r.largest_plastic_strain, particles.point(p).plastic_strain);
+    r.lost_bonds[p] -= particles.intact_bonds(p);
+  }
   r.positions.assign(domain.positions().begin(), domain.positions().end());
   return r;
 }
@@ -245,6 +259,29 @@ TEST(SpgRun, TwoSpgPartsSharingNodesActAsOneBody) {
   double worst = 0.0;
   for (std::size_t n = 0; n < one.positions.size(); ++n) worst = std::max(worst, (one.positions[n] - two.positions[n]).norm());
   EXPECT_LT(worst, 1e-12 * 8.0);  // the block's length
+}
+
+// A pair across two SPG parts breaks at the smaller of their FS. Pulled apart, the block breaks
+// between its last two layers (z = 7 and 8, next to the driven end). With the top element layer a
+// second part, its particles (z = 8) are that part's and the pairs between z = 7 and 8 cross the
+// parts: at FS 10 in both nothing breaks by 0.1 ms; with the top part at FS 0.01 the crossing
+// pairs break, and only they (the lower part's own pairs keep their FS 10).
+TEST(SpgRun, APairAcrossTwoPartsBreaksAtTheSmallerFs) {
+  const SqueezeResult strong = squeeze(1.0, 10.0, 2.0, 10.0, 0.1, 7), weak_top = squeeze(1.0, 10.0, 2.0, 0.01, 0.1, 7);
+  EXPECT_EQ(strong.broken_bonds, 0u);
+  ASSERT_GT(weak_top.broken_bonds, 0u);
+  EXPECT_LT(weak_top.largest_plastic_strain, 1.0);  // far below the lower part's FS
+  int crossing = 0;
+  for (std::size_t p = 0; p < weak_top.upper.size(); ++p) {
+    const bool top = weak_top.upper[p];
+    EXPECT_EQ(top, weak_top.initial_z[p] > 7.5) << "particle at z = " << weak_top.initial_z[p];
+    if (!top && weak_top.initial_z[p] < 6.5) {
+      EXPECT_EQ(weak_top.lost_bonds[p], 0) << "lower-part particle at z = " << weak_top.initial_z[p] << " lost a bond inside its part";
+    }
+    if (!top && weak_top.initial_z[p] > 6.5) crossing += weak_top.lost_bonds[p];
+  }
+  // Each broken pair joins a z = 7 particle of the lower part and a z = 8 particle of the top one.
+  EXPECT_EQ(static_cast<std::size_t>(crossing), weak_top.broken_bonds);
 }
 
 // A 4 x 4 x 4 mm particle block whose top layer is attached to a rigid plate (one *MAT_RIGID
