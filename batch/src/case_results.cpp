@@ -82,6 +82,10 @@ CaseResults read_case_results(const fs::path& case_folder, const Study& study) {
     const auto& last = glstat->rows().back();
     r.energy_absorbed = CsvTable::number(last, glstat->column("external_work"));
     r.energy_time = CsvTable::number(last, glstat->column("time"));
+    const auto& rows = glstat->rows();
+    for (std::size_t k = rows.size() / 2; k < rows.size(); ++k)
+      if (const std::optional<double> ratio = CsvTable::number(rows[k], glstat->column("energy_ratio")))
+        r.energy_error = std::max(r.energy_error.value_or(0.0), std::fabs(*ratio - 1.0));
   }
   if (study.crush_set) {
     if (const std::optional<CsvTable> bndout = CsvTable::read(results / "bndout.csv")) {

@@ -143,9 +143,15 @@ std::string summary_md(const Study& study, const std::vector<CaseRow>& rows) {
       else if (!e) s += fmt::format("- {}: no comparison ({})\n", name, r.results.status);
       else if (std::fabs(*e0) < kNoEnergy)  // round-off of a run that has not started to crush
         s += fmt::format("- {}: no comparison ({} has absorbed no energy yet: {:.3g} N mm)\n", name, base, *e0);
-      else
-        s += fmt::format("- {} absorbs {} energy than {}: {:.4g} against {:.4g} N mm ({:+.1f} %)\n", name, *e >= *e0 ? "more" : "less", base,
-                         *e, *e0, 100.0 * (*e - *e0) / std::fabs(*e0));
+      else {
+        // A difference smaller than the two runs' energy accounting errors is not one.
+        const double relative = (*e - *e0) / std::fabs(*e0);
+        const double noise = first.results.energy_error.value_or(0.0) + r.results.energy_error.value_or(0.0);
+        s += fmt::format("- {} absorbs {} energy than {}: {:.4g} against {:.4g} N mm ({:+.2g} %){}\n", name, *e >= *e0 ? "more" : "less", base,
+                         *e, *e0, 100.0 * relative,
+                         std::fabs(relative) < noise ? fmt::format(", within the runs' energy balance errors ({:.2g} %): no difference", 100.0 * noise)
+                                                     : "");
+      }
     }
   }
   std::string unfinished;

@@ -122,8 +122,8 @@ TEST(CaseResults, CrushForceEnergyAndMeanForceFromTheHistories) {
   const fs::path folder = work_file("case_results");
   fs::remove_all(folder);
   fs::create_directories(folder / "results");
-  std::ofstream(folder / "results" / "glstat.csv") << "time,dt,kinetic,internal,hourglass,contact,external_work,total\n"
-                                                      "0,1e-4,0,0,0,0,0,0\n0.25,1e-4,1,2,0,0,40,3\n0.5,1e-4,1,2,0,0,100,3\n";
+  std::ofstream(folder / "results" / "glstat.csv") << "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio\n"
+                                                      "0,1e-4,0,0,0,0,0,0,0.5\n0.25,1e-4,1,2,0,0,40,3,0.99\n0.5,1e-4,1,2,0,0,100,3,1.002\n";
   // Set 2 pushes the model in -z (the crusher moving down): the crush force is +fz's opposite.
   std::ofstream(folder / "results" / "bndout.csv") << "time,kind,set,fx,fy,fz,mx,my,mz\n"
                                                       "0.25,prescribed,2,0,0,-300,0,0,0\n0.25,prescribed,5,0,0,-900,0,0,0\n"
@@ -140,6 +140,7 @@ TEST(CaseResults, CrushForceEnergyAndMeanForceFromTheHistories) {
   EXPECT_EQ(r.peak_crush_force, 300.0);  // set 5 and the SPC rows are not the crush
   EXPECT_EQ(r.energy_absorbed, 100.0);
   EXPECT_EQ(r.energy_time, 0.5);
+  EXPECT_NEAR(*r.energy_error, 0.01, 1e-12);  // the last half of the rows: the start's 0.5 left out
   EXPECT_EQ(r.crush_displacement(c), 5.0);  // 10 mm/ms for 0.5 ms
   EXPECT_EQ(r.mean_crush_force(c), 20.0);   // 100 N mm over 5 mm
   EXPECT_EQ(r.wall_seconds, 12.5);

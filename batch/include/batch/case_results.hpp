@@ -32,6 +32,9 @@ struct CaseResults {
   std::optional<double> peak_crush_force;  ///< N: the largest crush force (minus the reaction's component)
   std::optional<double> energy_absorbed;   ///< N mm: external work in glstat.csv's last row
   std::optional<double> energy_time;       ///< ms: the time of that row
+  /// The run's energy accounting error, relative: the largest |energy_ratio - 1| over the last
+  /// half of glstat.csv's rows (the first rows of a start are ratios of small numbers).
+  std::optional<double> energy_error;
   std::optional<double> wall_seconds;      ///< the case's wall time (jointgen and run), measured by the batch
   std::vector<JointPeak> joints;           ///< by joint id
 
