@@ -12,6 +12,7 @@
 #include "batch/csv_table.hpp"
 #include "batch/input_hash.hpp"
 #include "batch/progress_line.hpp"
+#include "batch/study_report.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,6 +28,16 @@ std::string read_text(const fs::path& file) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A finished case in `folder`: its glstat.csv rows (after the header) and a normal termination.
+void finished_case(const fs::path& folder, const std::string& glstat_rows) {
+  fs::remove_all(folder);
+  fs::create_directories(folder / "results");
+  std::ofstream(folder / "results" / "glstat.csv") << "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio\n"
+                                                   << glstat_rows;
+  std::ofstream(folder / "results" / "messages.log") << "model ...\nnormal termination\n  cycles 10\n";
+  std::ofstream(folder / "outcome.json") << R"({"status": "finished", "stage": "run", "wall_seconds": 12.5, "reason": ""})";
 }
 
 }  // namespace
@@ -120,16 +131,11 @@ TEST(JointPeaks, PeakOfTheMagnitudeAndFailureBelowTenPercentAtTheEnd) {
 
 TEST(CaseResults, CrushForceEnergyAndMeanForceFromTheHistories) {
   const fs::path folder = work_file("case_results");
-  fs::remove_all(folder);
-  fs::create_directories(folder / "results");
-  std::ofstream(folder / "results" / "glstat.csv") << "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio\n"
-                                                      "0,1e-4,0,0,0,0,0,0,0.5\n0.25,1e-4,1,2,0,0,40,3,0.99\n0.5,1e-4,1,2,0,0,100,3,1.002\n";
+  finished_case(folder, "0,1e-4,0,0,0,0,0,0,0.5\n0.25,1e-4,1,2,0,0,40,3,0.99\n0.5,1e-4,1,2,0,0,100,3,1.002\n");
   // Set 2 pushes the model in -z (the crusher moving down): the crush force is +fz's opposite.
   std::ofstream(folder / "results" / "bndout.csv") << "time,kind,set,fx,fy,fz,mx,my,mz\n"
                                                       "0.25,prescribed,2,0,0,-300,0,0,0\n0.25,prescribed,5,0,0,-900,0,0,0\n"
                                                       "0.25,spc,0,0,0,-800,0,0,0\n0.5,prescribed,2,0,0,-250,0,0,0\n";
-  std::ofstream(folder / "results" / "messages.log") << "model ...\nnormal termination\n  cycles 10\n";
-  std::ofstream(folder / "outcome.json") << R"({"status": "finished", "stage": "run", "wall_seconds": 12.5, "reason": ""})";
   batch::Study study;
   study.crush_set = 2;
   study.crush_direction = batch::Axis::z;
@@ -153,4 +159,27 @@ TEST(CaseResults, CrushForceEnergyAndMeanForceFromTheHistories) {
   fs::remove(folder / "outcome.json");
   fs::remove_all(folder / "results");
   EXPECT_EQ(batch::read_case_results(folder, study).status, "not run");
+}
+
+// summary.md compares each case's energy with the first's, and calls a difference within the two
+// runs' energy balance errors none: 100.05 against 100 N mm (0.05 %) with errors of 0.1 % each.
+TEST(StudyReport, EnergyDifferenceWithinTheBalanceErrorsIsNone) {
+  const fs::path folder = work_file("study_report");
+  batch::Study study;
+  for (const char* name : {"a", "b", "c"}) {
+    batch::CaseDefinition c;
+    c.name = name;
+    study.cases.push_back(c);
+  }
+  finished_case(folder / "a", "0,1e-4,0,0,0,0,0,0,1\n0.5,1e-4,1,2,0,0,100,3,0.999\n");
+  finished_case(folder / "b", "0,1e-4,0,0,0,0,0,0,1\n0.5,1e-4,1,2,0,0,100.05,3,1.001\n");
+  finished_case(folder / "c", "0,1e-4,0,0,0,0,0,0,1\n0.5,1e-4,1,2,0,0,110,3,1.001\n");
+  const batch::ReportOutcome outcome = batch::write_report(study, folder);
+  EXPECT_TRUE(outcome.table_problem.empty()) << outcome.table_problem;  // the plots need cases.json: not this test's
+  const std::string summary = read_text(folder / "summary.md");
+  EXPECT_NE(summary.find("- b absorbs more energy than a: 100 against 100 N mm (+0.05 %), within the runs' energy balance errors "
+                         "(0.2 %): no difference\n"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("- c absorbs more energy than a: 110 against 100 N mm (+10 %)\n"), std::string::npos) << summary;
 }
