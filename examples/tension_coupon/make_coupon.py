@@ -3,7 +3,7 @@
 
 24 x 8 x 4 mm steel coupon (density 7.85e-3 g/mm^3, E = 210 GPa, yield 1 GPa, Et = 1 GPa),
 pulled at 20 mm/ms at both ends. The centre 8 mm are MC-SPG particles (FS = 0.5), the rest
-one-point hexahedra; both share the nodes of one 0.5 mm mesh. The width narrows by 0.5 % towards
+one-point hexahedra; both share the nodes of one 0.5 mm mesh. The width narrows by 1 % towards
 the middle of the SPG zone, the neck's trigger. Units: mm, ms, g, N, MPa.
 
 Two-scale: the same solid and SPG mesh for the centre 12 mm only, a meso domain
@@ -23,7 +23,7 @@ LENGTH, WIDTH, THICKNESS, SPG_LENGTH = 24.0, 8.0, 4.0, 8.0
 # The neck's trigger: the width reduced by this fraction at x = 0, smoothly (cos^2) to nothing at
 # the SPG zone's ends. A perfect bar localises wherever round-off or a discretisation boundary
 # weakens it first; a tension test's gauge section is where a coupon is meant to neck.
-TRIGGER = 0.005
+TRIGGER = 0.01
 MESO_LENGTH, SHELL_SIZE = 12.0, 1.0  # two-scale: the meso model's length, the shells' element size
 
 
