@@ -12,8 +12,8 @@ the same level).
     level, the reference, with "auto" only.
 
 Errors, all relative to the reference: peak force; the force curve's L2 error over the pulled
-displacement, sqrt(int (F - F_ref)^2 du / int F_ref^2 du) up to the shorter run's end; failure
-displacement (where the force first falls below 10 % of its peak after the peak). Force: the
+displacement, sqrt(int (F - F_ref)^2 du / int F_ref^2 du) over the first 90 % of the earlier
+failure displacement of the two; failure displacement (where the force first falls below 10 % of its peak after the peak). Force: the
 coupon's right end (bndout.csv, set 2, fx), the joint's force (jntforc.csv, joint 1, -fx).
 Displacement: the prescribed motion's (a ramp over 0.01 ms to full speed: 40 mm/ms of elongation
 for the coupon, 20 mm/ms between the single joint's two edges).
@@ -31,6 +31,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -57,9 +58,13 @@ def failure_displacement(u, f):
 
 
 def curve_errors(u, f, u_ref, f_ref):
-    """Relative peak force error and L2 force-curve error of (u, f) against (u_ref, f_ref)."""
+    """Relative peak force error and L2 force-curve error of (u, f) against (u_ref, f_ref), the
+    latter over the first 90 % of the earlier failure displacement of the two (how far apart they
+    fail is that displacement's error; the drop and the ringing after it are not a measure of the
+    load path) or up to the shorter run's end."""
     peak = abs(f.max() - f_ref.max()) / f_ref.max()
-    end = min(u[-1], u_ref[-1])
+    failures = [d for d in (failure_displacement(u, f), failure_displacement(u_ref, f_ref)) if d is not None]
+    end = min(u[-1], u_ref[-1], 0.9 * min(failures) if failures else math.inf)
     grid = np.linspace(0.0, end, 2001)
     a, b = np.interp(grid, u, f), np.interp(grid, u_ref, f_ref)
     l2 = math.sqrt(np.trapz((a - b) ** 2, grid) / np.trapz(b ** 2, grid))
@@ -75,13 +80,18 @@ def relative(value, reference):
 def self_test():
     """The measures on curves whose answers are known in closed form."""
     u = np.linspace(0.0, 1.0, 501)
-    ref = np.sin(math.pi * u)
+    ref = u.copy()  # rising to the end: no failure, the whole curve compared
     peak, l2 = curve_errors(u, 1.1 * ref, u, ref)
     assert abs(peak - 0.1) < 1e-9 and abs(l2 - 0.1) < 1e-6, (peak, l2)  # a 10 % scaled curve: 10 % both
-    # A shifted sine: L2 error^2 = 2 (1 - cos(pi s)) (the two norms are equal); here s = 0.01.
-    shifted = np.sin(math.pi * (u - 0.01))
-    _, l2 = curve_errors(u, shifted, u, ref)
-    assert abs(l2 - math.sqrt(2.0 * (1.0 - math.cos(0.01 * math.pi)))) < 1e-3, l2
+    # Shifted down by s: L2 error^2 = s^2 / int u^2 du = 3 s^2; here s = 0.01.
+    _, l2 = curve_errors(u, ref - 0.01, u, ref)
+    assert abs(l2 - math.sqrt(3.0) * 0.01) < 1e-5, l2
+    # Only over the first 90 % of the earlier failure (this tent fails at u = 0.95): a curve equal
+    # to the reference until u = 0.86, different after, has no error.
+    tent = np.where(u < 0.5, 2.0 * u, 2.0 * (1.0 - u))
+    later = np.where(u < 0.86, tent, 0.5)
+    _, l2 = curve_errors(u, later, u, tent)
+    assert l2 < 1e-12, l2
     # A force that rises to 1 at u = 0.5 and falls linearly to 0 at u = 1: below 0.1 past u = 0.95
     # (the grid's first point there, 0.95 itself, lands a rounding error below).
     tri = np.where(u < 0.5, 2.0 * u, 2.0 * (1.0 - u))
@@ -119,8 +129,8 @@ def counts(results):
     """Particles and hexahedra of the meso model, from messages.log."""
     log = open(os.path.join(results, "messages.log")).read()
     particles = sum(int(line.split("SPG particles ")[1].split()[0]) for line in log.splitlines() if "SPG particles " in line)
-    solids = int(log.split("solids ")[1].split(",")[0]) if "solids " in log else 0
-    return particles, solids
+    model = re.search(r"nodes \d+, shells \d+, solids (\d+),", log)
+    return particles, int(model.group(1)) if model else 0
 
 
 class Study:
@@ -248,7 +258,8 @@ def write_outputs(runs, out):
             ax.loglog([r["wall"] for r in pts], [r["l2_error"] for r in pts], style,
                       label=f"{'tension coupon' if model == 'coupon' else 'single joint'}, subcycling {sub}")
             for r in pts:
-                ax.annotate(r["level"], (r["wall"], r["l2_error"]), textcoords="offset points", xytext=(4, 4), fontsize=8)
+                ax.annotate(r["level"], (r["wall"], r["l2_error"]), textcoords="offset points", fontsize=8,
+                            xytext=(4, 4) if sub == "auto" else (4, -10))
     singles = [r for r in runs if r["kind"] == "single-scale" and (r.get("l2_error") or 0) > 0]
     if singles:
         ax.loglog([r["wall"] for r in singles], [r["l2_error"] for r in singles], "^:", label="tension coupon, single scale")
