@@ -80,7 +80,7 @@ class StudyReader {
       if (!fs::is_directory(study.database, ec))
         problem(line(root.get("database"), 1), "database", "folder " + study.database.string() + " does not exist");
     }
-    const std::string resolution = resolution_of(root, "resolution", "", "coarse");
+    const std::string resolution = resolution_of(root, "resolution", "", "medium");  // jointgen's default
     const std::optional<double> end_time = positive(root, "end_time", "");
     const std::optional<double> speed = positive(root, "speed", "");
     if (const toml::node* n = root.get("crush_set")) {

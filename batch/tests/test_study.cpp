@@ -89,6 +89,16 @@ speed = 12
   EXPECT_EQ(coarse.cases[1].end_time, 0.125);
 }
 
+// Without a resolution anywhere, a case takes jointgen's default, medium (docs/performance.md
+// says why: the run-time-against-error study).
+TEST(Study, TheDefaultResolutionIsJointgensMedium) {
+  const fs::path file = study_folder("default_resolution", kHeader + "[[case]]\nname = \"a\"\n");
+  std::vector<batch::InputProblem> problems;
+  const batch::Study study = batch::read_study(file, {}, problems);
+  ASSERT_TRUE(problems.empty()) << all(problems);
+  EXPECT_EQ(study.cases.at(0).resolution, "medium");
+}
+
 TEST(Study, DefinitionTextChangesWithEveryResolvedValue) {
   batch::CaseDefinition c;
   c.name = "a";
