@@ -151,7 +151,7 @@ class Study:
             open(path, "w").write(text)
             return path
         path = os.path.join(folder, f"joint_{level}.k")
-        if not os.path.exists(path):
+        if self.args.force or not os.path.exists(path):  # the database may have changed
             subprocess.run([self.args.jointgen, "add-bolt", os.path.join(self.examples, "single_joint", "single_joint_shells.k"),
                             "--at", "45,15,0.5", "--type", "M6", "--resolution", level, "-o", path],
                            check=True, stdout=subprocess.DEVNULL)
