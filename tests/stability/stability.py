@@ -98,16 +98,21 @@ def bad_shells_deck(source, target):
 
 
 def crash_tube_deck(jointgen, tube, folder, case):
-    """The crash tube with its joints realised (coarse): case I as joints.csv has them, case II with
-    joints 3 and 3' (ids 3 and 8) flow-drill screws, as cases.toml swaps them."""
-    rows = open(os.path.join(tube, "joints.csv")).read().split("\n")
-    if case == "II":
-        rows = [r.replace(",bolt,", ",screw,") if r.split(",")[0] in ("3", "8") else r for r in rows]
-    connections = os.path.join(folder, f"joints_case_{case}.csv")
+    """The crash tube with the joints of cases.toml's case `case` (case_I, case_II) realised at
+    coarse resolution: joints.csv with that case's swaps (joint id = database entry) applied."""
+    study = tomllib.load(open(os.path.join(tube, "cases.toml"), "rb"))
+    swaps = next(c for c in study["case"] if c["name"] == case).get("joints", {})
+    rows = []
+    for row in open(os.path.join(tube, study["connections"])).read().split("\n"):
+        fields = row.split(",")
+        if fields[0] in swaps:  # "screw-M6": the CSV's type and size columns
+            fields[1], fields[2] = swaps[fields[0]].split("-", 1)
+        rows.append(",".join(fields))
+    connections = os.path.join(folder, f"joints_{case}.csv")
     open(connections, "w").write("\n".join(rows))
-    deck = os.path.join(folder, f"case_{case}.k")
-    subprocess.run([jointgen, "import", os.path.join(tube, "tube.k"), connections, "--resolution", "coarse", "-o", deck], check=True,
-                   stdout=subprocess.DEVNULL)
+    deck = os.path.join(folder, f"{case}.k")
+    subprocess.run([jointgen, "import", os.path.join(tube, study["deck"]), connections, "--resolution", "coarse", "-o", deck],
+                   check=True, stdout=subprocess.DEVNULL)
     return deck
 
 
@@ -183,10 +188,10 @@ def main():
         single = os.path.join(joint_dir, "single_joint.k")
         scenarios.append(("single joint", t, single, add_bolt(single, shells, None), None))
         if t < 0.9:  # at 0.9, below: the same run, longer
-            scenarios.append(("crash tube, case I", t, os.path.join(tube_dir, "case_I.k"), tube_case("I"), tube_end))
+            scenarios.append(("crash tube, case I", t, os.path.join(tube_dir, "case_I.k"), tube_case("case_I"), tube_end))
     for case in ("I", "II"):
         scenarios.append((f"crash tube, case {case}, 1.5 x its end time", 0.9, os.path.join(tube_dir, f"case_{case}.k"),
-                          tube_case(case), 1.5 * tube_end))
+                          tube_case(f"case_{case}"), 1.5 * tube_end))
     perturbed, bad = os.path.join(joint_dir, "perturbed.k"), os.path.join(joint_dir, "bad_shells.k")
     scenarios.append(("single joint, particles moved 10 %", 0.9, perturbed, add_bolt(perturbed, shells, 0.1), None))
     bad_shells = os.path.join(joint_dir, "bad_shells_shells.k")
