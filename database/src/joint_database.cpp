@@ -152,7 +152,8 @@ class FileReader {
       e.spg.dx = number(*s, "dx", here, 1.5), e.spg.fs = number(*s, "fs", here, 0.1);
       e.spg.kernel = static_cast<int>((*s)["kernel"].value_or(std::int64_t{0}));
       if (e.spg.dx < 1.0 || e.spg.dx > 3.0) problem(line(s->get("dx"), *s), here + ".dx", "must lie in [1, 3] (support over spacing)");
-      if (e.spg.kernel < 0 || e.spg.kernel > 2) problem(line(s->get("kernel"), *s), here + ".kernel", "must be 0, 1 or 2 (as *SECTION_SOLID_SPG)");
+      if (e.spg.kernel != 0 && e.spg.kernel != 2)
+        problem(line(s->get("kernel"), *s), here + ".kernel", "must be 0 or 2 (*SECTION_SOLID_SPG KERNEL; the solver refuses the Eulerian 1)");
     }
     if (const toml::table* a = table(t, "attachment", at, false)) {
       const std::string here = at + ".attachment";

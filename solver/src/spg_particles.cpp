@@ -164,18 +164,15 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
 
 void SpgParticles::build_kernel(std::span<const Vec3> x) {
   const std::size_t n = size();
-  // Eulerian: the neighbours in the current configuration; Lagrangian: those of the start.
-  const bool eulerian = section_.front()->eulerian;
-  const NeighbourLists searched = eulerian ? neighbours_within_parts(x) : NeighbourLists{};
-  const NeighbourLists& candidates = eulerian ? searched : bonds_;
-  // Weights phi(d / a_J) V_J: of the initial distance for the Lagrangian kernel, the current one
-  // for the Eulerian; zero for a broken pair, which drops it.
+  // The Lagrangian kernel: the neighbours of the start, weights phi(d / a_J) V_J of their
+  // initial distance d; zero for a broken pair, which drops it.
+  const NeighbourLists& candidates = bonds_;
   std::vector<double> weight(candidates.index.size()), scale(n);
   for (std::size_t i = 0; i < n; ++i) {
     double sum = 0.0;
     for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
       const auto j = static_cast<std::size_t>(candidates.index[k]);
-      const Vec3 d = eulerian ? Vec3(x[i] - x[j]) : Vec3(initial_[i] - initial_[j]);
+      const Vec3 d = initial_[i] - initial_[j];
       const bool broken = j != i && std::binary_search(broken_.begin(), broken_.end(), pair_key(i, j));
       weight[k] = broken ? 0.0 : kernel_value(d, support_[j], section_[j]->shape) * volume_[j];
       sum += support_[j].sum() / 3.0;

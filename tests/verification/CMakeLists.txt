@@ -75,3 +75,7 @@ add_test(NAME jointgen_import_remove_check
                  -DXMCF=${CMAKE_SOURCE_DIR}/../shared/connections/xmcf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/jointgen_import
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_import.cmake)
 set_tests_properties(jointgen_import_remove_check PROPERTIES LABELS fast)
+
+add_executable(spg_kernel_verification_tests test_spg_kernels.cpp)
+target_link_libraries(spg_kernel_verification_tests PRIVATE solver GTest::gtest_main)
+gtest_discover_tests(spg_kernel_verification_tests PROPERTIES LABELS sanitize)

@@ -48,7 +48,7 @@ struct Patch {
 
 struct SpgSettings {
   double dx = 1.5;   ///< support over spacing (*SECTION_SOLID_SPG DX)
-  int kernel = 0;    ///< 0 Lagrangian, 1 Eulerian (*SECTION_SOLID_SPG KERNEL)
+  int kernel = 0;    ///< *SECTION_SOLID_SPG KERNEL: 0 updated Lagrangian, 2 pseudo-Lagrangian
   double fs = 0.1;   ///< bond failure plastic strain (FS)
 };
 

@@ -19,12 +19,11 @@
 // forces act on them as on any node. Smoothed through their one-sided neighbourhood (|S| row sums
 // of 2 to 3 at the interface's edges), those elements' stiffness would grow past their own step.
 //
-// Kernel: Lagrangian (KERNEL 0, 2) keeps the neighbours of the start with kernel weights of the
-// initial distances (the support deforms and turns with the material); Eulerian (KERNEL 1)
-// searches again at every update. Updates come every SMSTEP steps (the smallest of the SPG
-// parts'), when a bond breaks, and when the deformation since the last update exceeds
-// |f - I| = 0.2 at a particle. All SPG parts of a model have the same KERNEL (the model builder
-// checks it).
+// Kernel: Lagrangian (KERNEL 0, 2; the Eulerian KERNEL 1 is refused by the model builder) keeps
+// the neighbours of the start with kernel weights of the initial distances (the support deforms
+// and turns with the material); the shape functions are rebuilt at the current positions every
+// SMSTEP steps (the smallest of the SPG parts'), when a bond breaks, and when the deformation
+// since the last update exceeds |f - I| = 0.2 at a particle.
 //
 // Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
 // in tension (longer than at the start, by 1e-4, with a mean stress that is not compressive; see

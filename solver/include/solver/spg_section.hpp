@@ -15,10 +15,10 @@ struct SpgSection {
   /// spacing (the longest edge of the elements at the particle). LS-DYNA asks for 1.4-1.8.
   Eigen::Vector3d dilation = Eigen::Vector3d::Constant(1.5);
   KernelShape shape = KernelShape::cubical;  ///< ISPLINE 0 (box) or 2 (ball)
-  /// KERNEL 0 and 2: Lagrangian (neighbours fixed at the start, the support deforms with the
-  /// material); 1: Eulerian (neighbours searched again at every kernel update).
-  bool eulerian = false;
-  int update_interval = 15;        ///< SMSTEP: steps between kernel updates
+  // KERNEL 0 (updated Lagrangian) and 2 (pseudo-Lagrangian) are one kernel, the neighbours of
+  // the start with the weights of their initial distances, and differ in SMSTEP's default only;
+  // KERNEL 1 (Eulerian) is refused by the model builder.
+  int update_interval = 15;        ///< SMSTEP: steps between kernel updates (default 15; 30 for KERNEL 2)
   double failure_strain = 1e10;    ///< FS with IDAM = 1: mean effective plastic strain that breaks a bond
   double stretch = 1e10;           ///< STRETCH: bond stretch ratio that breaks a bond in tension
 };

@@ -62,10 +62,14 @@ int Builder::spg_section(const KeywordBlock& b, const CardRecord& kernel, const 
   if (spline == 2) s.shape = KernelShape::spherical;
   else if (spline != 0) error(b, kernel, "ispline", "ISPLINE=" + std::to_string(spline) + " is not supported: the cubic spline with a box (0) or ball (2) support is");
   const std::int64_t type = kernel.integer("kernel");
-  if (type < 0 || type > 2) error(b, kernel, "kernel", "KERNEL must be 0 (updated Lagrangian), 1 (Eulerian) or 2 (pseudo-Lagrangian)");
-  s.eulerian = type == 1;
+  // The Eulerian kernel (neighbours and weights of the current positions) was measured to carry a
+  // quarter of the bilinear force of a block in uniaxial tension at 1 % strain, softening as it
+  // was pulled (tensile instability that the smoothing does not hold): refused rather than run.
+  if (type == 1)
+    error(b, kernel, "kernel", "KERNEL=1 (Eulerian) is not supported: it does not carry the load of a block in uniaxial tension; use 0 (updated Lagrangian) or 2 (pseudo-Lagrangian)");
+  else if (type < 0 || type > 2) error(b, kernel, "kernel", "KERNEL must be 0 (updated Lagrangian) or 2 (pseudo-Lagrangian)");
   const std::int64_t smstep = kernel.integer("smstep");
-  s.update_interval = smstep > 0 ? static_cast<int>(smstep) : (type == 1 ? 5 : type == 2 ? 30 : 15);
+  s.update_interval = smstep > 0 ? static_cast<int>(smstep) : (type == 2 ? 30 : 15);
   if (kernel.real("msc") != 0.0) diagnostics_.warning(at(b, kernel), label(b), "msc", "MSC is not used: the regular smoothing runs");
   const std::int64_t idam = failure.integer("idam");
   if (idam != 0 && idam != 1)
@@ -83,9 +87,6 @@ int Builder::spg_section(const KeywordBlock& b, const CardRecord& kernel, const 
     diagnostics_.warning(at(b, failure), label(b), "msfac", "MSFAC is not applied: surface particles keep their full quadrature weight");
   if (failure.real("pdamp") != -0.001 && failure.real("pdamp") != 0.0)
     diagnostics_.warning(at(b, failure), label(b), "pdamp", "PDAMP is not applied (the smoothing alone stabilises)");
-  // One kernel type per model: the particles share one kernel update (spg_particles.hpp).
-  if (!model_.spg_sections.empty() && model_.spg_sections.front().eulerian != s.eulerian)
-    error(b, kernel, "kernel", "every *SECTION_SOLID_SPG of a model must have the same kind of KERNEL (Eulerian 1, or Lagrangian 0/2)");
   model_.spg_sections.push_back(s);
   return static_cast<int>(model_.spg_sections.size()) - 1;
 }

@@ -62,7 +62,8 @@ TEST(JointDatabase, BadEntriesAreNamedByFileLineAndField) {
             "nut_height = 6.8, density = 7.85e-3 }\n"
             "patch = { spg_radius = -1.0, solid_radius = 12.5, coupling_band = 1.2 }\n"      // line 11
             "spacing = { coarse = 0.6, medium = 0.45, fine = 0.3, finest = 0.1 }\n"          // line 12
-            "[[joint]]\nsize = \"m6\"\n"                                                     // line 14: twice
+            "spg = { dx = 1.5, kernel = 1, fs = 0.1 }\n"                                     // line 13
+            "[[joint]]\nsize = \"m6\"\n"                                                     // line 15: twice
             "fastener = { shank_diameter = 6.0, hole_diameter = 6.6, head_diameter = 10.0, head_height = 4.0, nut_diameter = 10.0, "
             "nut_height = 5.2, density = 7.85e-3 }\n"
             "patch = { spg_radius = 6.5, solid_radius = 9.5, coupling_band = 1.0 }\n"
@@ -74,7 +75,8 @@ TEST(JointDatabase, BadEntriesAreNamedByFileLineAndField) {
   const std::string bolt = (dir.path() / "bolt.toml").string(), weld = (dir.path() / "weld.toml").string();
   EXPECT_NE(text.find(bolt + ":11: error: joint[2].patch.spg_radius: must be positive"), std::string::npos) << text;
   EXPECT_NE(text.find(bolt + ":12: error: joint[2].spacing.finest: unknown key"), std::string::npos) << text;
-  EXPECT_NE(text.find(bolt + ":14: error: joint[3].size: size m6 is listed twice"), std::string::npos) << text;
+  EXPECT_NE(text.find(bolt + ":13: error: joint[2].spg.kernel: must be 0 or 2"), std::string::npos) << text;
+  EXPECT_NE(text.find(bolt + ":15: error: joint[3].size: size m6 is listed twice"), std::string::npos) << text;
   EXPECT_NE(text.find(weld + ":3: error: "), std::string::npos) << text;
   // The good entry stays; the bad ones are left out.
   ASSERT_EQ(db.entries().size(), 1u) << text;

@@ -184,26 +184,25 @@ TEST(ModelBuilder, RigidPartsAndTheirConstraints) {
 }
 
 TEST(ModelBuilder, SpgSectionTakesLsDynaDefaultsAndMarksItsParts) {
-  // Blank DX/DY/DZ are 1.5; SMSTEP 0 with KERNEL 1 (Eulerian) is 5; STRETCH blank is off.
+  // Blank DX/DY/DZ are 1.5; SMSTEP 0 with KERNEL 2 (pseudo-Lagrangian) is 30; STRETCH blank is off.
   const Built b = build("*PART\nspg\n         1         1         1\n"
                         "*SECTION_SOLID_SPG\n         1        47\n"
-                        "                                                 1\n"  // KERNEL in columns 41-50
+                        "                                                 2\n"  // KERNEL in columns 41-50
                         "         1       0.3                   3\n"
                         "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n");
   ASSERT_FALSE(b.diagnostics.has_errors()) << errors(b.diagnostics);
   ASSERT_EQ(b.model.spg_sections.size(), 1u);
   const SpgSection& s = b.model.spg_sections.front();
   EXPECT_EQ(s.dilation, Eigen::Vector3d::Constant(1.5));
-  EXPECT_TRUE(s.eulerian);
-  EXPECT_EQ(s.update_interval, 5);
+  EXPECT_EQ(s.update_interval, 30);
   EXPECT_DOUBLE_EQ(s.failure_strain, 0.3);
   EXPECT_GT(s.stretch, 1e9);
   EXPECT_EQ(b.model.parts.at(0).spg_section, 0);
 }
 
 TEST(ModelBuilder, SpgInputThatCannotRunIsNamedAtItsField) {
-  // DX below 1, the quadratic spline, the fluid-particle stabilisation, two kernel kinds in one
-  // model, and a rigid SPG part: each an error at its field.
+  // DX below 1, the quadratic spline, the Eulerian kernel, the fluid-particle stabilisation and a
+  // rigid SPG part: each an error at its field.
   const Built b = build("*PART\nspg\n         1         1         1\n*PART\nrigid spg\n         2         2         2\n"
                         "*SECTION_SOLID_SPG\n         1        47\n       0.8       1.5       1.5         1         1\n"
                         "         1       0.3                   1\n"
@@ -214,7 +213,7 @@ TEST(ModelBuilder, SpgInputThatCannotRunIsNamedAtItsField) {
   std::string fields;
   for (const auto& d : b.diagnostics.all())
     if (d.severity == keyword::Severity::error) fields += d.field + " ";
-  EXPECT_EQ(fields, "dx ispline itb kernel mid ") << errors(b.diagnostics);
+  EXPECT_EQ(fields, "dx ispline kernel itb mid ") << errors(b.diagnostics);
 }
 
 // The two-scale keywords: a meso domain that shares nodes with the shells, a coupling naming a
