@@ -9,7 +9,8 @@
 //  - particles attached to a rigid body (*CONSTRAINED_EXTRA_NODES_SET) follow it exactly while
 //    it pulls the block;
 //  - pulled apart at FS from 0.005 to 0.3 and at 2 and 10 mm/ms, the block keeps its energy
-//    balance through separation.
+//    balance through separation;
+//  - in uniaxial tension the first bond breaks when the plastic strain reaches FS (5 %).
 
 #include <gtest/gtest.h>
 
@@ -108,8 +109,9 @@ TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) 
   // scatter (SpgKernel), but the particles move with the smoothed velocities, so the moment of
   // the momentum changes by sum m v^ x (v - v^) dt. That vanishes for any linear velocity field
   // and is of the order of the particle-scale velocity differences otherwise: 2.8e-5 of
-  // sum |x| m |v| here with random velocities, held to 1e-3.
-  EXPECT_LT((end.angular - start.angular).norm(), 1e-3 * start.angular_scale);
+  // sum |x| m |v| here with random velocities, held to 1e-4 (the seed fixes the velocities, and
+  // the sums are the same for any thread count, so the margin is only for other compilers).
+  EXPECT_LT((end.angular - start.angular).norm(), 1e-4 * start.angular_scale);
   // Energy: kinetic plus internal (plastic work included) within 1 % of the start (0.4 % measured).
   const double energy = domain.global().kinetic + domain.global().internal;
   EXPECT_NEAR(energy / initial_energy, 1.0, 0.01);
@@ -356,4 +358,65 @@ TEST(SpgRun, PulledApartAtAnyFsAndSpeedTheBlockKeepsItsEnergyBalance) {
         EXPECT_GT(r.broken_bonds, 100u) << "FS " << fs << ", " << speed << " mm/ms";  // it separates
       }
     }
+}
+
+// Eqs. (15)-(17) alone set where and when bonds start to break. A 4 x 4 x 16 mm bar pulled apart
+// at 2 mm/ms each end, its four element layers at each end a grip part of FS 10 and the middle
+// eight FS 0.1: the middle strains uniformly (its particles' plastic strain within 5 % of one
+// another when the first bond breaks), so its first bond must break when the middle's plastic
+// strain, from its length, reaches FS: within 5 % (measured 0.1 % above), and in a pair of middle
+// particles or across the middle's end (a pair across two parts breaks at the smaller FS). The grips keep the bar's driven end layers out of it: there direct nodal integration
+// puts part of the end traction on the next layers (docs/verification.md), and the plastic strain
+// is 1.6 times the middle's.
+TEST(SpgRun, InUniaxialTensionTheFirstBondBreaksWhenThePlasticStrainReachesFs) {
+  constexpr int nz = 16, grip = 4;
+  constexpr double fs = 0.1, yield = 200.0, tangent = 2000.0;
+  const Block block{4, 4, nz, 1.0};
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" +
+                  block.mesh([&](int, int, int k) { return k < grip || k >= nz - grip ? 2 : 1; });
+  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, fs) + steel(1, yield, tangent);
+  d += part(2, 2, 1) + spg_section(2, 1.5, 0, 15, 10.0);
+  std::string bottom, top;
+  int count = 0;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i, ++count) {
+      const std::string sep = count % 8 == 7 ? "\n" : "";
+      bottom += ifield(block.node(i, j, 0)) + sep, top += ifield(block.node(i, j, nz)) + sep;
+    }
+  d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(2) + "\n" + top + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(1) + ifield(3) + ifield(0) + ifield(1) + field(-2.0) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(2.0) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
+       field(10.0, 20) + field(1.0, 20) + "\n*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  const SpgParticles& particles = domain.particles();
+  std::vector<int> bonds_at_start(particles.size());
+  for (std::size_t p = 0; p < particles.size(); ++p) bonds_at_start[p] = particles.intact_bonds(p);
+  auto node = [&](int k) { return static_cast<std::size_t>(block.node(0, 0, k) - 1); };
+  while (particles.broken_bonds() == 0 && domain.time() < 0.6) {
+    const auto failure = domain.step(domain.stable_time_step());
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+  }
+  ASSERT_GT(particles.broken_bonds(), 0u) << "no bond broke by 0.6 ms";
+  // The middle's plastic strain from its length: log strain less the elastic sigma / E of the
+  // bilinear answer.
+  const auto& x = domain.positions();
+  const double strain = std::log((x[node(nz - grip)].z() - x[node(grip)].z()) / (nz - 2 * grip));
+  const double hardening = E * tangent / (E - tangent), sigma = (yield + hardening * strain) / (1.0 + hardening / E);
+  EXPECT_NEAR((strain - sigma / E) / fs, 1.0, 0.05) << "the first bond broke at t = " << domain.time();
+  double lowest = 1e9, highest = 0.0;
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    const double z = model.position[static_cast<std::size_t>(particles.nodes()[p])].z();
+    if (z > grip && z < nz - grip) {
+      lowest = std::min(lowest, particles.point(p).plastic_strain), highest = std::max(highest, particles.point(p).plastic_strain);
+    }
+    // Only pairs with a middle particle break: bonds reach one spacing, so a grip particle can
+    // lose one only in the grip's first layer (z = 3 or 13), to the middle (the smaller FS).
+    if (particles.intact_bonds(p) < bonds_at_start[p]) {
+      EXPECT_GE(z, grip - 1) << "a grip particle lost a bond within its grip";
+      EXPECT_LE(z, nz - grip + 1) << "a grip particle lost a bond within its grip";
+    }
+  }
+  EXPECT_LT(highest / lowest, 1.05) << lowest << " to " << highest;
 }
