@@ -172,6 +172,7 @@ namespace {
 struct SqueezeResult {
   std::size_t broken_bonds = 0, failed_particles = 0;
   double largest_plastic_strain = 0.0, energy_ratio = 0.0, worst_energy_ratio = 1.0;
+  double peak_force = 0.0, final_force = 0.0;  // |z reaction| at the top end: the largest, and at the end
   std::vector<Vec3> positions;  // of every node at the end
   std::vector<int> lost_bonds;  // per particle: bonds at the start less those at the end
   std::vector<double> initial_z;  // per particle
@@ -218,6 +219,8 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double 
     const auto failure = domain.step(std::min(domain.stable_time_step(), end - domain.time()));
     if (failure) ADD_FAILURE() << failure->message;
     if (failure) return r;
+    for (const Reaction& reaction : domain.reactions())
+      if (reaction.set == 2) r.final_force = std::abs(reaction.force.z()), r.peak_force = std::max(r.peak_force, r.final_force);
     const GlobalState& g = domain.global();
     if (g.external_work > 1.0) {  // past the first steps, where the balance is a ratio of small numbers
       r.energy_ratio = (g.kinetic + g.internal) / g.external_work;  // the hourglass energy is in the internal
@@ -238,12 +241,15 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double 
 }  // namespace
 
 // Eq. (17): bonds break only in tension. Squeezed to a plastic strain ten times FS, the block
-// keeps every bond; pulled the same way it breaks apart at FS.
+// keeps every bond; pulled the same way it breaks apart at FS, and the torn block carries no
+// tension: at the end the pulled end's force is below 1 % of its peak (measured 2e-15 N against
+// 3.2 kN: the pieces fly apart).
 TEST(SpgRun, CompressionPastFsBreaksNoBondAndTensionBreaksThemWithTheEnergyKept) {
   const SqueezeResult compression = squeeze(-1.0), tension = squeeze(1.0);
   EXPECT_GT(compression.largest_plastic_strain, 10 * 0.01);
   EXPECT_EQ(compression.broken_bonds, 0u);
   EXPECT_GT(tension.broken_bonds, 100u);  // 338 break, and the block is in two by 0.03 ms
+  EXPECT_LT(tension.final_force, 0.01 * tension.peak_force) << "peak " << tension.peak_force;
   // External work against kinetic and internal energy, through the whole run: within
   // 1 %. Measured: compression within 2e-4; tension 0.998 before the bonds break and 0.994 after
   // (0.4 % of the work goes in the 0.01 ms of the separation).

@@ -254,9 +254,10 @@ TEST(SpgKernel, StiffnessBoundHoldsThroughTheSmoothingAlsoAcrossACut) {
     double bounded = 0.0;
     for (std::size_t i = 0; i < n; ++i) bounded = std::max(bounded, modulus * bound[i] / mass[i]);
     const double highest = highest_squared_frequency(kernel, b.volume, mass, lambda, mu);
-    // A bound, and not a loose one: on this cloud the highest squared frequency is 0.19 of it
-    // (Gershgorin's sums of absolute values), never below a hundredth.
+    // A bound, and not a loose one: on this cloud the highest squared frequency is 0.19 of it,
+    // whole and cut (Gershgorin's sums of absolute values). Held above 0.1: a bound ten times the
+    // true value would take a step over three times shorter than the stable one.
     EXPECT_LE(highest, bounded) << (cut ? "cut" : "whole");
-    EXPECT_GT(highest, 0.01 * bounded) << (cut ? "cut" : "whole");
+    EXPECT_GT(highest, 0.1 * bounded) << (cut ? "cut" : "whole");
   }
 }
