@@ -20,6 +20,7 @@ add_library(solver
   src/rk_shape.cpp
   src/shell_bt.cpp
   src/shell_contact.cpp
+  src/fastener_contact.cpp
   src/domain.cpp
   src/material.cpp
   src/simulation.cpp

@@ -126,18 +126,12 @@ Domain::Domain(const Model& model) : model_(model) {
     }
     bodies_.push_back(body);
     body_offsets_.push_back(std::move(offsets));
-    // Which deformable part each node of the body is attached to (the first non-rigid element
-    // at the node): the body's load split by where it comes from.
+    // Which deformable part each node of the body is attached to: the body's load split by
+    // where it comes from.
     BodyLoad load;
     std::vector<int> node_part;
     for (int node : definition.nodes) {
-      int attached = -1;
-      const auto n = static_cast<std::size_t>(node);
-      for (std::size_t c = corner_offset_[n]; c < corner_offset_[n + 1] && attached < 0; ++c) {
-        const std::size_t corner = corners_[c], shells = 4 * model.n_shells();
-        const int part = corner < shells ? model.shell_part[corner / 4] : model.solid_part[(corner - shells) / 8];
-        if (!model.material_rigid[static_cast<std::size_t>(model.parts[static_cast<std::size_t>(part)].material)]) attached = part;
-      }
+      const int attached = deformable_part_at(static_cast<std::size_t>(node));
       int k = -1;
       if (attached >= 0) {
         auto it = std::find_if(load.by_part.begin(), load.by_part.end(), [&](const auto& e) { return std::get<0>(e) == attached; });
@@ -149,6 +143,24 @@ Domain::Domain(const Model& model) : model_(model) {
     body_load_.push_back(std::move(load));
     body_node_part_.push_back(std::move(node_part));
   }
+  for (const FastenerContactDefinition& definition : model.fastener_contacts) {
+    std::vector<int> node_part;
+    for (int node : definition.nodes) node_part.push_back(deformable_part_at(static_cast<std::size_t>(node)));
+    fastener_contacts_.emplace_back(definition, std::move(node_part), bodies_[static_cast<std::size_t>(definition.rigid_body)]);
+    fastener_nodes_.insert(fastener_nodes_.end(), definition.nodes.begin(), definition.nodes.end());
+  }
+  std::sort(fastener_nodes_.begin(), fastener_nodes_.end());
+  fastener_nodes_.erase(std::unique(fastener_nodes_.begin(), fastener_nodes_.end()), fastener_nodes_.end());
+  if (!fastener_contacts_.empty()) fastener_force_.assign(n, Vec3::Zero());
+}
+
+int Domain::deformable_part_at(std::size_t n) const {
+  for (std::size_t c = corner_offset_[n]; c < corner_offset_[n + 1]; ++c) {
+    const std::size_t corner = corners_[c], shells = 4 * model_.n_shells();
+    const int part = corner < shells ? model_.shell_part[corner / 4] : model_.solid_part[(corner - shells) / 8];
+    if (!model_.material_rigid[static_cast<std::size_t>(model_.parts[static_cast<std::size_t>(part)].material)]) return part;
+  }
+  return -1;
 }
 
 std::vector<double> Domain::drive_nodes(std::vector<int> nodes) {
@@ -227,6 +239,15 @@ void Domain::advance_rigid_bodies(double t_half, double t_next, double dt_averag
       const Vec3 m = (x_[n] - body.centre).cross(f) - moment_[n];
       force += f, torque += m;
       if (const int k = body_node_part_[r][i]; k >= 0) std::get<1>(load.by_part[static_cast<std::size_t>(k)]) += f, std::get<2>(load.by_part[static_cast<std::size_t>(k)]) += m;
+    }
+    for (const FastenerContact& contact : fastener_contacts_) {  // the sheets' contact with the fastener
+      if (contact.rigid_body() != static_cast<int>(r)) continue;
+      force += contact.body_force(), torque += contact.body_moment();
+      for (const auto& [part, f, m] : contact.body_load_by_part()) {
+        auto it = std::find_if(load.by_part.begin(), load.by_part.end(), [&](const auto& e) { return std::get<0>(e) == part; });
+        if (it == load.by_part.end()) load.by_part.emplace_back(part, Vec3::Zero(), Vec3::Zero()), it = load.by_part.end() - 1;
+        std::get<1>(*it) += f, std::get<2>(*it) += m;
+      }
     }
     load.force = force, load.moment = torque;
     for (int k = 0; k < 3; ++k)
@@ -536,6 +557,15 @@ std::optional<NumericalFailure> Domain::prepare() {
       force_[static_cast<std::size_t>(n)] -= contact_force_[static_cast<std::size_t>(n)];  // force_ holds internal forces
     contact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
+  if (!fastener_contacts_.empty()) {
+    const auto t2 = std::chrono::steady_clock::now();
+    const double stiffness_step = stable_step_ > 0.0 ? stable_step_ : stable_time_step();
+    for (int node : fastener_nodes_) fastener_force_[static_cast<std::size_t>(node)].setZero();
+    for (FastenerContact& contact : fastener_contacts_)
+      contact.add_forces(x_, v_, mass_, bodies_[static_cast<std::size_t>(contact.rigid_body())], stiffness_step, fastener_force_);
+    for (int node : fastener_nodes_) force_[static_cast<std::size_t>(node)] -= fastener_force_[static_cast<std::size_t>(node)];
+    contact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+  }
   for (std::size_t k = 0; k < driven_.size(); ++k) driven_force_[k] = -force_[static_cast<std::size_t>(driven_[k])];
   prepared_cycle_ = cycle_;
   return std::nullopt;
@@ -618,6 +648,7 @@ std::optional<NumericalFailure> Domain::step(double dt) {
   }
   global_.external_work += work;
   global_.contact -= contact_work;  // what the contact forces took out of the motion
+  for (const FastenerContact& contact : fastener_contacts_) global_.contact += contact.energy_increment();
   if (!contacts_.empty()) previous_contact_force_.swap(contact_force_);  // zeroed at the next step
   global_.kinetic = kinetic;
   global_.momentum = momentum;

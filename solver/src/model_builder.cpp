@@ -38,6 +38,7 @@ Model Builder::run() {
   for (const KeywordBlock& b : deck_.blocks()) second_pass(b);  // parts, loads, controls, output
   link_parts();
   link_rigid_bodies();
+  link_fastener_contacts();
   link_two_scale();
   if (model_.end_time <= 0.0 && model_.end_cycle <= 0)
     diagnostics_.error(deck_start(), "*CONTROL_TERMINATION", "endtim",
@@ -100,6 +101,7 @@ void Builder::second_pass(const KeywordBlock& b) {
   else if (base == "CONTROL_TWOSCALE") control_two_scale(b);
   else if (base == "TWOSCALE_MESO_DOMAIN") pending_meso_domains_.push_back(&b);
   else if (base == "TWOSCALE_COUPLING_SHELL") pending_couplings_.push_back(&b);
+  else if (base == "TWOSCALE_FASTENER_CONTACT") pending_fastener_contacts_.push_back(&b);
   else if (base == "DATABASE_GLSTAT") model_.output.glstat = b.cards.front().real("dt");
   else if (base == "DATABASE_NODOUT") model_.output.nodout = b.cards.front().real("dt");
   else if (base == "DATABASE_BNDOUT") model_.output.bndout = b.cards.front().real("dt");

@@ -6,8 +6,8 @@ namespace solver {
 namespace {
 
 // The part of `whole` in `domain` (-1: macro) by `domain_of_node`: its nodes, the elements whose
-// first node is in it (the builder checked that an element's nodes all are), rigid bodies,
-// motions and history nodes; `local_node` gets the nodes' new indices.
+// first node is in it (the builder checked that an element's nodes all are), rigid bodies and
+// their fastener contacts, motions and history nodes; `local_node` gets the nodes' new indices.
 DomainModel extract(const Model& whole, const std::vector<int>& domain_of_node, int domain, std::vector<int>& local_node) {
   DomainModel out;
   Model& m = out.model;
@@ -54,6 +54,15 @@ DomainModel extract(const Model& whole, const std::vector<int>& domain_of_node, 
     for (int& n : copy.nodes) n = local(n);
     body_index[r] = static_cast<int>(m.rigid_bodies.size());
     m.rigid_bodies.push_back(std::move(copy));
+  }
+  for (const FastenerContactDefinition& contact : whole.fastener_contacts) {  // with their fastener
+    if (body_index[static_cast<std::size_t>(contact.rigid_body)] < 0) continue;
+    FastenerContactDefinition copy = contact;
+    copy.rigid_body = body_index[static_cast<std::size_t>(contact.rigid_body)];
+    copy.nodes.clear();
+    for (int n : contact.nodes)
+      if (domain_of_node[static_cast<std::size_t>(n)] == domain) copy.nodes.push_back(local(n));
+    m.fastener_contacts.push_back(std::move(copy));
   }
   for (std::size_t p = 0; p < whole.prescribed.size(); ++p) {
     PrescribedMotion motion = whole.prescribed[p];

@@ -79,3 +79,7 @@ set_tests_properties(jointgen_import_remove_check PROPERTIES LABELS fast)
 add_executable(spg_kernel_verification_tests test_spg_kernels.cpp)
 target_link_libraries(spg_kernel_verification_tests PRIVATE solver GTest::gtest_main)
 gtest_discover_tests(spg_kernel_verification_tests PROPERTIES LABELS sanitize)
+
+add_executable(fastener_contact_verification_tests test_fastener_contact.cpp)
+target_link_libraries(fastener_contact_verification_tests PRIVATE solver GTest::gtest_main)
+gtest_discover_tests(fastener_contact_verification_tests PROPERTIES LABELS sanitize)

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "solver/fastener_contact.hpp"
 #include "solver/model.hpp"
 #include "solver/parallel.hpp"
 #include "solver/rigid_body.hpp"
@@ -56,6 +57,7 @@ class Domain {
   /// mass that keeps every shell at its target step (solids are not mass-scaled yet).
   double stable_time_step(int* controlling_element = nullptr);
   [[nodiscard]] const std::vector<ShellContact>& contacts() const { return contacts_; }
+  [[nodiscard]] const std::vector<FastenerContact>& fastener_contacts() const { return fastener_contacts_; }
   /// True when every position, velocity, thickness and stress is finite (a frame can be written).
   [[nodiscard]] bool all_finite() const;
   /// Wall seconds spent so far in element forces and in contact (the rest of a step is the rest).
@@ -132,6 +134,9 @@ class Domain {
   std::vector<ShellElementState> elements_;
   std::vector<ShellContact> contacts_;
   std::vector<Vec3> contact_force_, previous_contact_force_;
+  std::vector<FastenerContact> fastener_contacts_;
+  std::vector<int> fastener_nodes_;    // every node of a fastener contact, once
+  std::vector<Vec3> fastener_force_;   // per node: the fastener contacts' force (external convention)
   std::vector<ShellForces> element_forces_;                 // per element, last force evaluation
   std::vector<double> element_time_step_;                  // per element, scratch of stable_time_step()
   std::vector<double> element_mass_scale_;                 // density factor from mass scaling (1: none)
@@ -140,6 +145,7 @@ class Domain {
   double element_seconds_ = 0.0, contact_seconds_ = 0.0;
   bool mass_scaling_started_ = false;
   void add_element_mass(std::size_t element, double mass);
+  [[nodiscard]] int deformable_part_at(std::size_t node) const;  // the first non-rigid element's part at a node (-1: none)
   std::vector<std::size_t> corner_offset_, corners_;      // node -> element corners (4 e + k)
   std::vector<double> element_mass_;
   std::vector<Vec3> reaction_force_, reaction_moment_;  // per node, last step

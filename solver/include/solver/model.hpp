@@ -57,6 +57,22 @@ struct ContactDefinition {
   double birth = 0.0, death = 1e20;
 };
 
+/// *TWOSCALE_FASTENER_CONTACT: the nodes of a set against the analytic shape of a rigid fastener
+/// (fastener_contact.hpp). The shape is given in the deck's frame at the start and moves with its
+/// rigid body: along the axis from `point` (unit `axis`, from the head towards the nut) the shank,
+/// a cylinder of `shank_radius` from `shank_start` to `shank_end`; the head, of `head_radius`,
+/// from `shank_start` to its bearing face at `head_face`; the nut, of `nut_radius`, from its
+/// bearing face at `nut_face` to `shank_end` (a radius of 0: none). Lengths in the deck's unit.
+struct FastenerContactDefinition {
+  int rigid_body = -1;     ///< index into Model::rigid_bodies
+  std::vector<int> nodes;  ///< sorted node indices that can touch it
+  double friction = 0.2;   ///< Coulomb coefficient
+  double penalty_scale = 1.0;  ///< multiplies the soft-constraint stiffness 0.1 m / dt^2
+  Vec3 point = Vec3::Zero(), axis = Vec3::UnitZ();
+  double shank_radius = 0.0, shank_start = 0.0, shank_end = 0.0;
+  double head_radius = 0.0, head_face = 0.0, nut_radius = 0.0, nut_face = 0.0;
+};
+
 /// A rigid body: the nodes of *MAT_RIGID parts' elements and their *CONSTRAINED_EXTRA_NODES, or
 /// the node set of a *CONSTRAINED_NODAL_RIGID_BODY. Its elements compute no forces; its mass and
 /// inertia are those of its nodes.
@@ -131,6 +147,7 @@ struct Model {
   std::vector<RigidBodyDefinition> rigid_bodies;
   std::vector<PrescribedMotion> prescribed;
   std::vector<ContactDefinition> contacts;
+  std::vector<FastenerContactDefinition> fastener_contacts;
   // Two scales (empty for a single-scale deck).
   std::vector<MesoDomainDefinition> meso_domains;
   std::vector<ShellCouplingDefinition> shell_couplings;

@@ -102,6 +102,7 @@ class Builder {
   // --- contacts (contacts.cpp) ----------------------------------------------------------------
   void contact(const KeywordBlock& b);
   void link_contacts(const std::unordered_map<std::int64_t, int>& part_index);
+  void link_fastener_contacts();  // after the rigid bodies: each names one by its part
 
   // --- controls and output (controls.cpp) -----------------------------------------------------
   void control_shell(const KeywordBlock& b);
@@ -147,7 +148,7 @@ class Builder {
   std::vector<const KeywordBlock*> section_blocks_;
   std::vector<PendingPart> pending_parts_;
   std::vector<PendingYieldCurve> pending_yield_curves_;
-  std::vector<const KeywordBlock*> pending_contacts_;
+  std::vector<const KeywordBlock*> pending_contacts_, pending_fastener_contacts_;
   std::vector<const KeywordBlock*> pending_meso_domains_, pending_couplings_;
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;

@@ -1,6 +1,8 @@
 // Model builder: contacts. *CONTACT_AUTOMATIC_SINGLE_SURFACE, kept until the parts are known
-// (its SSID names parts or part sets), then turned into ContactDefinitions.
+// (its SSID names parts or part sets), then turned into ContactDefinitions;
+// *TWOSCALE_FASTENER_CONTACT, kept until the rigid bodies are known (its PID names one).
 
+#include <algorithm>
 #include <variant>
 
 #include "builder.hpp"
@@ -63,6 +65,56 @@ void Builder::link_contacts(const std::unordered_map<std::int64_t, int>& part_in
     // The soft-constraint stiffness 0.1 m / dt^2 is LS-DYNA's SOFT = 1 with SOFSCL = 0.1.
     d.penalty_scale *= sofscl / 0.1;
     model_.contacts.push_back(std::move(d));
+  }
+}
+
+void Builder::link_fastener_contacts() {
+  for (const KeywordBlock* block : pending_fastener_contacts_) {
+    const KeywordBlock& b = *block;
+    const CardRecord* c1 = main_card(b);
+    const std::size_t first = index_of(b, *c1);
+    if (first + 2 >= b.cards.size()) {
+      error(b, *c1, "pid", "*TWOSCALE_FASTENER_CONTACT needs its three cards (ids, axis, shape)");
+      continue;
+    }
+    const CardRecord& axis_card = b.cards[first + 1];
+    const CardRecord& shape = b.cards[first + 2];
+    FastenerContactDefinition d;
+    const std::int64_t pid = c1->integer("pid");
+    const auto body = std::find_if(model_.rigid_bodies.begin(), model_.rigid_bodies.end(),
+                                   [&](const RigidBodyDefinition& r) { return r.id == pid; });
+    if (body == model_.rigid_bodies.end()) error(b, *c1, "pid", "part " + std::to_string(pid) + " is not a rigid body (*MAT_RIGID)");
+    else d.rigid_body = static_cast<int>(body - model_.rigid_bodies.begin());
+    if (const std::vector<int>* nodes = nodes_of_set(b, *c1, "nsid")) {
+      d.nodes = *nodes;
+      std::sort(d.nodes.begin(), d.nodes.end());
+      d.nodes.erase(std::unique(d.nodes.begin(), d.nodes.end()), d.nodes.end());
+      if (body != model_.rigid_bodies.end())
+        for (int n : d.nodes)
+          if (std::binary_search(body->nodes.begin(), body->nodes.end(), n)) {
+            error(b, *c1, "nsid", "node " + std::to_string(model_.node_id[static_cast<std::size_t>(n)]) +
+                                      " belongs to the fastener itself (a node cannot touch the body it moves with)");
+            break;
+          }
+    }
+    d.friction = c1->real("fric");
+    d.penalty_scale = c1->real("sfs") > 0.0 ? c1->real("sfs") : 1.0;
+    if (d.friction < 0.0) error(b, *c1, "fric", "the friction coefficient must not be negative");
+    d.point = Vec3(axis_card.real("xc"), axis_card.real("yc"), axis_card.real("zc"));
+    d.axis = Vec3(axis_card.real("ax"), axis_card.real("ay"), axis_card.real("az"));
+    if (!(d.axis.norm() > 0.0)) error(b, axis_card, "az", "the fastener's axis (AX, AY, AZ) must not be zero");
+    else d.axis.normalize();
+    d.shank_radius = shape.real("rs"), d.shank_start = shape.real("zs1"), d.shank_end = shape.real("zs2");
+    d.head_radius = shape.real("rh"), d.head_face = shape.real("zh");
+    d.nut_radius = shape.real("rn"), d.nut_face = shape.real("zn");
+    if (!(d.shank_radius > 0.0)) error(b, shape, "rs", "the shank radius must be positive");
+    if (!(d.shank_end > d.shank_start)) error(b, shape, "zs2", "the shank must end (ZS2) beyond where it starts (ZS1)");
+    if (d.head_radius < 0.0 || d.nut_radius < 0.0) error(b, shape, d.head_radius < 0.0 ? "rh" : "rn", "a radius must not be negative");
+    if (d.head_radius > 0.0 && !(d.head_face > d.shank_start && d.head_face < d.shank_end))
+      error(b, shape, "zh", "the head's bearing face (ZH) must lie between the shank's ends");
+    if (d.nut_radius > 0.0 && !(d.nut_face > d.shank_start && d.nut_face < d.shank_end && (d.head_radius <= 0.0 || d.nut_face > d.head_face)))
+      error(b, shape, "zn", "the nut's bearing face (ZN) must lie between the head's face and the shank's end");
+    model_.fastener_contacts.push_back(std::move(d));
   }
 }
 

@@ -1,0 +1,117 @@
+#include "solver/fastener_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "solver/parallel.hpp"
+
+namespace solver {
+namespace {
+
+// Depth inside a cylinder of radius `radius` over [low, high] along the axis, for a point at
+// radial distance r (direction `radial`, unit) and axial coordinate z, with the outward normal
+// of the nearest face; a depth <= 0 when outside.
+std::pair<double, Vec3> cylinder_depth(double radius, double low, double high, double r, double z, const Vec3& radial,
+                                       const Vec3& axis) {
+  if (radius <= 0.0 || r >= radius || z <= low || z >= high) return {0.0, Vec3::Zero()};
+  const double side = radius - r, below = z - low, above = high - z;
+  if (side <= below && side <= above) return {side, radial};
+  return below < above ? std::pair{below, Vec3(-axis)} : std::pair{above, axis};
+}
+
+// The rotation vector of a small rotation matrix (the step's turn of the body).
+Vec3 rotation_vector(const Mat3& turn) {
+  const Eigen::AngleAxisd a(turn);
+  return a.angle() * a.axis();
+}
+
+}  // namespace
+
+FastenerContact::FastenerContact(const FastenerContactDefinition& definition, std::vector<int> node_part, const RigidBody& body)
+    : definition_(definition), node_part_(std::move(node_part)), start_centre_(body.centre) {
+  definition_.axis.normalize();
+  force_.assign(definition_.nodes.size(), Vec3::Zero());
+  previous_force_ = force_;
+  previous_x_.assign(definition_.nodes.size(), Vec3::Zero());
+  previous_centre_ = body.centre, previous_rotation_ = body.rotation;
+  for (int part : node_part_)
+    if (part >= 0 && std::none_of(by_part_.begin(), by_part_.end(), [&](const auto& e) { return std::get<0>(e) == part; }))
+      by_part_.emplace_back(part, Vec3::Zero(), Vec3::Zero());
+}
+
+std::pair<double, Vec3> FastenerContact::penetration(const Vec3& p) const {
+  const FastenerContactDefinition& d = definition_;
+  const Vec3 offset = p - d.point;
+  const double z = offset.dot(d.axis);
+  Vec3 radial = offset - z * d.axis;
+  const double r = radial.norm();
+  // On the axis any direction across it will do.
+  radial = r > 1e-12 * std::max(d.shank_radius, 1.0) ? Vec3(radial / r) : Vec3(d.axis.unitOrthogonal());
+  std::pair<double, Vec3> deepest{0.0, Vec3::Zero()};
+  for (const auto& piece : {cylinder_depth(d.shank_radius, d.shank_start, d.shank_end, r, z, radial, d.axis),
+                            cylinder_depth(d.head_radius, d.shank_start, d.head_face, r, z, radial, d.axis),
+                            cylinder_depth(d.nut_radius, d.nut_face, d.shank_end, r, z, radial, d.axis)})
+    if (piece.first > deepest.first) deepest = piece;
+  return deepest;
+}
+
+void FastenerContact::add_forces(std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> mass,
+                                 const RigidBody& body, double dt, std::span<Vec3> applied) {
+  const std::size_t n = definition_.nodes.size();
+  const double stiffness_factor = dt > 0.0 ? 0.1 * definition_.penalty_scale / (dt * dt) : 0.0;
+  const Vec3 w = angular_velocity(body);
+  const Mat3 to_start = body.rotation.transpose();
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(count))
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto node = static_cast<std::size_t>(definition_.nodes[k]);
+    const Vec3 arm = x[node] - body.centre;
+    const auto [depth, start_normal] = penetration(start_centre_ + to_start * arm);
+    if (depth <= 0.0) {
+      force_[k].setZero();
+      continue;
+    }
+    const Vec3 normal = body.rotation * start_normal;
+    const double stiffness = stiffness_factor * mass[node];
+    const double normal_force = stiffness * depth;
+    Vec3 f = normal_force * normal;
+    const Vec3 relative = v[node] - (body.velocity + w.cross(arm));
+    const Vec3 tangential = relative - relative.dot(normal) * normal;
+    const double slip = tangential.norm();
+    if (slip > 0.0 && definition_.friction > 0.0) f -= (std::min(definition_.friction * normal_force, stiffness * slip * dt) / slip) * tangential;
+    force_[k] = f;
+  }
+  // Summed in node order: the same loads for any number of threads.
+  body_force_.setZero(), body_moment_.setZero();
+  for (auto& [part, f, m] : by_part_) f.setZero(), m.setZero();
+  n_active_ = 0;
+  double work = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto node = static_cast<std::size_t>(definition_.nodes[k]);
+    if (!first_call_) work += 0.5 * (previous_force_[k] + force_[k]).dot(x[node] - previous_x_[k]);
+    previous_x_[k] = x[node];
+    if (force_[k].isZero(0.0)) continue;
+    ++n_active_;
+    applied[node] += force_[k];
+    const Vec3 on_body = -force_[k], moment = (x[node] - body.centre).cross(on_body);
+    body_force_ += on_body, body_moment_ += moment;
+    if (node_part_[k] >= 0)
+      for (auto& [part, f, m] : by_part_)
+        if (part == node_part_[k]) f += on_body, m += moment;
+  }
+  if (!first_call_) {
+    work += 0.5 * (previous_body_force_ + body_force_).dot(body.centre - previous_centre_);
+    work += 0.5 * (previous_body_moment_ + body_moment_).dot(rotation_vector(body.rotation * previous_rotation_.transpose()));
+  }
+  first_call_ = false;
+  previous_force_.swap(force_);
+  previous_body_force_ = body_force_, previous_body_moment_ = body_moment_;
+  previous_centre_ = body.centre, previous_rotation_ = body.rotation;
+  energy_increment_ = -work;
+  energy_ += energy_increment_;
+}
+
+}  // namespace solver

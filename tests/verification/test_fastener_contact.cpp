@@ -1,0 +1,203 @@
+// *TWOSCALE_FASTENER_CONTACT verified through the whole model path (deck text, model builder,
+// domain), each test with its expected number:
+//  - the analytic shape: the depth and the face a point leaves through, in the shank, under the
+//    head, above the nut, outside;
+//  - a block thrown against a free rigid fastener's shank bounces off it: linear momentum of
+//    block and fastener kept to round-off (the contact's forces are equal and opposite), energy
+//    (kinetic, internal, contact) kept to 1 %, the fastener pushed along, the penetration a small
+//    fraction of the block's element size;
+//  - a block sliding on the head's bearing face while it hits it: the tangential impulse is the
+//    friction coefficient times the normal impulse (Coulomb, sliding throughout);
+//  - bad cards named at their fields.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "keyword/reader.hpp"
+#include "solver/domain.hpp"
+#include "solver/fastener_contact.hpp"
+#include "solver/model_builder.hpp"
+#include "../support/deck_text.hpp"
+
+using namespace solver;
+using test_support::build;
+using test_support::field;
+using test_support::ifield;
+
+namespace {
+
+constexpr double rho = 7.85e-3, E = 210000.0, nu = 0.3;  // mm, ms, g, N, MPa
+
+// The fastener of these tests: axis z through the origin, shank radius 1 from z = -2 to 2, head
+// radius 2 up to its face at z = -1, nut radius 2 from its face at z = 1.5.
+FastenerContactDefinition bolt() {
+  FastenerContactDefinition d;
+  d.shank_radius = 1.0, d.shank_start = -2.0, d.shank_end = 2.0;
+  d.head_radius = 2.0, d.head_face = -1.0, d.nut_radius = 2.0, d.nut_face = 1.5;
+  return d;
+}
+
+// A rigid hexahedron 2 x 2 x 4 mm around the origin (part 2, node ids from 1001): the fastener's
+// mass and inertia. The contact's shape is the analytic one of its card: bolt()'s, with head and
+// nut of radius 3.
+std::string rigid_fastener(double friction) {
+  std::string d = "*NODE\n";
+  for (int c = 0; c < 8; ++c)
+    d += ifield(1001 + c, 8) + field((c % 4 == 1 || c % 4 == 2) ? 1.0 : -1.0, 16) + field(c % 4 >= 2 ? 1.0 : -1.0, 16) +
+         field(c < 4 ? -2.0 : 2.0, 16) + "\n";
+  d += "*ELEMENT_SOLID\n" + ifield(1001, 8) + ifield(2, 8);
+  for (int c = 0; c < 8; ++c) d += ifield(1001 + c, 8);
+  d += "\n*PART\nfastener\n" + ifield(2) + ifield(2) + ifield(2) + "\n*SECTION_SOLID\n" + ifield(2) + ifield(1) + "\n";
+  d += "*MAT_RIGID\n" + ifield(2) + field(rho) + field(E) + field(nu) + "\n";
+  d += "*TWOSCALE_FASTENER_CONTACT\n" + ifield(2) + ifield(1) + field(friction) + field(1.0) + "\n";
+  d += field(0.0) + field(0.0) + field(0.0) + field(0.0) + field(0.0) + field(1.0) + "\n";
+  d += field(1.0) + field(-2.0) + field(2.0) + field(3.0) + field(-1.0) + field(3.0) + field(1.5) + "\n";
+  return d;
+}
+
+// An elastic block of 1 x 1 x 0.5 mm in 4 x 4 x 2 hexahedra from `corner` (part 1, node ids 1..75
+// in x-fastest order, all in node set 1), every node at `velocity`.
+constexpr std::size_t kBlockNodes = 5 * 5 * 3;
+std::string block(const Vec3& corner, const Vec3& velocity) {
+  std::string d = "*NODE\n", set = "*SET_NODE_LIST\n" + ifield(1) + "\n", v = "*INITIAL_VELOCITY_NODE\n";
+  auto id = [](int i, int j, int k) { return (k * 5 + j) * 5 + i + 1; };
+  for (int k = 0; k <= 2; ++k)
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i) {
+        const Vec3 x = corner + 0.25 * Vec3(i, j, k);
+        d += ifield(id(i, j, k), 8) + field(x.x(), 16) + field(x.y(), 16) + field(x.z(), 16) + "\n";
+        set += ifield(id(i, j, k)) + (id(i, j, k) % 8 == 0 ? "\n" : "");
+        v += ifield(id(i, j, k)) + field(velocity.x()) + field(velocity.y()) + field(velocity.z()) + "\n";
+      }
+  d += "*ELEMENT_SOLID\n";
+  int e = 1;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        d += ifield(e++, 8) + ifield(1, 8);
+        for (int f = 0; f < 2; ++f)
+          d += ifield(id(i, j, k + f), 8) + ifield(id(i + 1, j, k + f), 8) + ifield(id(i + 1, j + 1, k + f), 8) + ifield(id(i, j + 1, k + f), 8);
+        d += "\n";
+      }
+  d += "*PART\nblock\n" + ifield(1) + ifield(1) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
+  d += "*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
+  return d + set + (set.back() == '\n' ? "" : "\n") + v;
+}
+
+struct Impact {
+  Vec3 block_momentum_change = Vec3::Zero();
+  double momentum_error = 0.0;  // |change of the total momentum| / sum m |v| at the start
+  double energy_ratio = 0.0;    // (kinetic + internal + contact) at the end / kinetic at the start
+  double deepest = 0.0;         // the largest penetration of a block node, mm
+  Vec3 fastener_velocity = Vec3::Zero();
+  std::size_t most_active = 0;
+};
+
+Impact throw_block(const Vec3& corner, const Vec3& velocity, double friction, double end) {
+  const Model model = build("*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(corner, velocity) + rigid_fastener(friction) + "*END\n");
+  EXPECT_EQ(model.fastener_contacts.size(), 1u);
+  Domain domain(model);
+  Impact r;
+  if (const auto failure = domain.step(domain.stable_time_step())) {
+    ADD_FAILURE() << failure->message;
+    return r;
+  }
+  const GlobalState start = domain.global();
+  double scale = 0.0;
+  for (std::size_t n = 0; n < kBlockNodes; ++n) scale += domain.masses()[n] * velocity.norm();
+  auto block_momentum = [&] {
+    Vec3 p = Vec3::Zero();
+    for (std::size_t n = 0; n < kBlockNodes; ++n) p += domain.masses()[n] * domain.velocities()[n];
+    return p;
+  };
+  const Vec3 block_start = block_momentum();
+  const FastenerContact& contact = domain.fastener_contacts().front();
+  while (domain.time() < end) {
+    const auto failure = domain.step(domain.stable_time_step());
+    EXPECT_FALSE(failure.has_value()) << failure->message;
+    if (failure) return r;
+    r.most_active = std::max(r.most_active, contact.n_active());
+    for (std::size_t n = 0; n < kBlockNodes; ++n) {  // depth in the start frame: the fastener barely turns
+      r.deepest = std::max(r.deepest, contact.penetration(domain.positions()[n] - (domain.positions()[kBlockNodes] - model.position[kBlockNodes])).first);
+    }
+  }
+  const GlobalState& g = domain.global();
+  r.block_momentum_change = block_momentum() - block_start;
+  r.momentum_error = (g.momentum - start.momentum).norm() / scale;
+  r.energy_ratio = (g.kinetic + g.internal + g.contact) / start.kinetic;
+  r.fastener_velocity = domain.velocities()[kBlockNodes];
+  return r;
+}
+
+}  // namespace
+
+TEST(FastenerContact, ShapeGivesTheDepthAndTheFaceOfTheNearestExit) {
+  RigidBody body;
+  const FastenerContact contact(bolt(), {}, body);
+  auto [depth, normal] = contact.penetration(Vec3(0.9, 0.0, 0.0));  // in the hole, 0.1 inside the shank
+  EXPECT_NEAR(depth, 0.1, 1e-12);
+  EXPECT_NEAR((normal - Vec3::UnitX()).norm(), 0.0, 1e-12);
+  std::tie(depth, normal) = contact.penetration(Vec3(0.0, 1.5, -1.05));  // under the head, 0.05 into it
+  EXPECT_NEAR(depth, 0.05, 1e-12);
+  EXPECT_NEAR((normal - Vec3::UnitZ()).norm(), 0.0, 1e-12);
+  std::tie(depth, normal) = contact.penetration(Vec3(-1.5, 0.0, 1.52));  // on the nut, 0.02 into it
+  EXPECT_NEAR(depth, 0.02, 1e-12);
+  EXPECT_NEAR((normal + Vec3::UnitZ()).norm(), 0.0, 1e-12);
+  EXPECT_LE(contact.penetration(Vec3(1.2, 0.0, 0.0)).first, 0.0);   // in the clearance
+  EXPECT_LE(contact.penetration(Vec3(2.1, 0.0, -1.5)).first, 0.0);  // beside the head
+  EXPECT_LE(contact.penetration(Vec3(0.0, 0.0, 2.1)).first, 0.0);   // beyond the shank's end
+}
+
+// The block thrown at 10 mm/ms at the free fastener's shank from 0.5 mm away, between head and
+// nut: it bounces back, the fastener moves on. No external force acts: the total momentum is
+// that of the start to round-off. Energy: the penalty stores and gives back; what the trapezoid
+// rule misses of it is O(dt^2): 4e-4 measured over the 4,300 steps, held to 1 %. The
+// soft-constraint penalty lets the block in by F dt^2 / (0.1 m): 0.005 mm measured, held below a
+// tenth of the block's element size (0.25 mm).
+TEST(FastenerContact, ABlockBouncesOffTheShankWithMomentumAndEnergyKept) {
+  const Impact r = throw_block(Vec3(1.5, -0.5, -0.5), Vec3(-10.0, 0.0, 0.0), 0.0, 0.15);
+  EXPECT_GT(r.most_active, 0u);
+  EXPECT_GT(r.block_momentum_change.x(), 0.0) << "the block was not stopped";
+  EXPECT_LT(r.momentum_error, 1e-10);  // round-off of the sums over 3,000 steps: 3.5e-12 measured
+  EXPECT_NEAR(r.energy_ratio, 1.0, 0.01);
+  EXPECT_LT(r.fastener_velocity.x(), 0.0) << "the fastener took no push";
+  EXPECT_LT(r.deepest, 0.025);
+}
+
+// The block thrown at the head's bearing face (from 0.05 mm above it, beside the shank) at 1 mm/ms
+// while it slides along the face at 5 mm/ms, friction 0.2: with the sliding never stopping, the
+// friction impulse is 0.2 times the normal impulse (each the block's change of momentum; 0.2000
+// measured, held to 2 %: the regularisation caps the friction only where the sliding would stop
+// within a step).
+TEST(FastenerContact, SlidingOnTheHeadTheFrictionImpulseIsMuTimesTheNormalOne) {
+  constexpr double mu = 0.2;
+  const Impact r = throw_block(Vec3(1.2, -0.5, -0.95), Vec3(0.0, 5.0, -1.0), mu, 0.1);
+  ASSERT_GT(r.block_momentum_change.z(), 0.0) << "no normal impulse";
+  EXPECT_NEAR(-r.block_momentum_change.y() / r.block_momentum_change.z(), mu, 0.02 * mu);
+  EXPECT_LT(r.momentum_error, 1e-10);
+}
+
+// A PID that is no rigid body, a node set holding the fastener's own node, a zero axis, a shank
+// that ends before it starts and a head face outside it: each an error at its field.
+TEST(FastenerContact, BadCardsAreNamedAtTheirFields) {
+  const std::string fastener = rigid_fastener(0.2);
+  const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(Vec3(1.5, -0.5, -0.5), Vec3::Zero()) +
+                           fastener.substr(0, fastener.find("*TWOSCALE_FASTENER_CONTACT")) +
+                           "*SET_NODE_LIST\n" + ifield(3) + "\n" + ifield(1) + ifield(1001) + "\n" +
+                           "*TWOSCALE_FASTENER_CONTACT\n" + ifield(1) + ifield(1) + "\n" + field(0.0) + field(0.0) + field(0.0) +
+                           field(0.0) + field(0.0) + field(0.0) + "\n" +
+                           field(1.0) + field(-2.0) + field(2.0) + "\n" +
+                           "*TWOSCALE_FASTENER_CONTACT\n" + ifield(2) + ifield(3) + "\n" + field(0.0) + field(0.0) + field(0.0) +
+                           field(0.0) + field(0.0) + field(1.0) + "\n" + field(1.0) + field(2.0) + field(-2.0) + field(2.0) +
+                           field(5.0) + "\n*END\n";
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/fastener.k", diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors());
+  (void)build_model(parsed, diagnostics);
+  std::string fields;
+  for (const auto& d : diagnostics.all())
+    if (d.severity == keyword::Severity::error) fields += d.field + " ";
+  EXPECT_EQ(fields, "pid az nsid zs2 zh ");
+}
