@@ -157,12 +157,13 @@ class FileReader {
     }
     if (const toml::table* a = table(t, "attachment", at, false)) {
       const std::string here = at + ".attachment";
-      only(*a, {"hole", "head_contact", "thread_engagement"}, here);
+      only(*a, {"hole", "head_contact", "thread_engagement", "friction"}, here);
       const std::string hole = (*a)["hole"].value_or(std::string("tied"));
       if (hole == "contact") e.attachment.hole = Attachment::Hole::contact;
       else if (hole != "tied") problem(line(a->get("hole"), *a), here + ".hole", "must be \"tied\" or \"contact\"");
       e.attachment.head_contact = (*a)["head_contact"].value_or(true);
       e.attachment.thread_engagement = number(*a, "thread_engagement", here, 0.0, true);
+      e.attachment.friction = number(*a, "friction", here, 0.2, true);
       if (family == JointFamily::screw && e.attachment.thread_engagement <= 0.0)
         problem(line(a->get("thread_engagement"), *a), here + ".thread_engagement", "a screw engages a thread: give its length");
     }

@@ -3,11 +3,16 @@
 
   - normal termination, every number finite, energy_ratio within 1 % at every glstat row (the
     stability criterion; measured within 6e-5);
-  - load path: over 0.03-0.12 ms (the edges at speed, no bond broken yet) the mean joint force
-    (jntforc fx, the lower sheet's load on the bolt) is the mean reaction of the lower sheet's
-    pulled edge within 5 % (what the sheet's inertia and ringing leave when averaged; measured
-    1.4 %; the instantaneous values differ by up to 15 %);
-  - pull-out: more than 1,000 bonds broken and the joint force at the end below 10 % of its peak;
+  - load path, as Newton's second law of the lower sheet: the impulse its pulled edge put in
+    (bndout) less the impulse the bolt took from it (jntforc fx, the lower sheet's load on the
+    bolt) is the momentum of the sheet (its shells and its meso patch) moving off at the edge's
+    10 mm/ms once the joint has failed; averaged over the last 0.05 ms, where the free sheet's
+    ringing (the edge's reaction still swings by several kN) averages out, within 5 %;
+  - failure: more than 1,000 bonds broken and the joint force at the end below 10 % of its peak;
+  - where the sheets tear: the bolt bears on each sheet on the side it is pulled towards (the
+    sheet's free end: +x for the lower sheet, pulled -x, and -x for the upper one), so each sheet
+    tears ahead of the bolt: in both, bonds lost ahead of the bolt at least three times those
+    behind it (counted at the particles that lost them);
   - torn particles: at the last frame every particle keeps none or at least 40 % of the bonds it
     started with (the torn-off rule of the SPG bonds).
 
@@ -40,22 +45,39 @@ def main():
     if worst > 0.01:
         fail(f"energy_ratio off by {worst:.3g} (more than 1 %)")
     force = {round(float(r["time"]), 6): -float(r["fx"]) for r in joint}
-    edge = {round(float(r["time"]), 6): -float(r["fx"]) for r in bndout}
-    window = [t for t in force if 0.03 <= t <= 0.12 and t in edge]
-    mean_joint, mean_edge = np.mean([force[t] for t in window]), np.mean([edge[t] for t in window])
-    if len(window) < 10 or abs(mean_joint - mean_edge) > 0.05 * abs(mean_edge):
-        fail(f"mean joint force {mean_joint:.0f} N against the edge's {mean_edge:.0f} N over {len(window)} rows (more than 5 % apart)")
+    t_edge = np.array([float(r["time"]) for r in bndout])
+    edge = -np.array([float(r["fx"]) for r in bndout])
+    t_joint = np.array(sorted(force))
+    bolt = np.interp(t_edge, t_joint, [force[t] for t in t_joint])
+    impulse = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t_edge) * ((edge - bolt)[1:] + (edge - bolt)[:-1]))])
+    late = t_edge >= t_edge[-1] - 0.05
+    # make_shells.py's lower sheet (60 x 30 x 1 mm) and bolt-M6's patch of it (hole 3.3 to solid ring 9.5 mm).
+    sheet_mass = 7.85e-3 * 1.0 * (60.0 * 30.0 + math.pi * (9.5**2 - 3.3**2))
+    momentum, expected = float(np.mean(impulse[late])), sheet_mass * 10.0
+    if late.sum() < 5 or abs(momentum - expected) > 0.05 * expected:
+        fail(f"the lower sheet's edge impulse less the bolt's is {momentum:.1f} N ms against its momentum {expected:.1f} at 10 mm/ms "
+             f"(more than 5 % apart)")
     peak, last, broken = max(force.values()), force[max(force)], int(joint[-1]["broken_bonds"])
     if broken <= 1000 or abs(last) > 0.1 * peak:
-        fail(f"no pull-out: {broken} bonds broken, joint force {last:.0f} N at the end against a peak of {peak:.0f} N")
+        fail(f"no failure: {broken} bonds broken, joint force {last:.0f} N at the end against a peak of {peak:.0f} N")
     with h5py.File(f"{results}/fields_meso_1.h5", "r") as f:
         frames = sorted(int(k) for k in f["frames"])
         start, end = f[f"frames/{frames[0]}/particle_intact_bonds"][()], f[f"frames/{frames[-1]}/particle_intact_bonds"][()]
+        part, x = f["mesh/particle_part_id"][()], f["mesh/coordinates"][()][f["mesh/particle_node"][()], 0]
+    bolt_x = 45.0  # make_shells.py's joint, where the README's jointgen add-bolt puts it
+    sides = []
+    for sheet, ahead_sign in ((min(part), +1.0), (max(part), -1.0)):  # the lower sheet's SPG ring has the lower id
+        lost, ahead = (start - end)[part == sheet], (x[part == sheet] - bolt_x) * ahead_sign > 0.0
+        sides.append((int(lost[ahead].sum()), int(lost[~ahead].sum())))
+        if lost[ahead].sum() < 3 * lost[~ahead].sum() or lost.sum() == 0:
+            fail(f"sheet of part {sheet} tears behind the bolt: {lost[ahead].sum()} bonds lost ahead of it, {lost[~ahead].sum()} behind")
     partly = np.flatnonzero((end > 0) & (end < 0.4 * start))
     if len(partly):
         fail(f"{len(partly)} particles keep between 0 and 40 % of their bonds (particle {partly[0]}: {end[partly[0]]} of {start[partly[0]]})")
-    print(f"check_single_joint.py: energy within {worst:.2g}; mean joint force {mean_joint:.0f} N, edge {mean_edge:.0f} N; "
-          f"peak {peak:.0f} N; {broken} bonds broken, {last:.0f} N at the end; {int((end == 0).sum())} particles torn off")
+    print(f"check_single_joint.py: energy within {worst:.2g}; the lower sheet's edge impulse less the bolt's {momentum:.1f} N ms, "
+          f"its momentum at 10 mm/ms {expected:.1f}; peak {peak:.0f} N; {broken} bonds broken, {last:.0f} N at the end; "
+          f"{int((end == 0).sum())} particles torn off; bonds lost ahead of / behind the bolt: lower sheet {sides[0][0]} / {sides[0][1]}, "
+          f"upper sheet {sides[1][0]} / {sides[1][1]}")
 
 
 if __name__ == "__main__":

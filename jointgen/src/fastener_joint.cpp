@@ -1,5 +1,6 @@
 #include "jointgen/fastener_joint.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,6 +15,9 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const database::Fastener& f = *entry.fastener;
   const database::Patch& patch = entry.patch;
   const bool screw = entry.family == database::JointFamily::screw;
+  // A bolt with attachment.hole = "contact" touches the sheets through its shank, head and nut
+  // (*TWOSCALE_FASTENER_CONTACT); otherwise it holds them by ties (see the header).
+  const bool contact = !screw && entry.attachment.hole == database::Attachment::Hole::contact;
   JointKeywords joint;
   joint.first = ids;
   // The joint's frame: the mean of the layers' normals, and two directions across it.
@@ -27,7 +31,8 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   // The sheets' meso parts are of the host part's material, unless the entry gives its own.
   const std::int64_t own_material = entry.material ? w.material(*entry.material) : 0;
   const std::int64_t rigid_material = ids.material++, fastener_part = ids.part++;
-  std::vector<std::int64_t> meso_parts{fastener_part}, tied;
+  std::vector<std::int64_t> meso_parts{fastener_part}, tied, touching;
+  const double reach = std::max(head, 0.5 * f.nut_diameter);  // beyond it no node can touch the fastener
   std::vector<JointWriter::Band> bands;  // per sheet: host part, band nodes
   for (std::size_t k = 0; k < layers.size(); ++k) {
     const FlangeLayer& layer = layers[k];
@@ -51,25 +56,54 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
       const auto& p = rings.nodes[n];
       const double r = std::hypot(p[0], p[1]);
       const bool on_hole = r < hole + tol;
-      bool held = on_hole;
+      bool held = on_hole && !contact;
       // The first sheet's face away from the others is at -t/2 (the axis points through the stack).
       if (screw) held = (top && r <= head + tol && p[2] < -half + tol) || (bottom && on_hole && p[2] < -half + entry.attachment.thread_engagement + tol);
       if (held) tied.push_back(id_of[n]);
+      if (contact && r <= reach + spacing) touching.push_back(id_of[n]);
       if (r > patch.solid_radius - patch.coupling_band - tol) band.push_back(id_of[n]);
     }
     bands.emplace_back(layer.part, std::move(band));
   }
-  // The rigid shank through all sheets, from the first sheet's outer face to the last's.
-  const double bottom = -0.5 * layers.front().thickness, top = layers.back().distance - layers.front().distance + 0.5 * layers.back().thickness;
-  const RingMesh& shank = meshes.disc({{0.4 * hole, 0.7 * hole, hole}, false, top - bottom, spacing, 0.7 * hole});
-  w.place(shank, frame, 0.5 * (top + bottom), {fastener_part, fastener_part}, nodes, elements);
+  // Along the axis from the first sheet's mid-surface: the head bears on the first sheet's outer
+  // face, the nut on the last's.
+  const double head_face = -0.5 * layers.front().thickness;
+  const double nut_face = layers.back().distance - layers.front().distance + 0.5 * layers.back().thickness;
+  if (contact) {
+    // The rigid bolt of its shank's radius from the head's outer face to the nut's: its mass and
+    // what ParaView shows, coarse (rigid elements compute nothing); the contact takes the card's
+    // analytic shape.
+    const double shank_radius = 0.5 * f.shank_diameter, start = head_face - f.head_height, end = nut_face + f.nut_height;
+    const double coarse = std::max(spacing, 0.25 * shank_radius);
+    const RingMesh& shank = meshes.disc({{0.4 * shank_radius, 0.7 * shank_radius, shank_radius}, false, end - start, coarse, 0.7 * shank_radius});
+    w.place(shank, frame, 0.5 * (start + end), {fastener_part, fastener_part}, nodes, elements);
+  } else {
+    // The rigid shank through all sheets, from the first sheet's outer face to the last's.
+    const RingMesh& shank = meshes.disc({{0.4 * hole, 0.7 * hole, hole}, false, nut_face - head_face, spacing, 0.7 * hole});
+    w.place(shank, frame, 0.5 * (head_face + nut_face), {fastener_part, fastener_part}, nodes, elements);
+  }
   w.part(fastener_part, title + ", rigid " + std::string(database::to_string(entry.family)), solid_section, rigid_material);
   // A rigid fastener: its density gives the mass; E and nu only a contact stiffness.
   w.keyword("MAT_RIGID");
   w.card("{:10d}{:10.4g}{:10.6g}{:10.4g}", rigid_material, f.density, 210000.0, 0.3);
-  const std::int64_t tied_set = w.set("NODE", tied);
-  w.keyword("CONSTRAINED_EXTRA_NODES_SET");
-  w.card("{:10d}{:10d}", fastener_part, tied_set);
+  if (!tied.empty()) {
+    const std::int64_t tied_set = w.set("NODE", tied);
+    w.keyword("CONSTRAINED_EXTRA_NODES_SET");
+    w.card("{:10d}{:10d}", fastener_part, tied_set);
+  }
+  if (contact) {
+    const std::int64_t touching_set = w.set("NODE", touching);
+    const Vec at = frame.place({0.0, 0.0, 0.0});
+    w.keyword("TWOSCALE_FASTENER_CONTACT");
+    w.card("$      PID      NSID      FRIC       SFS");
+    w.card("{:10d}{:10d}{:10.4g}{:10.4g}", fastener_part, touching_set, entry.attachment.friction, 1.0);
+    w.card("$       XC        YC        ZC        AX        AY        AZ");
+    w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", at[0], at[1], at[2], frame.axis[0], frame.axis[1], frame.axis[2]);
+    w.card("$       RS       ZS1       ZS2        RH        ZH        RN        ZN");
+    w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", 0.5 * f.shank_diameter, head_face - f.head_height,
+           nut_face + f.nut_height, f.head_diameter * (entry.attachment.head_contact ? 0.5 : 0.0), head_face,
+           f.nut_diameter * (entry.attachment.head_contact ? 0.5 : 0.0), nut_face);
+  }
   w.finish(id, meso_parts, bands, nodes, elements, joint);
   return joint;
 }

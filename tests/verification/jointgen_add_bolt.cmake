@@ -2,9 +2,11 @@
 # the committed deck; JOINTGEN adds an M6 bolt (then, apart, a 6 mm spot weld and an M6 screw)
 # where the sheets overlap. The bolted and the welded decks run in TWOSCALE for 0.03 ms: normal
 # termination, one meso domain with two couplings, and in jntforc.csv the joint force the held
-# sheet puts on the joint, against the pull (fx < 0) and within 30 % of what that sheet's held edge
-# carries (the sheet's own inertia is the difference; 16 % measured for the bolt at 0.03 ms, the
-# load still ringing; 1 % for the weld). `jointgen check` passes on each deck written. A bolt
+# sheet puts on the joint. The weld's is against the pull (fx < 0) and within 30 % of what that
+# sheet's held edge carries (the sheet's own inertia is the difference; 1 % measured). The bolt
+# sits in a 6.6 mm hole on its 6.0 mm shank: by 0.03 ms the pulled edge has moved 0.3 mm, less
+# than the sheets must slide before the shank bears on both holes, so the bolt carries nothing
+# yet: below 1 N (0.04 N measured, against the weld's 5.5 kN then). `jointgen check` passes on each deck written. A bolt
 # where one sheet only lies is not realized (exit 1): the deck is written without it and the
 # report says why.
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/GeneratedIsCurrent.cmake)
@@ -43,8 +45,18 @@ foreach(joint "bolt;M6;bolted" "weld;6;welded" "screw;M6;screwed")
   string(REPLACE "," ";" last_spc "${last_spc}")
   list(GET last_joint 2 joint_fx)
   list(GET last_spc 3 spc_fx)
-  if(NOT header STREQUAL "time,joint,fx,fy,fz,mx,my,mz,broken_bonds" OR NOT joint_fx LESS 0)
-    message(FATAL_ERROR "${name}: jntforc.csv: header '${header}', last fx ${joint_fx} (expected < 0)")
+  if(NOT header STREQUAL "time,joint,fx,fy,fz,mx,my,mz,broken_bonds")
+    message(FATAL_ERROR "${name}: jntforc.csv: header '${header}'")
+  endif()
+  if(name STREQUAL "bolted")
+    execute_process(COMMAND ${PYTHON} -c "import sys; sys.exit(0 if abs(${joint_fx}) < 1.0 else 1)" RESULT_VARIABLE free)
+    if(NOT free EQUAL 0)
+      message(FATAL_ERROR "bolted: the bolt carries ${joint_fx} N before its clearance has closed (expected below 1 N)")
+    endif()
+    continue()
+  endif()
+  if(NOT joint_fx LESS 0)
+    message(FATAL_ERROR "${name}: last fx ${joint_fx} (expected < 0)")
   endif()
   execute_process(COMMAND ${PYTHON} -c "import sys; j, s = ${joint_fx}, ${spc_fx}; sys.exit(0 if abs(j - s) <= 0.3 * abs(s) else 1)"
                   RESULT_VARIABLE near)

@@ -4,8 +4,14 @@
 // made of the sheet's own material (or the entry's, when it gives one); a rigid shank through the sheets; one meso domain holding
 // them and, per sheet, a coupling of the patch's outer band to that sheet's shells.
 //
-// How the fastener holds the sheets (head and nut contact are tied, not in contact):
-// - bolt: the hole's surface of every sheet tied to the shank;
+// How the fastener holds the sheets:
+// - bolt with attachment.hole = "contact": through contact (*TWOSCALE_FASTENER_CONTACT): the
+//   sheets' meso nodes within the head's or nut's radius (and a spacing) against the analytic
+//   shank (its diameter in the entry's clearance hole), head and nut (bearing on the outer faces
+//   of the first and last sheet; none with head_contact = false), friction attachment.friction.
+//   The rigid bolt's mesh is its shank from the head's outer face to the nut's;
+// - bolt with hole = "tied": the hole's surface of every sheet tied to the shank (head and nut
+//   not modelled), the rigid shank meshed in the hole;
 // - screw: the top sheet (first along the axis) tied under the head, on its face away from the
 //   other sheets; the bottom sheet (last) tied along the hole over the thread engagement length.
 //
