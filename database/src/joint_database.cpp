@@ -117,7 +117,8 @@ class FileReader {
       }
     } else if (const toml::table* f = table(t, "fastener", at, true)) {
       const std::string here = at + ".fastener";
-      only(*f, {"shank_diameter", "hole_diameter", "head_diameter", "head_height", "nut_diameter", "nut_height", "density"}, here);
+      only(*f, {"shank_diameter", "hole_diameter", "clearance_diameter", "head_diameter", "head_height", "nut_diameter", "nut_height", "density"},
+           here);
       Fastener v;
       v.shank_diameter = number(*f, "shank_diameter", here), v.hole_diameter = number(*f, "hole_diameter", here);
       v.head_diameter = number(*f, "head_diameter", here), v.head_height = number(*f, "head_height", here);
@@ -126,11 +127,15 @@ class FileReader {
       if (!nut && (f->contains("nut_diameter") || f->contains("nut_height")))
         problem(line(f->get(f->contains("nut_diameter") ? "nut_diameter" : "nut_height"), *f), here, "a screw has no nut");
       v.density = number(*f, "density", here);
+      if (nut && f->contains("clearance_diameter"))
+        problem(line(f->get("clearance_diameter"), *f), here + ".clearance_diameter", "a bolt's clearance hole is its hole_diameter");
+      else if (!nut) v.clearance_diameter = number(*f, "clearance_diameter", here, 0.0, true);
       if (v.head_diameter <= v.hole_diameter) problem(line(f->get("head_diameter"), *f), here + ".head_diameter", "must exceed the hole diameter");
       e.fastener = v;
     }
     // The patch: the SPG ring outside the hole (or nugget), the solid ring outside it, the band inside that.
-    const double inner = e.fastener ? 0.5 * e.fastener->hole_diameter : e.weld ? 0.5 * e.weld->nugget_diameter : 0.0;
+    const double inner = e.fastener ? 0.5 * std::max(e.fastener->hole_diameter, e.fastener->clearance_diameter)
+                                    : e.weld ? 0.5 * e.weld->nugget_diameter : 0.0;
     if (const toml::table* p = table(t, "patch", at, true)) {
       const std::string here = at + ".patch";
       only(*p, {"spg_radius", "solid_radius", "coupling_band"}, here);
@@ -166,6 +171,15 @@ class FileReader {
       e.attachment.friction = number(*a, "friction", here, 0.2, true);
       if (family == JointFamily::screw && e.attachment.thread_engagement <= 0.0)
         problem(line(a->get("thread_engagement"), *a), here + ".thread_engagement", "a screw engages a thread: give its length");
+      // In contact the shank must start clear of the hole it passes through (the top sheet's, for a screw).
+      if (e.attachment.hole == Attachment::Hole::contact && e.fastener) {
+        const Fastener& f = *e.fastener;
+        const double passage = family == JointFamily::screw ? f.clearance_diameter : f.hole_diameter;
+        if (passage <= f.shank_diameter)
+          problem(line(a->get("hole"), *a), here + ".hole",
+                  family == JointFamily::screw ? "a screw in contact needs a top-sheet clearance_diameter wider than its shank"
+                                               : "a bolt in contact needs a hole_diameter wider than its shank");
+      }
     }
     if (const toml::table* m = table(t, "material", at, weld)) {
       const std::string here = at + ".material";

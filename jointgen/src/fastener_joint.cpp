@@ -15,9 +15,10 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const database::Fastener& f = *entry.fastener;
   const database::Patch& patch = entry.patch;
   const bool screw = entry.family == database::JointFamily::screw;
-  // A bolt with attachment.hole = "contact" touches the sheets through its shank, head and nut
-  // (*TWOSCALE_FASTENER_CONTACT); otherwise it holds them by ties (see the header).
-  const bool contact = !screw && entry.attachment.hole == database::Attachment::Hole::contact;
+  // With attachment.hole = "contact" the fastener touches the sheets through its shank, head and
+  // nut (*TWOSCALE_FASTENER_CONTACT; a screw's bottom sheet stays tied along its thread);
+  // otherwise it holds them by ties (see the header).
+  const bool contact = entry.attachment.hole == database::Attachment::Hole::contact;
   JointKeywords joint;
   joint.first = ids;
   // The joint's frame: the mean of the layers' normals, and two directions across it.
@@ -44,23 +45,27 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     const std::int64_t sheet_material = entry.material ? own_material : mid->second;
     w.part(spg_part, sheet + ", MC-SPG ring", spg_section, sheet_material);
     w.part(solid_part, sheet + ", solid ring", solid_section, sheet_material);
-    const RingMesh& rings = meshes.disc({{hole, patch.spg_radius, patch.solid_radius}, false, layer.thickness, spacing, patch.spg_radius});
+    const bool top = k == 0, bottom = k + 1 == layers.size();
+    // A screw in contact passes the top sheet through its clearance hole and threads the others.
+    const double inner = screw && contact && top && f.clearance_diameter > 0.0 ? 0.5 * f.clearance_diameter : hole;
+    const RingMesh& rings = meshes.disc({{inner, patch.spg_radius, patch.solid_radius}, false, layer.thickness, spacing, patch.spg_radius});
     // The sheet's mid-surface lies at its distance along the axis from the first one's.
     const double z = layer.distance - layers.front().distance;
     const std::vector<std::int64_t> id_of = w.place(rings, frame, z, {spg_part, solid_part}, nodes, elements);
     // What holds the sheet (see the header), and the outer band coupled to its shells.
     const double tol = 1e-6 * patch.solid_radius, half = 0.5 * layer.thickness;
-    const bool top = k == 0, bottom = k + 1 == layers.size();
     std::vector<std::int64_t> band;
     for (std::size_t n = 0; n < rings.nodes.size(); ++n) {
       const auto& p = rings.nodes[n];
       const double r = std::hypot(p[0], p[1]);
-      const bool on_hole = r < hole + tol;
+      const bool on_hole = r < inner + tol;
       bool held = on_hole && !contact;
       // The first sheet's face away from the others is at -t/2 (the axis points through the stack).
-      if (screw) held = (top && r <= head + tol && p[2] < -half + tol) || (bottom && on_hole && p[2] < -half + entry.attachment.thread_engagement + tol);
+      const bool threaded = bottom && on_hole && p[2] < -half + entry.attachment.thread_engagement + tol;
+      if (screw) held = contact ? threaded : (top && r <= head + tol && p[2] < -half + tol) || threaded;
       if (held) tied.push_back(id_of[n]);
-      if (contact && r <= reach + spacing) touching.push_back(id_of[n]);
+      // A screw's threaded sheets lie inside its shank's radius: only its top sheet touches it.
+      if (contact && !held && (!screw || top) && r <= reach + spacing) touching.push_back(id_of[n]);
       if (r > patch.solid_radius - patch.coupling_band - tol) band.push_back(id_of[n]);
     }
     bands.emplace_back(layer.part, std::move(band));
@@ -70,10 +75,11 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const double head_face = -0.5 * layers.front().thickness;
   const double nut_face = layers.back().distance - layers.front().distance + 0.5 * layers.back().thickness;
   if (contact) {
-    // The rigid bolt of its shank's radius from the head's outer face to the nut's: its mass and
-    // what ParaView shows, coarse (rigid elements compute nothing); the contact takes the card's
-    // analytic shape.
-    const double shank_radius = 0.5 * f.shank_diameter, start = head_face - f.head_height, end = nut_face + f.nut_height;
+    // The rigid fastener of its shank's radius from the head's outer face to the nut's (a screw's
+    // tip a shank radius beyond the last sheet): its mass and what ParaView shows, coarse (rigid
+    // elements compute nothing); the contact takes the card's analytic shape.
+    const double shank_radius = 0.5 * f.shank_diameter, start = head_face - f.head_height;
+    const double end = nut_face + (screw ? shank_radius : f.nut_height);
     const double coarse = std::max(spacing, 0.25 * shank_radius);
     const RingMesh& shank = meshes.disc({{0.4 * shank_radius, 0.7 * shank_radius, shank_radius}, false, end - start, coarse, 0.7 * shank_radius});
     w.place(shank, frame, 0.5 * (start + end), {fastener_part, fastener_part}, nodes, elements);
@@ -100,9 +106,9 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     w.card("$       XC        YC        ZC        AX        AY        AZ");
     w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", at[0], at[1], at[2], frame.axis[0], frame.axis[1], frame.axis[2]);
     w.card("$       RS       ZS1       ZS2        RH        ZH        RN        ZN");
+    const double bears = entry.attachment.head_contact ? 0.5 : 0.0;  // head and nut radii, or none
     w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", 0.5 * f.shank_diameter, head_face - f.head_height,
-           nut_face + f.nut_height, f.head_diameter * (entry.attachment.head_contact ? 0.5 : 0.0), head_face,
-           f.nut_diameter * (entry.attachment.head_contact ? 0.5 : 0.0), nut_face);
+           nut_face + (screw ? 0.5 * f.shank_diameter : f.nut_height), bears * f.head_diameter, head_face, bears * f.nut_diameter, nut_face);
   }
   w.finish(id, meso_parts, bands, nodes, elements, joint);
   return joint;

@@ -26,7 +26,8 @@ enum class Resolution { coarse, medium, fine };
 
 /// A rigid fastener (bolts and screws). A screw has no nut (nut_* = 0).
 struct Fastener {
-  double shank_diameter = 0.0, hole_diameter = 0.0;
+  double shank_diameter = 0.0, hole_diameter = 0.0;  ///< a screw's hole is its pilot in the sheets it threads
+  double clearance_diameter = 0.0;  ///< screws: the top sheet's hole (0: the pilot, as the bottom sheet's)
   double head_diameter = 0.0, head_height = 0.0;
   double nut_diameter = 0.0, nut_height = 0.0;
   double density = 0.0;  ///< for the rigid body's mass and inertia

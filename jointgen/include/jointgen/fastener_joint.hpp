@@ -12,8 +12,11 @@
 //   The rigid bolt's mesh is its shank from the head's outer face to the nut's;
 // - bolt with hole = "tied": the hole's surface of every sheet tied to the shank (head and nut
 //   not modelled), the rigid shank meshed in the hole;
-// - screw: the top sheet (first along the axis) tied under the head, on its face away from the
-//   other sheets; the bottom sheet (last) tied along the hole over the thread engagement length.
+// - screw with hole = "contact": the top sheet (first along the axis) through contact, its hole
+//   the entry's clearance_diameter, the head bearing on it; the bottom sheet (last) tied along
+//   its pilot hole over the thread engagement length (the only tie);
+// - screw with hole = "tied": the top sheet tied under the head, on its face away from the other
+//   sheets, and the bottom sheet tied along the thread as above.
 //
 // Units: the deck's (mm). Ownership: returns its text and counts by value.
 

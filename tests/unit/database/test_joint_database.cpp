@@ -46,6 +46,11 @@ TEST(JointDatabase, ShippedFilesHoldEveryPromisedJoint) {
   EXPECT_GT(screw->attachment.thread_engagement, 0.0);
   EXPECT_GT(bolt->fastener->nut_height, 0.0);
   EXPECT_EQ(screw->fastener->nut_height, 0.0);
+  // Both touch the sheets through contact, their shanks in clearance holes (a tie stays for comparison).
+  EXPECT_EQ(bolt->attachment.hole, Attachment::Hole::contact);
+  EXPECT_EQ(screw->attachment.hole, Attachment::Hole::contact);
+  EXPECT_GT(bolt->fastener->hole_diameter, bolt->fastener->shank_diameter);
+  EXPECT_GT(screw->fastener->clearance_diameter, screw->fastener->shank_diameter);
 }
 
 TEST(JointDatabase, BadEntriesAreNamedByFileLineAndField) {
@@ -81,4 +86,41 @@ TEST(JointDatabase, BadEntriesAreNamedByFileLineAndField) {
   // The good entry stays; the bad ones are left out.
   ASSERT_EQ(db.entries().size(), 1u) << text;
   EXPECT_EQ(db.entries()[0].name(), "bolt-M6");
+}
+
+// A fastener in contact must start clear of the hole its shank passes: a bolt's hole_diameter, a
+// screw's top-sheet clearance_diameter, wider than the shank; a bolt has no clearance_diameter.
+TEST(JointDatabase, AFastenerInContactNeedsAHoleWiderThanItsShank) {
+  keyword::testing::TempDir dir;
+  dir.write("bolt.toml",
+            "schema = 1\nfamily = \"bolt\"\n"
+            "[[joint]]\nsize = \"M6\"\n"
+            "fastener = { shank_diameter = 6.0, hole_diameter = 6.0, head_diameter = 10.0, head_height = 4.0, nut_diameter = 10.0, "
+            "nut_height = 5.2, density = 7.85e-3 }\n"                                                              // line 5
+            "patch = { spg_radius = 6.5, solid_radius = 9.5, coupling_band = 1.0 }\n"
+            "spacing = { coarse = 0.5, medium = 0.35, fine = 0.25 }\n"
+            "attachment = { hole = \"contact\" }\n"                                                              // line 8
+            "[[joint]]\nsize = \"M8\"\n"
+            "fastener = { shank_diameter = 8.0, hole_diameter = 9.0, clearance_diameter = 9.0, head_diameter = 13.0, head_height = 5.3, "
+            "nut_diameter = 13.0, nut_height = 6.8, density = 7.85e-3 }\n"                                         // line 11
+            "patch = { spg_radius = 8.5, solid_radius = 12.5, coupling_band = 1.2 }\n"
+            "spacing = { coarse = 0.6, medium = 0.45, fine = 0.3 }\n");
+  dir.write("screw.toml",
+            "schema = 1\nfamily = \"screw\"\n"
+            "[[joint]]\nsize = \"M6\"\n"
+            "fastener = { shank_diameter = 6.0, hole_diameter = 5.4, head_diameter = 13.0, head_height = 3.5, density = 7.85e-3 }\n"
+            "patch = { spg_radius = 6.0, solid_radius = 9.0, coupling_band = 1.0 }\n"
+            "spacing = { coarse = 0.4, medium = 0.3, fine = 0.2 }\n"
+            "attachment = { hole = \"contact\", thread_engagement = 2.5 }\n");                                     // line 8
+  std::vector<DatabaseProblem> problems;
+  const JointDatabase db = JointDatabase::load(dir.path(), problems);
+  const std::string text = all(problems);
+  const std::string bolt = (dir.path() / "bolt.toml").string(), screw = (dir.path() / "screw.toml").string();
+  EXPECT_NE(text.find(bolt + ":8: error: joint[1].attachment.hole: a bolt in contact needs a hole_diameter wider than its shank"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find(bolt + ":11: error: joint[2].fastener.clearance_diameter: a bolt's clearance hole is its hole_diameter"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find(screw + ":8: error: joint[1].attachment.hole: a screw in contact needs a top-sheet clearance_diameter wider than its shank"),
+            std::string::npos) << text;
+  EXPECT_TRUE(db.entries().empty()) << text;
 }
