@@ -7,7 +7,10 @@
     (bndout) less the impulse the bolt took from it (jntforc fx, the lower sheet's load on the
     bolt) is the momentum of the sheet (its shells and its meso patch) moving off at the edge's
     10 mm/ms once the joint has failed; averaged over the last 0.05 ms, where the free sheet's
-    ringing (the edge's reaction still swings by several kN) averages out, within 5 %;
+    ringing (the edge's reaction still swings by several kN) averages out, within 5 % (0.2 %
+    measured at the example's coarse joint, 0.4 % at medium; the fine joint's 7 % is not
+    explained yet: its torn fragments carry 1 N ms of it, and the histories' 0.005 ms rows
+    sample its chattering contact force coarsely);
   - failure: more than 1,000 bonds broken and the joint force at the end below 10 % of its peak;
   - where the sheets tear: the bolt bears on each sheet on the side it is pulled towards (the
     sheet's free end: +x for the lower sheet, pulled -x, and -x for the upper one), so each sheet
