@@ -107,11 +107,12 @@ class FileReader {
     if (weld) {
       if (const toml::table* w = table(t, "weld", at, true)) {
         const std::string here = at + ".weld";
-        only(*w, {"nugget_diameter", "haz_width", "haz_failure_factor"}, here);
+        only(*w, {"nugget_diameter", "haz_width", "haz_failure_factor", "nugget_fs"}, here);
         Weld v;
         v.nugget_diameter = number(*w, "nugget_diameter", here);
         v.haz_width = number(*w, "haz_width", here, 0.0, true);
         v.haz_failure_factor = number(*w, "haz_failure_factor", here, 1.0);
+        v.nugget_fs = number(*w, "nugget_fs", here, 0.0, true);
         if (v.haz_failure_factor > 1.0) problem(line(w->get("haz_failure_factor"), *w), here + ".haz_failure_factor", "must lie in (0, 1]");
         e.weld = v;
       }

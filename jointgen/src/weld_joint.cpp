@@ -37,8 +37,12 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   const std::int64_t spg_section = w.spg_section(entry.spg, entry.spg.fs);
   const std::int64_t haz_section = w.spg_section(entry.spg, entry.spg.fs * weld.haz_failure_factor);
   const std::int64_t solid_section = w.solid_section();
+  // The nugget is MC-SPG too, one part through both sheets: it can fail at the faying surface
+  // (interfacial failure, bonds across it break at the nugget's FS) while the heat-affected rings
+  // can tear around it (pull-out, at FS times the HAZ factor); the loading decides which first.
+  const std::int64_t nugget_section = w.spg_section(entry.spg, weld.nugget_fs > 0.0 ? weld.nugget_fs : entry.spg.fs);
   const std::int64_t nugget_mid = w.material(nugget_material), nugget_part = ids.part++;
-  w.part(nugget_part, title + ", nugget", solid_section, nugget_mid);
+  w.part(nugget_part, title + ", nugget (MC-SPG)", nugget_section, nugget_mid);
   std::vector<std::int64_t> meso_parts{nugget_part};
   std::vector<JointWriter::Band> bands;
   // The first sheet's top core face (its node ids by in-plane position), the quads on it, and

@@ -41,6 +41,10 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
   // body (union-find over parts), whose particles bond with each other across the parts.
   std::vector<int> node_part(n_nodes, -1), body(model.parts.size());
   std::iota(body.begin(), body.end(), 0);
+  const std::size_t n_parts = n_parts_ = model.parts.size();
+  adjacent_parts_.assign(n_parts * n_parts, 0);
+  for (std::size_t p = 0; p < n_parts; ++p) adjacent_parts_[p * n_parts + p] = 1;
+  std::vector<std::vector<int>> parts_at(n_nodes);  // per node, the SPG parts of its elements
   auto root = [&](int part) {
     while (body[static_cast<std::size_t>(part)] != part) part = body[static_cast<std::size_t>(part)] = body[static_cast<std::size_t>(body[static_cast<std::size_t>(part)])];
     return part;
@@ -52,6 +56,12 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
       int& owner = node_part[static_cast<std::size_t>(node)];
       if (owner < 0) owner = part;
       else if (root(owner) != root(part)) body[static_cast<std::size_t>(root(part))] = root(owner);
+      std::vector<int>& here = parts_at[static_cast<std::size_t>(node)];
+      if (std::find(here.begin(), here.end(), part) != here.end()) continue;
+      for (int other : here)  // every pair of SPG parts that meet at this node
+        adjacent_parts_[static_cast<std::size_t>(other) * n_parts + static_cast<std::size_t>(part)] =
+            adjacent_parts_[static_cast<std::size_t>(part) * n_parts + static_cast<std::size_t>(other)] = 1;
+      here.push_back(part);
     }
   }
   for (std::size_t i = 0; i < n_nodes; ++i)  // particles in node order: the same numbering every run
@@ -151,9 +161,15 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
     std::vector<Vec3> at, support;
     for (int p : members) at.push_back(x[static_cast<std::size_t>(p)]), support.push_back(support_[static_cast<std::size_t>(p)]);
     const NeighbourLists local = find_neighbours(at, support, section_[static_cast<std::size_t>(members.front())]->shape);
-    for (std::size_t i = 0; i < members.size(); ++i)
-      for (std::size_t k = local.offset[i]; k < local.offset[i + 1]; ++k)
-        rows[static_cast<std::size_t>(members[i])].push_back(members[static_cast<std::size_t>(local.index[k])]);
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      const auto pi = static_cast<std::size_t>(part_[static_cast<std::size_t>(members[i])]);
+      for (std::size_t k = local.offset[i]; k < local.offset[i + 1]; ++k) {
+        const int j = members[static_cast<std::size_t>(local.index[k])];
+        // Two parts of one body bond only where they share nodes themselves (see the header).
+        if (adjacent_parts_[pi * n_parts_ + static_cast<std::size_t>(part_[static_cast<std::size_t>(j)])])
+          rows[static_cast<std::size_t>(members[i])].push_back(j);
+      }
+    }
   }
   for (std::size_t p = 0; p < n; ++p) {  // sorted: members are in particle order
     lists.index.insert(lists.index.end(), rows[p].begin(), rows[p].end());

@@ -10,7 +10,9 @@
 //    it pulls the block;
 //  - pulled apart at FS from 0.005 to 0.3 and at 2 and 10 mm/ms, the block keeps its energy
 //    balance through separation;
-//  - in uniaxial tension the first bond breaks when the plastic strain reaches FS (5 %).
+//  - in uniaxial tension the first bond breaks when the plastic strain reaches FS (5 %);
+//  - two SPG parts that meet only through a third (a weld's sheets through the nugget) do not
+//    bond with each other, however close their particles.
 
 #include <gtest/gtest.h>
 
@@ -425,4 +427,43 @@ TEST(SpgRun, InUniaxialTensionTheFirstBondBreaksWhenThePlasticStrainReachesFs) {
     }
   }
   EXPECT_LT(highest / lowest, 1.05) << lowest << " to " << highest;
+}
+
+// Three SPG parts: A = [0,1]^3 and C = [1,2] x [0,1]^2, whose faces at x = 1 touch with their own
+// (coincident) nodes, and B = [0,2] x [0,1] x [1,2] on top, sharing A's and C's top corner nodes
+// at x = 0 and 2. One body (they share nodes through B), so A and C particles bond with B's; but
+// A and C share no node, so no bond joins them, as a weld's two sheets do not bond across the
+// faying surface beside the nugget that joins them.
+TEST(SpgRun, PartsThatMeetOnlyThroughAThirdDoNotBond) {
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n*NODE\n";
+  auto node = [&](int id, double x, double y, double z) {
+    d += ifield(id, 8) + field(x, 16) + field(y, 16) + field(z, 16) + "\n";
+  };
+  const double cx[4] = {0, 1, 1, 0}, cy[4] = {0, 0, 1, 1};
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 4; ++c) node(1 + 4 * k + c, cx[c], cy[c], k), node(11 + 4 * k + c, 1 + cx[c], cy[c], k);
+  for (int c = 0; c < 4; ++c) node(21 + c, 2 * cx[c], cy[c], 2);
+  d += "*ELEMENT_SOLID\n";
+  d += ifield(1, 8) + ifield(1, 8) + ifield(1, 8) + ifield(2, 8) + ifield(3, 8) + ifield(4, 8) + ifield(5, 8) + ifield(6, 8) + ifield(7, 8) + ifield(8, 8) + "\n";
+  d += ifield(2, 8) + ifield(2, 8) + ifield(11, 8) + ifield(12, 8) + ifield(13, 8) + ifield(14, 8) + ifield(15, 8) + ifield(16, 8) + ifield(17, 8) + ifield(18, 8) + "\n";
+  // B: bottom (0,0,1) A's 5, (2,0,1) C's 16, (2,1,1) C's 17, (0,1,1) A's 8; top new.
+  d += ifield(3, 8) + ifield(3, 8) + ifield(5, 8) + ifield(16, 8) + ifield(17, 8) + ifield(8, 8) + ifield(21, 8) + ifield(22, 8) + ifield(23, 8) + ifield(24, 8) + "\n";
+  for (int p = 1; p <= 3; ++p) d += part(p, p, 1) + spg_section(p, 1.5, 0, 15, 1.0);
+  d += steel(1, 200.0, 2000.0) + "*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  const SpgParticles& particles = domain.particles();
+  auto part_id = [&](std::size_t p) { return model.parts[static_cast<std::size_t>(particles.part(p))].id; };
+  const NeighbourLists& bonds = particles.bonds();
+  int a_to_b = 0, c_to_b = 0;
+  for (std::size_t p = 0; p < particles.size(); ++p)
+    for (std::size_t k = bonds.offset[p]; k < bonds.offset[p + 1]; ++k) {
+      const auto q = static_cast<std::size_t>(bonds.index[k]);
+      const std::int64_t from = part_id(p), to = part_id(q);
+      EXPECT_FALSE((from == 1 && to == 2) || (from == 2 && to == 1)) << "nodes " << model.node_id[static_cast<std::size_t>(particles.nodes()[p])]
+                                                                      << " and " << model.node_id[static_cast<std::size_t>(particles.nodes()[q])];
+      a_to_b += from == 1 && to == 3, c_to_b += from == 2 && to == 3;
+    }
+  EXPECT_GT(a_to_b, 0);
+  EXPECT_GT(c_to_b, 0);
 }

@@ -38,6 +38,7 @@ struct Weld {
   double nugget_diameter = 0.0;
   double haz_width = 0.0;           ///< radial width of the heat-affected ring around the nugget
   double haz_failure_factor = 1.0;  ///< the ring's failure strain (FS) over the sheet's, in (0, 1]
+  double nugget_fs = 0.0;           ///< the nugget's bond failure strain (FS); 0: the entry's spg.fs
 };
 
 /// The meso patch around the hole (or nugget), radii from the joint's axis.

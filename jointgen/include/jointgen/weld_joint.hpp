@@ -1,11 +1,13 @@
 #pragma once
 // One resistance spot weld realised as a meso-scale joint: in each of its two sheets a full disc
-// (ring_mesh's butterfly core) whose core is the nugget (one-point hexahedra of the entry's nugget
-// material), then the heat-affected ring (MC-SPG with the entry's FS times its HAZ factor), the
-// SPG ring (the entry's FS) and the solid ring, all but the nugget of the sheet's own material.
-// The nugget is fused to both sheets: the two cores share their nodes inside the nugget's rim
-// where the sheets touch (the rim stays each sheet's, so the sheets' rings share no node), or are
-// bridged by nugget hexahedra across the gap between them. One meso domain holds it all and
+// (ring_mesh's butterfly core) whose core is the nugget (MC-SPG of the entry's nugget material and
+// its nugget_fs, one part through both sheets), then the heat-affected ring (MC-SPG with the
+// entry's FS times its HAZ factor), the SPG ring (the entry's FS) and the solid ring, all but the
+// nugget of the sheet's own material. The nugget is fused to both sheets: the two cores share
+// their nodes inside the nugget's rim where the sheets touch (the rim stays each sheet's, so the
+// sheets' rings share no node and do not bond across the faying surface), or are bridged by
+// nugget elements across the gap between them. The weld can thus fail at its interface (the
+// nugget's bonds across the faying surface) or pull out (a heat-affected ring tears around it). One meso domain holds it all and
 // each sheet's outer band is coupled to that sheet's shells.
 //
 // Units: the deck's (mm, g/mm^3, MPa). Ownership: returns its text and counts by value.

@@ -34,7 +34,9 @@
 // SPG parts that share nodes are one body (a weld's heat-affected ring and the ring around it):
 // their particles bond across the parts, a node's particle has the volume of every SPG element at
 // it, and a pair across two parts breaks at the smaller FS (and STRETCH) of the two. Particles of
-// parts that share no node never bond.
+// two parts bond only when those two parts share nodes themselves: a weld's nugget joins both
+// sheets' heat-affected rings into one body, yet the sheets' rings, which meet only at the faying
+// surface, do not bond across it.
 // A particle left without a regular moment matrix moves as a free mass point (it keeps its
 // stress, carries no stress force) and is flagged failed in the output.
 //
@@ -104,6 +106,8 @@ class SpgParticles {
   // Results.
   [[nodiscard]] const SolidPointState& point(std::size_t p) const { return state_[p]; }
   [[nodiscard]] int intact_bonds(std::size_t p) const;
+  /// The intact bonds: per particle its bonded particles (itself included), sorted.
+  [[nodiscard]] const NeighbourLists& bonds() const { return kernel_.neighbours(); }
   [[nodiscard]] bool failed(std::size_t p) const { return !kernel_.regular(p); }
   [[nodiscard]] std::size_t broken_bonds() const { return broken_.size(); }
   [[nodiscard]] std::size_t n_failed() const { return kernel_.n_singular(); }
@@ -118,6 +122,8 @@ class SpgParticles {
 
   std::vector<int> node_, particle_of_node_, part_, law_;
   std::vector<double> initial_bonds_;            // per particle: its bonds at the start (the torn-off rule)
+  std::vector<unsigned char> adjacent_parts_;    // parts x parts: 1 where two parts share nodes (or are one)
+  std::size_t n_parts_ = 0;
   std::vector<int> member_body_;                // the SPG bodies (parts sharing nodes), and per body its particles
   std::vector<std::vector<int>> members_;
   std::vector<const SpgSection*> section_;
