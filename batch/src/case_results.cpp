@@ -34,7 +34,7 @@ std::vector<JointPeak> joint_peaks(const fs::path& jntforc) {
   const std::optional<CsvTable> table = CsvTable::read(jntforc);
   if (!table) return {};
   const int time = table->column("time"), joint = table->column("joint");
-  const int fx = table->column("fx"), fy = table->column("fy"), fz = table->column("fz");
+  const int fx = table->column("fx"), fy = table->column("fy"), fz = table->column("fz"), bonds = table->column("broken_bonds");
   for (const auto& row : table->rows()) {
     const auto t = CsvTable::number(row, time), id = CsvTable::number(row, joint);
     const auto x = CsvTable::number(row, fx), y = CsvTable::number(row, fy), z = CsvTable::number(row, fz);
@@ -44,6 +44,7 @@ std::vector<JointPeak> joint_peaks(const fs::path& jntforc) {
     const double force = std::sqrt(*x * *x + *y * *y + *z * *z);
     if (force > p.peak_force) p.peak_force = force, p.time_of_peak = *t;
     p.final_force = force;
+    if (const auto b = CsvTable::number(row, bonds)) p.broken_bonds = *b;
   }
   std::vector<JointPeak> peaks;
   for (const auto& [id, p] : by_id) peaks.push_back(p);

@@ -115,7 +115,7 @@ std::string summary_md(const Study& study, const std::vector<CaseRow>& rows) {
                      dash_if_empty(c.wall_seconds ? fmt::format("{:.1f}", *c.wall_seconds) : ""));
   }
   if (const std::vector<std::int64_t> ids = joint_ids(rows); !ids.empty()) {
-    s += "\n## Joints: peak force (N) at time (ms)\n\nA joint has failed when its force at the end is below 10 % of its peak.\n\n| case |";
+    s += "\n## Joints: peak force (N) at time (ms)\n\nA joint has failed when it has torn (bonds broken) and its force at the end is below 10 % of its peak.\n\n| case |";
     for (const std::int64_t id : ids) s += fmt::format(" {} |", markdown_text(study.joint_name(id)));
     s += "\n|---|";
     for (std::size_t k = 0; k < ids.size(); ++k) s += "---|";

@@ -110,15 +110,15 @@ TEST(CsvTable, QuotedFieldsKeepTheirCommasAndQuotes) {
   EXPECT_EQ(f[5], "");
 }
 
-TEST(JointPeaks, PeakOfTheMagnitudeAndFailureBelowTenPercentAtTheEnd) {
+TEST(JointPeaks, PeakOfTheMagnitudeAndFailureTornAndBelowTenPercentAtTheEnd) {
   const fs::path file = work_file("jntforc.csv");
   std::ofstream(file) << "time,joint,fx,fy,fz,mx,my,mz,broken_bonds\n"
                          "0,1,0,0,0,0,0,0,0\n0,2,1,0,0,0,0,0,0\n"
-                         "0.1,1,3,4,0,0,0,0,0\n0.1,2,0,2,0,0,0,0,0\n"
-                         "0.2,1,0,0,0.4,0,0,0,3\n0.2,2,0,0,1.5,0,0,0,0\n"
+                         "0.1,1,3,4,0,0,0,0,0\n0.1,2,0,2,0,0,0,0,0\n0.1,3,0,1,0,0,0,0,0\n"
+                         "0.2,1,0,0,0.4,0,0,0,3\n0.2,2,0,0,1.5,0,0,0,0\n0.2,3,0,0,0.1,0,0,0,0\n"
                          "0.3,1,0,0\n";  // cut short by a run that stopped: left out
   const std::vector<batch::JointPeak> peaks = batch::joint_peaks(file);
-  ASSERT_EQ(peaks.size(), 2U);
+  ASSERT_EQ(peaks.size(), 3U);
   EXPECT_EQ(peaks[0].joint, 1);
   EXPECT_DOUBLE_EQ(peaks[0].peak_force, 5.0);
   EXPECT_DOUBLE_EQ(peaks[0].time_of_peak, 0.1);
@@ -127,6 +127,8 @@ TEST(JointPeaks, PeakOfTheMagnitudeAndFailureBelowTenPercentAtTheEnd) {
   EXPECT_EQ(peaks[1].joint, 2);
   EXPECT_DOUBLE_EQ(peaks[1].peak_force, 2.0);
   EXPECT_FALSE(peaks[1].failed());  // 1.5 of 2 at the end
+  EXPECT_EQ(peaks[2].joint, 3);     // unloaded, 0.1 of its 1: but no bond broke
+  EXPECT_FALSE(peaks[2].failed());
 }
 
 TEST(CaseResults, CrushForceEnergyAndMeanForceFromTheHistories) {

@@ -21,8 +21,11 @@ namespace batch {
 struct JointPeak {
   std::int64_t joint = 0;
   double peak_force = 0.0, time_of_peak = 0.0, final_force = 0.0;
-  /// The joint has let go: its force at the end is below 10 % of its peak.
-  [[nodiscard]] bool failed() const { return peak_force > 0.0 && final_force < 0.1 * peak_force; }
+  double broken_bonds = 0.0;  ///< at the end
+  /// The joint has let go: it has torn (bonds broken) and its force at the end is below 10 % of
+  /// its peak. A joint that merely carries less at the end than it once did (a fastener whose
+  /// clearance opened again) has not failed.
+  [[nodiscard]] bool failed() const { return broken_bonds > 0.0 && peak_force > 0.0 && final_force < 0.1 * peak_force; }
 };
 
 struct CaseResults {
