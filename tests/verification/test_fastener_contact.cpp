@@ -8,7 +8,7 @@
 //    fraction of the block's element size;
 //  - a block sliding on the head's bearing face while it hits it: the tangential impulse is the
 //    friction coefficient times the normal impulse (Coulomb, sliding throughout);
-//  - bad cards named at their fields.
+//  - bad cards named at their fields, and nodes outside the fastener's meso domain.
 
 #include <gtest/gtest.h>
 
@@ -200,4 +200,19 @@ TEST(FastenerContact, BadCardsAreNamedAtTheirFields) {
   for (const auto& d : diagnostics.all())
     if (d.severity == keyword::Severity::error) fields += d.field + " ";
   EXPECT_EQ(fields, "pid az nsid zs2 zh ");
+}
+
+// A fastener in a meso domain whose contact names nodes outside it (here the block, left in the
+// macro model) is an input error, not a contact silently dropped when the domains are split.
+TEST(FastenerContact, NodesOutsideTheFastenersDomainAreAnError) {
+  const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(Vec3(1.5, -0.5, -0.5), Vec3::Zero()) +
+                           rigid_fastener(0.2) + "*SET_PART_LIST\n" + ifield(9) + "\n" + ifield(2) + "\n*TWOSCALE_MESO_DOMAIN\n" +
+                           ifield(1) + ifield(9) + "\n*END\n";
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/fastener_domain.k", diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors());
+  (void)build_model(parsed, diagnostics);
+  std::string messages;
+  for (const auto& d : diagnostics.all()) messages += keyword::to_string(d) + "\n";
+  EXPECT_NE(messages.find("*TWOSCALE_FASTENER_CONTACT nsid: node 1 is not in the domain of fastener part 2"), std::string::npos) << messages;
 }

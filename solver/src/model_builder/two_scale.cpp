@@ -99,6 +99,20 @@ void Builder::link_two_scale() {
       if (domain_of_node[static_cast<std::size_t>(n)] != unset) domain = domain_of_node[static_cast<std::size_t>(n)];
     for (int n : body.nodes) claim(n, domain == unset ? -1 : domain, "rigid body", body.id);
   }
+  // A fastener contact acts within one domain: its nodes lie where its fastener does.
+  for (const FastenerContactDefinition& contact : model_.fastener_contacts) {
+    if (contact.rigid_body < 0) continue;
+    const RigidBodyDefinition& body = model_.rigid_bodies[static_cast<std::size_t>(contact.rigid_body)];
+    if (body.nodes.empty()) continue;
+    const int domain = domain_of_node[static_cast<std::size_t>(body.nodes.front())];
+    for (int n : contact.nodes)
+      if (domain_of_node[static_cast<std::size_t>(n)] != domain) {
+        diagnostics_.error(deck_start(), "*TWOSCALE_FASTENER_CONTACT", "nsid",
+                           "node " + std::to_string(model_.node_id[static_cast<std::size_t>(n)]) + " is not in the domain of fastener part " +
+                               std::to_string(body.id) + ": a fastener touches only nodes of its own meso domain");
+        break;
+      }
+  }
 
   for (const KeywordBlock* block : pending_couplings_) {
     const KeywordBlock& b = *block;
