@@ -4,8 +4,9 @@ says it shows, and for what the report must hold:
 
   - both cases finished; joint_peaks.csv has a row per case and joint 1-5, 1'-5';
   - the tube is symmetric about its middle plane x = 0: each joint's peak equals its primed twin's
-    within 5 % (what the fold's asymmetry, seeded only by round-off, may leave; 2.4 % at most
-    measured), or within 10 N for a joint that carries next to nothing;
+    within 3 % (the README's figure: 2.4 % at most measured; the fold's asymmetry is seeded only
+    by round-off, and a bolt's rattling peaks are sampled at the histories' 0.01 ms rows), or
+    within 10 N for a joint that carries next to nothing;
   - the screws of case II (joints 3 and 3', in the top flange's 6.6 mm clearance hole, tied to
     the bottom flange by their thread) carry less than a tenth of what case I's bolts carry there:
     within 3 mm of crush the flanges at joint 3 slide by less than the clearance and do not open
@@ -39,8 +40,8 @@ def main():
     for (case, j), p in peaks.items():
         if not j.endswith("'"):
             twin = peaks[(case, j + "'")]
-            if abs(p - twin) > max(0.05 * max(p, twin), 10.0):
-                fail(f"{case}: joint {j} peaks at {p:.0f} N, its twin {j}' at {twin:.0f} N (more than 5 % apart)")
+            if abs(p - twin) > max(0.03 * max(p, twin), 10.0):
+                fail(f"{case}: joint {j} peaks at {p:.0f} N, its twin {j}' at {twin:.0f} N (more than 3 % apart)")
     for side in ("", "'"):
         screw, bolt = peaks[("case_II", "3" + side)], peaks[("case_I", "3" + side)]
         if not screw < 0.1 * bolt:
