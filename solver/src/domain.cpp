@@ -3,6 +3,7 @@
 #include "solver/parallel.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -97,6 +98,26 @@ Domain::Domain(const Model& model) : model_(model) {
   for (std::size_t e = 0; e < model.n_solids(); ++e)
     for (std::size_t k = 0; k < 8; ++k)
       corners_[fill[static_cast<std::size_t>(model.solid_nodes[e][k])]++] = 4 * model.n_shells() + 8 * e + k;
+  // Deformable parts that share nodes are one body (a sheet's SPG ring and its hexahedron ring):
+  // each part's group is the lowest part index of its body (union-find over the elements' nodes).
+  part_group_.resize(model.parts.size());
+  std::iota(part_group_.begin(), part_group_.end(), 0);
+  auto group = [&](int part) {
+    while (part_group_[static_cast<std::size_t>(part)] != part) part = part_group_[static_cast<std::size_t>(part)];
+    return part;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    int first = -1;
+    for (std::size_t c = corner_offset_[i]; c < corner_offset_[i + 1]; ++c) {
+      const std::size_t corner = corners_[c], shells = 4 * model.n_shells();
+      const int part = corner < shells ? model.shell_part[corner / 4] : model.solid_part[(corner - shells) / 8];
+      if (model.material_rigid[static_cast<std::size_t>(model.parts[static_cast<std::size_t>(part)].material)]) continue;
+      if (first < 0) first = part;
+      const int a = group(first), b = group(part);
+      if (a != b) part_group_[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  }
+  for (std::size_t p = 0; p < part_group_.size(); ++p) part_group_[p] = group(static_cast<int>(p));
   for (const ContactDefinition& c : model.contacts) contacts_.emplace_back(model, c, model.shell_thickness);
   contact_force_.assign(n, Vec3::Zero());
   previous_contact_force_ = contact_force_;
@@ -158,7 +179,8 @@ int Domain::deformable_part_at(std::size_t n) const {
   for (std::size_t c = corner_offset_[n]; c < corner_offset_[n + 1]; ++c) {
     const std::size_t corner = corners_[c], shells = 4 * model_.n_shells();
     const int part = corner < shells ? model_.shell_part[corner / 4] : model_.solid_part[(corner - shells) / 8];
-    if (!model_.material_rigid[static_cast<std::size_t>(model_.parts[static_cast<std::size_t>(part)].material)]) return part;
+    if (!model_.material_rigid[static_cast<std::size_t>(model_.parts[static_cast<std::size_t>(part)].material)])
+      return part_group_[static_cast<std::size_t>(part)];
   }
   return -1;
 }

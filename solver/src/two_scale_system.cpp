@@ -210,7 +210,8 @@ MesoReport TwoScaleSystem::report(std::size_t d, const MesoReport* previous_wind
   r.broken_bonds = meso.particles().broken_bonds();
   r.added_mass = meso.added_mass();
   r.finite = meso.all_finite();
-  // The joint force: what the first sheet (the attached part of lowest index) puts on the fastener;
+  // The joint force: what the first sheet (the deformable body, its parts sharing nodes, of lowest
+  // part index: a sheet's SPG and hexahedron rings) puts on the fastener, by ties and contact;
   // the fastener's net force is only its inertia.
   r.fastener_force.setZero(), r.fastener_moment.setZero();
   const std::vector<Domain::BodyLoad> bodies = meso.rigid_body_loads();

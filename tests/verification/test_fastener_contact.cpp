@@ -58,9 +58,10 @@ std::string rigid_fastener(double friction) {
 }
 
 // An elastic block of 1 x 1 x 0.5 mm in 4 x 4 x 2 hexahedra from `corner` (part 1, node ids 1..75
-// in x-fastest order, all in node set 1), every node at `velocity`.
+// in x-fastest order, all in node set 1), every node at `velocity`. With `two_parts` its upper
+// element layer is part 3 (the same material): one body of two parts, as a sheet's rings are.
 constexpr std::size_t kBlockNodes = 5 * 5 * 3;
-std::string block(const Vec3& corner, const Vec3& velocity) {
+std::string block(const Vec3& corner, const Vec3& velocity, bool two_parts = false) {
   std::string d = "*NODE\n", set = "*SET_NODE_LIST\n" + ifield(1) + "\n", v = "*INITIAL_VELOCITY_NODE\n";
   auto id = [](int i, int j, int k) { return (k * 5 + j) * 5 + i + 1; };
   for (int k = 0; k <= 2; ++k)
@@ -76,12 +77,13 @@ std::string block(const Vec3& corner, const Vec3& velocity) {
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i) {
-        d += ifield(e++, 8) + ifield(1, 8);
+        d += ifield(e++, 8) + ifield(two_parts && k == 1 ? 3 : 1, 8);
         for (int f = 0; f < 2; ++f)
           d += ifield(id(i, j, k + f), 8) + ifield(id(i + 1, j, k + f), 8) + ifield(id(i + 1, j + 1, k + f), 8) + ifield(id(i, j + 1, k + f), 8);
         d += "\n";
       }
   d += "*PART\nblock\n" + ifield(1) + ifield(1) + ifield(1) + "\n*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
+  if (two_parts) d += "*PART\nblock, upper layer\n" + ifield(3) + ifield(1) + ifield(1) + "\n";
   d += "*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
   return d + set + (set.back() == '\n' ? "" : "\n") + v;
 }
@@ -93,10 +95,13 @@ struct Impact {
   double deepest = 0.0;         // the largest penetration of a block node, mm
   Vec3 fastener_velocity = Vec3::Zero();
   std::size_t most_active = 0;
+  std::size_t load_groups = 0;   // entries of the fastener's load by deformable body
+  double load_split_error = 0.0;  // |total load - the first entry's| over the steps, N
 };
 
-Impact throw_block(const Vec3& corner, const Vec3& velocity, double friction, double end) {
-  const Model model = build("*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(corner, velocity) + rigid_fastener(friction) + "*END\n");
+Impact throw_block(const Vec3& corner, const Vec3& velocity, double friction, double end, bool two_parts = false) {
+  const Model model =
+      build("*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(corner, velocity, two_parts) + rigid_fastener(friction) + "*END\n");
   EXPECT_EQ(model.fastener_contacts.size(), 1u);
   Domain domain(model);
   Impact r;
@@ -119,6 +124,9 @@ Impact throw_block(const Vec3& corner, const Vec3& velocity, double friction, do
     EXPECT_FALSE(failure.has_value()) << failure->message;
     if (failure) return r;
     r.most_active = std::max(r.most_active, contact.n_active());
+    const Domain::BodyLoad& load = domain.rigid_body_loads().front();
+    r.load_groups = load.by_part.size();
+    if (!load.by_part.empty()) r.load_split_error = std::max(r.load_split_error, (load.force - std::get<1>(load.by_part.front())).norm());
     for (std::size_t n = 0; n < kBlockNodes; ++n) {  // depth in the start frame: the fastener barely turns
       r.deepest = std::max(r.deepest, contact.penetration(domain.positions()[n] - (domain.positions()[kBlockNodes] - model.position[kBlockNodes])).first);
     }
@@ -215,4 +223,15 @@ TEST(FastenerContact, NodesOutsideTheFastenersDomainAreAnError) {
   std::string messages;
   for (const auto& d : diagnostics.all()) messages += keyword::to_string(d) + "\n";
   EXPECT_NE(messages.find("*TWOSCALE_FASTENER_CONTACT nsid: node 1 is not in the domain of fastener part 2"), std::string::npos) << messages;
+}
+
+// The fastener's load by deformable body: the block's two parts share nodes, so they are one body
+// with one entry in the load split (jntforc.csv's joint force is the first entry: a sheet's SPG
+// and hexahedron rings together), which carries the whole contact load at every step (to
+// round-off of the sums).
+TEST(FastenerContact, TheLoadOfPartsSharingNodesIsOneSheetsLoad) {
+  const Impact r = throw_block(Vec3(1.5, -0.5, -0.5), Vec3(-10.0, 0.0, 0.0), 0.0, 0.1, true);
+  EXPECT_GT(r.most_active, 0u);
+  EXPECT_EQ(r.load_groups, 1u);
+  EXPECT_LT(r.load_split_error, 1e-9);
 }

@@ -88,8 +88,10 @@ class Domain {
   [[nodiscard]] const std::vector<double>& masses() const { return mass_; }  ///< lumped, per node
   [[nodiscard]] double total_mass() const;
   /// Per rigid body (Model::rigid_bodies order), the force and the moment about its centre that
-  /// the rest of the model put on it in the last step, in all and split by the deformable part
-  /// (index) each of its nodes is attached to (a fastener's load from each sheet).
+  /// the rest of the model put on it in the last step, in all and split by the deformable body
+  /// its nodes are attached to or touch (deformable parts that share nodes are one body, named by
+  /// its lowest part index): a fastener's load from each sheet, its SPG and hexahedron rings
+  /// together.
   struct BodyLoad {
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
     std::vector<std::tuple<int, Vec3, Vec3>> by_part;  ///< part, force, moment
@@ -145,7 +147,9 @@ class Domain {
   double element_seconds_ = 0.0, contact_seconds_ = 0.0;
   bool mass_scaling_started_ = false;
   void add_element_mass(std::size_t element, double mass);
-  [[nodiscard]] int deformable_part_at(std::size_t node) const;  // the first non-rigid element's part at a node (-1: none)
+  // The group (deformable body, by its lowest part index) of the first non-rigid element at a node (-1: none).
+  [[nodiscard]] int deformable_part_at(std::size_t node) const;
+  std::vector<int> part_group_;  // per part: the lowest part index of the deformable parts sharing nodes with it
   std::vector<std::size_t> corner_offset_, corners_;      // node -> element corners (4 e + k)
   std::vector<double> element_mass_;
   std::vector<Vec3> reaction_force_, reaction_moment_;  // per node, last step
