@@ -1,10 +1,16 @@
 # Verification: physics with known answers, run through the whole model path (deck text, model
 # builder, shell domain). Each test states its expected number and why its tolerance holds.
-add_executable(shell_verification_tests test_shell_verification.cpp)
-target_link_libraries(shell_verification_tests PRIVATE solver GTest::gtest_main)
+# One GoogleTest executable of verification tests on the solver (label sanitize: the sanitizer
+# build runs them too).
+function(verification_tests name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE solver GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS sanitize)
+endfunction()
+
+verification_tests(shell_verification_tests test_shell_verification.cpp)
 target_compile_definitions(shell_verification_tests PRIVATE
                            KEYWORD_TOUR_DECK="${CMAKE_SOURCE_DIR}/examples/keyword_tour/tube.k")
-gtest_discover_tests(shell_verification_tests PROPERTIES LABELS sanitize)
 set_property(DIRECTORY APPEND PROPERTY LABELS fast)
 
 # twoscale run: exit codes (0 normal, 2 input error with file:line, 3 numerical failure) and the
@@ -37,17 +43,11 @@ add_test(NAME twoscale_field_output_thickness
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fields.cmake)
 set_tests_properties(twoscale_field_output_thickness PROPERTIES LABELS fast)
 
-add_executable(solid_verification_tests test_solid_verification.cpp)
-target_link_libraries(solid_verification_tests PRIVATE solver GTest::gtest_main)
-gtest_discover_tests(solid_verification_tests PROPERTIES LABELS sanitize)
+verification_tests(solid_verification_tests test_solid_verification.cpp)
 
-add_executable(spg_verification_tests test_spg_verification.cpp)
-target_link_libraries(spg_verification_tests PRIVATE solver GTest::gtest_main)
-gtest_discover_tests(spg_verification_tests PROPERTIES LABELS sanitize)
+verification_tests(spg_verification_tests test_spg_verification.cpp)
 
-add_executable(coupling_verification_tests test_coupling_verification.cpp)
-target_link_libraries(coupling_verification_tests PRIVATE solver GTest::gtest_main)
-gtest_discover_tests(coupling_verification_tests PROPERTIES LABELS sanitize)
+verification_tests(coupling_verification_tests test_coupling_verification.cpp)
 
 # MPI co-simulation: two ranks give the numbers of one process; a meso domain that fails on rank
 # 1 stops the whole job with its message and exit code 3 (the timeout would catch a hang). Open
@@ -76,10 +76,6 @@ add_test(NAME jointgen_import_remove_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_import.cmake)
 set_tests_properties(jointgen_import_remove_check PROPERTIES LABELS fast)
 
-add_executable(spg_kernel_verification_tests test_spg_kernels.cpp)
-target_link_libraries(spg_kernel_verification_tests PRIVATE solver GTest::gtest_main)
-gtest_discover_tests(spg_kernel_verification_tests PROPERTIES LABELS sanitize)
+verification_tests(spg_kernel_verification_tests test_spg_kernels.cpp)
 
-add_executable(fastener_contact_verification_tests test_fastener_contact.cpp)
-target_link_libraries(fastener_contact_verification_tests PRIVATE solver GTest::gtest_main)
-gtest_discover_tests(fastener_contact_verification_tests PROPERTIES LABELS sanitize)
+verification_tests(fastener_contact_verification_tests test_fastener_contact.cpp)
