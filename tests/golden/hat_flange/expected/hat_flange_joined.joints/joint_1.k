@@ -955,12 +955,18 @@ $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
          4         1
+*SECTION_SOLID_SPG
+         5        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          2   0.00785    210000       0.3       600      2000         0
 *PART
-weld-4 joint 1, nugget
-         3         4         2
+weld-4 joint 1, nugget (MC-SPG)
+         3         5         2
 *PART
 weld-4 joint 1, sheet 1 (part 1), heat-affected ring (MC-SPG)
          4         3         1

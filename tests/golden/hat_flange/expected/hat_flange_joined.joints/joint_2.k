@@ -942,43 +942,49 @@
     1992      10    2443    2347    2350    2534    2447    2681    2684    2536
 $ weld-4 joint 2 (4 mm spot weld nugget (golden tests: 1 mm spacing))
 *SECTION_SOLID_SPG
-         5        47
+         6        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1       0.1         0         3
 *SECTION_SOLID_SPG
-         6        47
+         7        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
-         7         1
+         8         1
+*SECTION_SOLID_SPG
+         9        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          3   0.00785    210000       0.3       600      2000         0
 *PART
-weld-4 joint 2, nugget
-        10         7         3
+weld-4 joint 2, nugget (MC-SPG)
+        10         9         3
 *PART
 weld-4 joint 2, sheet 1 (part 1), heat-affected ring (MC-SPG)
-        11         6         1
+        11         7         1
 *PART
 weld-4 joint 2, sheet 1 (part 1), MC-SPG ring
-        12         5         1
+        12         6         1
 *PART
 weld-4 joint 2, sheet 1 (part 1), solid ring
-        13         7         1
+        13         8         1
 *PART
 weld-4 joint 2, sheet 2 (part 2), heat-affected ring (MC-SPG)
-        14         6         1
+        14         7         1
 *PART
 weld-4 joint 2, sheet 2 (part 2), MC-SPG ring
-        15         5         1
+        15         6         1
 *PART
 weld-4 joint 2, sheet 2 (part 2), solid ring
-        16         7         1
+        16         8         1
 *SET_PART_LIST
          8
         10        11        12        13        14        15        16

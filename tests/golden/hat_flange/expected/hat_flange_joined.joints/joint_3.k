@@ -942,43 +942,49 @@
     2304      17    3070    2974    2977    3161    3074    3308    3311    3163
 $ weld-4 joint 3 (4 mm spot weld nugget (golden tests: 1 mm spacing))
 *SECTION_SOLID_SPG
-         8        47
+        10        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1       0.1         0         3
 *SECTION_SOLID_SPG
-         9        47
+        11        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
-        10         1
+        12         1
+*SECTION_SOLID_SPG
+        13        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          4   0.00785    210000       0.3       600      2000         0
 *PART
-weld-4 joint 3, nugget
-        17        10         4
+weld-4 joint 3, nugget (MC-SPG)
+        17        13         4
 *PART
 weld-4 joint 3, sheet 1 (part 1), heat-affected ring (MC-SPG)
-        18         9         1
+        18        11         1
 *PART
 weld-4 joint 3, sheet 1 (part 1), MC-SPG ring
-        19         8         1
+        19        10         1
 *PART
 weld-4 joint 3, sheet 1 (part 1), solid ring
-        20        10         1
+        20        12         1
 *PART
 weld-4 joint 3, sheet 2 (part 2), heat-affected ring (MC-SPG)
-        21         9         1
+        21        11         1
 *PART
 weld-4 joint 3, sheet 2 (part 2), MC-SPG ring
-        22         8         1
+        22        10         1
 *PART
 weld-4 joint 3, sheet 2 (part 2), solid ring
-        23        10         1
+        23        12         1
 *SET_PART_LIST
         13
         17        18        19        20        21        22        23

@@ -942,43 +942,49 @@
     2616      24    3697    3601    3604    3788    3701    3935    3938    3790
 $ weld-4 joint 4 (4 mm spot weld nugget (golden tests: 1 mm spacing))
 *SECTION_SOLID_SPG
-        11        47
+        14        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1       0.1         0         3
 *SECTION_SOLID_SPG
-        12        47
+        15        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
-        13         1
+        16         1
+*SECTION_SOLID_SPG
+        17        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          5   0.00785    210000       0.3       600      2000         0
 *PART
-weld-4 joint 4, nugget
-        24        13         5
+weld-4 joint 4, nugget (MC-SPG)
+        24        17         5
 *PART
 weld-4 joint 4, sheet 1 (part 1), heat-affected ring (MC-SPG)
-        25        12         1
+        25        15         1
 *PART
 weld-4 joint 4, sheet 1 (part 1), MC-SPG ring
-        26        11         1
+        26        14         1
 *PART
 weld-4 joint 4, sheet 1 (part 1), solid ring
-        27        13         1
+        27        16         1
 *PART
 weld-4 joint 4, sheet 2 (part 2), heat-affected ring (MC-SPG)
-        28        12         1
+        28        15         1
 *PART
 weld-4 joint 4, sheet 2 (part 2), MC-SPG ring
-        29        11         1
+        29        14         1
 *PART
 weld-4 joint 4, sheet 2 (part 2), solid ring
-        30        13         1
+        30        16         1
 *SET_PART_LIST
         18
         24        25        26        27        28        29        30

@@ -942,43 +942,49 @@
     2928      31    4324    4228    4231    4415    4328    4562    4565    4417
 $ weld-4 joint 5 (4 mm spot weld nugget (golden tests: 1 mm spacing))
 *SECTION_SOLID_SPG
-        14        47
+        18        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1       0.1         0         3
 *SECTION_SOLID_SPG
-        15        47
+        19        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
-        16         1
+        20         1
+*SECTION_SOLID_SPG
+        21        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          6   0.00785    210000       0.3       600      2000         0
 *PART
-weld-4 joint 5, nugget
-        31        16         6
+weld-4 joint 5, nugget (MC-SPG)
+        31        21         6
 *PART
 weld-4 joint 5, sheet 1 (part 1), heat-affected ring (MC-SPG)
-        32        15         1
+        32        19         1
 *PART
 weld-4 joint 5, sheet 1 (part 1), MC-SPG ring
-        33        14         1
+        33        18         1
 *PART
 weld-4 joint 5, sheet 1 (part 1), solid ring
-        34        16         1
+        34        20         1
 *PART
 weld-4 joint 5, sheet 2 (part 2), heat-affected ring (MC-SPG)
-        35        15         1
+        35        19         1
 *PART
 weld-4 joint 5, sheet 2 (part 2), MC-SPG ring
-        36        14         1
+        36        18         1
 *PART
 weld-4 joint 5, sheet 2 (part 2), solid ring
-        37        16         1
+        37        20         1
 *SET_PART_LIST
         23
         31        32        33        34        35        36        37

@@ -942,43 +942,49 @@
     3240      38    4951    4855    4858    5042    4955    5189    5192    5044
 $ weld-4 joint 6 (4 mm spot weld nugget (golden tests: 1 mm spacing))
 *SECTION_SOLID_SPG
-        17        47
+        22        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1       0.1         0         3
 *SECTION_SOLID_SPG
-        18        47
+        23        47
 $       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
        1.5       1.5       1.5         0         0         0        15
 $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
-        19         1
+        24         1
+*SECTION_SOLID_SPG
+        25        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          7   0.00785    210000       0.3       600      2000         0
 *PART
-weld-4 joint 6, nugget
-        38        19         7
+weld-4 joint 6, nugget (MC-SPG)
+        38        25         7
 *PART
 weld-4 joint 6, sheet 1 (part 1), heat-affected ring (MC-SPG)
-        39        18         1
+        39        23         1
 *PART
 weld-4 joint 6, sheet 1 (part 1), MC-SPG ring
-        40        17         1
+        40        22         1
 *PART
 weld-4 joint 6, sheet 1 (part 1), solid ring
-        41        19         1
+        41        24         1
 *PART
 weld-4 joint 6, sheet 2 (part 2), heat-affected ring (MC-SPG)
-        42        18         1
+        42        23         1
 *PART
 weld-4 joint 6, sheet 2 (part 2), MC-SPG ring
-        43        17         1
+        43        22         1
 *PART
 weld-4 joint 6, sheet 2 (part 2), solid ring
-        44        19         1
+        44        24         1
 *SET_PART_LIST
         28
         38        39        40        41        42        43        44

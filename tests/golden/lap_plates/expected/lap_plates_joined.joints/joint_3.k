@@ -1314,12 +1314,18 @@ $     IDAM        FS   STRETCH       ITB
          1      0.05         0         3
 *SECTION_SOLID
          8         1
+*SECTION_SOLID_SPG
+         9        47
+$       DX        DY        DZ   ISPLINE    KERNEL         -    SMSTEP
+       1.5       1.5       1.5         0         0         0        15
+$     IDAM        FS   STRETCH       ITB
+         1       0.1         0         3
 *MAT_PLASTIC_KINEMATIC
 $      MID        RO         E        PR      SIGY      ETAN      BETA
          4   0.00785    210000       0.3       600      2000         0
 *PART
-weld-5 joint 3, nugget
-        13         8         4
+weld-5 joint 3, nugget (MC-SPG)
+        13         9         4
 *PART
 weld-5 joint 3, sheet 1 (part 1), heat-affected ring (MC-SPG)
         14         7         1
