@@ -33,6 +33,7 @@ FastenerContact::FastenerContact(const FastenerContactDefinition& definition, st
     : definition_(definition), node_part_(std::move(node_part)), start_centre_(body.centre) {
   definition_.axis.normalize();
   force_.assign(definition_.nodes.size(), Vec3::Zero());
+  initial_depth_.assign(definition_.nodes.size(), 0.0);
   previous_force_ = force_;
   previous_x_.assign(definition_.nodes.size(), Vec3::Zero());
   previous_centre_ = body.centre, previous_rotation_ = body.rotation;
@@ -69,8 +70,13 @@ void FastenerContact::add_forces(std::span<const Vec3> x, std::span<const Vec3> 
     const auto k = static_cast<std::size_t>(i);
     const auto node = static_cast<std::size_t>(definition_.nodes[k]);
     const Vec3 arm = x[node] - body.centre;
-    const auto [depth, start_normal] = penetration(start_centre_ + to_start * arm);
+    const auto [found, start_normal] = penetration(start_centre_ + to_start * arm);
+    // A node inside the fastener at the start (a mesh placed in it) is not pushed out: only what
+    // it penetrates beyond that depth is resisted, and the allowance shrinks as it comes out.
+    if (first_call_) initial_depth_[k] = std::max(found, 0.0);
+    const double depth = found - initial_depth_[k];
     if (depth <= 0.0) {
+      initial_depth_[k] = std::max(0.0, std::min(initial_depth_[k], found));
       force_[k].setZero();
       continue;
     }

@@ -235,3 +235,12 @@ TEST(FastenerContact, TheLoadOfPartsSharingNodesIsOneSheetsLoad) {
   EXPECT_EQ(r.load_groups, 1u);
   EXPECT_LT(r.load_split_error, 1e-9);
 }
+
+// A block placed 0.05 mm into the shank at rest (a perturbed mesh, say) is not thrown out: a node
+// that starts inside is resisted only beyond its starting depth. Nothing moves, no energy is made.
+TEST(FastenerContact, ANodeThatStartsInsideIsNotThrownOut) {
+  const Impact r = throw_block(Vec3(0.95, -0.5, -0.5), Vec3::Zero(), 0.2, 0.02);
+  EXPECT_EQ(r.most_active, 0u);
+  EXPECT_EQ(r.block_momentum_change.norm(), 0.0);
+  EXPECT_EQ(r.fastener_velocity.norm(), 0.0);
+}

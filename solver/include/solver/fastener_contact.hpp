@@ -5,7 +5,8 @@
 // each node's depth inside it comes from its axial and radial coordinates in the body's frame.
 //
 // A node inside the shape is pushed out through the nearest face of the cylinder it is deepest
-// in, with LS-DYNA's soft-constraint penalty k = 0.1 SFS m / dt^2 (m the node's mass; stable for
+// in (a node that starts inside is resisted only beyond its starting depth, which shrinks as it
+// comes out: LS-DYNA's IGNORE = 1; a stored penalty energy at the start would be energy made), with LS-DYNA's soft-constraint penalty k = 0.1 SFS m / dt^2 (m the node's mass; stable for
 // any material, as *CONTACT_AUTOMATIC_SINGLE_SURFACE's), plus Coulomb friction on the sliding
 // velocity relative to the fastener's surface, regularised so that it never does more than
 // stop the sliding within a step. The body takes the opposite force at the node's place.
@@ -59,6 +60,7 @@ class FastenerContact {
   std::vector<int> node_part_;
   Vec3 start_centre_;                      // the body's centre at the start
   std::vector<Vec3> force_, previous_force_, previous_x_;  // per node
+  std::vector<double> initial_depth_;                      // per node: the depth it started at, less what it has come out since
   Vec3 body_force_ = Vec3::Zero(), body_moment_ = Vec3::Zero();
   Vec3 previous_body_force_ = Vec3::Zero(), previous_body_moment_ = Vec3::Zero();
   Vec3 previous_centre_ = Vec3::Zero();
