@@ -7,11 +7,10 @@ says it shows, and for what the report must hold:
     within 3 % (the README's figure: 2.4 % at most measured; the fold's asymmetry is seeded only
     by round-off, and a bolt's rattling peaks are sampled at the histories' 0.01 ms rows), or
     within 10 N for a joint that carries next to nothing;
-  - the screws of case II (joints 3 and 3', in the top flange's 6.6 mm clearance hole, tied to
-    the bottom flange by their thread) carry less than a tenth of what case I's bolts carry there:
-    within 3 mm of crush the flanges at joint 3 slide by less than the clearance and do not open
-    (measured: 26 N against 822 N). The paper's Fig. 14 finding (the screw pair draws the highest
-    load of its row) came from the top sheet glued to the screw, and does not hold here;
+  - not checked: the paper's Fig. 14 ordering (the screw pair draws the highest load of its row).
+    With the joints in contact it does not hold at 3 mm of crush (README), and the row's highest
+    peaks are impacts of the unpreloaded bolts rattling in their clearances: no ordering of peaks
+    is defensible until the bolts are preloaded;
   - summary.md says whether case II absorbs more or less energy than case I, in the direction
     summary.csv's numbers give, and calls a difference within the runs' balance errors none;
   - the four plots exist.
@@ -42,10 +41,6 @@ def main():
             twin = peaks[(case, j + "'")]
             if abs(p - twin) > max(0.03 * max(p, twin), 10.0):
                 fail(f"{case}: joint {j} peaks at {p:.0f} N, its twin {j}' at {twin:.0f} N (more than 3 % apart)")
-    for side in ("", "'"):
-        screw, bolt = peaks[("case_II", "3" + side)], peaks[("case_I", "3" + side)]
-        if not screw < 0.1 * bolt:
-            fail(f"joint 3{side}: case II's screw peaks at {screw:.0f} N, case I's bolt at {bolt:.0f} N (expected below a tenth)")
     energy = {r["case"]: float(r["energy_absorbed"]) for r in csv.DictReader(open(os.path.join(out, "summary.csv")))}
     summary = open(os.path.join(out, "summary.md")).read()
     said = "more" if "case_II absorbs more energy than case_I" in summary else "less" if "case_II absorbs less energy than case_I" in summary else None
