@@ -569,10 +569,10 @@ std::optional<NumericalFailure> Domain::prepare() {
   const auto t1 = std::chrono::steady_clock::now();
   element_seconds_ += std::chrono::duration<double>(t1 - t0).count();
   if (failure) return failure;
+  // The contacts' penalties follow the stable step, not a last step cut short to meet the end time.
+  const double stiffness_step = contacts_.empty() && fastener_contacts_.empty() ? 0.0 : stable_step_ > 0.0 ? stable_step_ : stable_time_step();
   if (!contacts_.empty()) {
     std::fill(contact_force_.begin(), contact_force_.end(), Vec3::Zero());
-    // The penalty follows the stable step, not a last step cut short to meet the end time.
-    const double stiffness_step = stable_step_ > 0.0 ? stable_step_ : stable_time_step();
     for (ShellContact& contact : contacts_) contact.add_forces(time_, x_, v_, mass_, stiffness_step, contact_force_);
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(static_cast<std::ptrdiff_t>(x_.size())))
     for (std::ptrdiff_t n = 0; n < static_cast<std::ptrdiff_t>(x_.size()); ++n)
@@ -581,7 +581,6 @@ std::optional<NumericalFailure> Domain::prepare() {
   }
   if (!fastener_contacts_.empty()) {
     const auto t2 = std::chrono::steady_clock::now();
-    const double stiffness_step = stable_step_ > 0.0 ? stable_step_ : stable_time_step();
     for (int node : fastener_nodes_) fastener_force_[static_cast<std::size_t>(node)].setZero();
     for (FastenerContact& contact : fastener_contacts_)
       contact.add_forces(x_, v_, mass_, bodies_[static_cast<std::size_t>(contact.rigid_body())], stiffness_step, fastener_force_);

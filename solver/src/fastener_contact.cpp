@@ -30,16 +30,21 @@ Vec3 rotation_vector(const Mat3& turn) {
 }  // namespace
 
 FastenerContact::FastenerContact(const FastenerContactDefinition& definition, std::vector<int> node_part, const RigidBody& body)
-    : definition_(definition), node_part_(std::move(node_part)), start_centre_(body.centre) {
+    : definition_(definition), start_centre_(body.centre) {
   definition_.axis.normalize();
   force_.assign(definition_.nodes.size(), Vec3::Zero());
   initial_depth_.assign(definition_.nodes.size(), 0.0);
   previous_force_ = force_;
   previous_x_.assign(definition_.nodes.size(), Vec3::Zero());
   previous_centre_ = body.centre, previous_rotation_ = body.rotation;
-  for (int part : node_part_)
-    if (part >= 0 && std::none_of(by_part_.begin(), by_part_.end(), [&](const auto& e) { return std::get<0>(e) == part; }))
-      by_part_.emplace_back(part, Vec3::Zero(), Vec3::Zero());
+  // Each node's entry in the load by part, found once here rather than at every contact.
+  node_entry_.assign(node_part.size(), -1);
+  for (std::size_t k = 0; k < node_part.size(); ++k) {
+    if (node_part[k] < 0) continue;
+    auto at = std::find_if(by_part_.begin(), by_part_.end(), [&](const auto& e) { return std::get<0>(e) == node_part[k]; });
+    if (at == by_part_.end()) by_part_.emplace_back(node_part[k], Vec3::Zero(), Vec3::Zero()), at = by_part_.end() - 1;
+    node_entry_[k] = static_cast<int>(at - by_part_.begin());
+  }
 }
 
 std::pair<double, Vec3> FastenerContact::penetration(const Vec3& p) const {
@@ -104,9 +109,8 @@ void FastenerContact::add_forces(std::span<const Vec3> x, std::span<const Vec3> 
     applied[node] += force_[k];
     const Vec3 on_body = -force_[k], moment = (x[node] - body.centre).cross(on_body);
     body_force_ += on_body, body_moment_ += moment;
-    if (node_part_[k] >= 0)
-      for (auto& [part, f, m] : by_part_)
-        if (part == node_part_[k]) f += on_body, m += moment;
+    if (const int e = node_entry_[k]; e >= 0)
+      std::get<1>(by_part_[static_cast<std::size_t>(e)]) += on_body, std::get<2>(by_part_[static_cast<std::size_t>(e)]) += moment;
   }
   if (!first_call_) {
     work += 0.5 * (previous_body_force_ + body_force_).dot(body.centre - previous_centre_);

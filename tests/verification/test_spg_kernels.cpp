@@ -20,6 +20,7 @@
 #include "solver/model_builder.hpp"
 #include "../support/deck_text.hpp"
 #include "../support/hex_block.hpp"
+#include "../support/spg_deck.hpp"
 
 using namespace solver;
 using test_support::Block;
@@ -29,17 +30,13 @@ using test_support::ifield;
 
 namespace {
 
-constexpr double rho = 7.85e-3, E = 210000.0, nu = 0.3;  // mm, ms, g, N, MPa
+constexpr double rho = test_support::steel_density, E = test_support::steel_modulus, nu = test_support::steel_poisson;  // mm, ms, g, N, MPa
 
-// *SECTION_SOLID_SPG 1 with DX = 1.5, the KERNEL given, SMSTEP blank (its default), no failure.
-std::string spg_section(int kernel) {
-  return "*SECTION_SOLID_SPG\n" + ifield(1) + ifield(47) + "\n" + field(1.5) + field(1.5) + field(1.5) + ifield(0) + ifield(kernel) +
-         field(0.0) + ifield(0) + "\n" + ifield(1) + field(1e10) + field(0.0) + ifield(3) + "\n";
-}
-
+// The block as part 1: *SECTION_SOLID_SPG 1 with DX = 1.5, the KERNEL given, SMSTEP its default,
+// no bond failure; material 1 as `material` gives it.
 std::string block_part(const Block& block, int kernel, const std::string& material) {
-  return "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; }) + "*PART\nblock\n" +
-         ifield(1) + ifield(1) + ifield(1) + "\n" + spg_section(kernel) + material;
+  return "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; }) +
+         test_support::part(1, 1, 1) + test_support::spg_section(1, 1.5, kernel, 0, 1e10) + material;
 }
 
 // A node set of the block's nodes that `pick(i, j, k)` selects.
@@ -83,7 +80,7 @@ TEST_P(SpgKernelRun, UniaxialTensionCarriesTheBilinearForce) {
   const Block block{6, 6, 12, 1.0};
   constexpr double yield = 200.0, tangent = 2000.0, speed = 2.0;
   std::string d = block_part(block, GetParam(),
-                             "*MAT_PLASTIC_KINEMATIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + field(yield) + field(tangent) + "\n");
+                             test_support::steel(1, yield, tangent));
   d += node_set(1, block, [&](int, int, int k) { return k == 0; }) + node_set(2, block, [&](int, int, int k) { return k == block.nz; });
   d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(1) + ifield(3) + ifield(0) + ifield(1) + field(-speed) + "\n";
   d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(speed) + "\n";
@@ -117,7 +114,7 @@ TEST_P(SpgKernelRun, UniaxialTensionCarriesTheBilinearForce) {
 TEST_P(SpgKernelRun, FreeFlightKeepsMomentumAndEnergy) {
   const Block block{5, 5, 5, 1.0};
   std::string d = block_part(block, GetParam(),
-                             "*MAT_PLASTIC_KINEMATIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + field(200.0) + field(2000.0) + "\n");
+                             test_support::steel(1, 200.0, 2000.0));
   d += "*INITIAL_VELOCITY_NODE\n";
   for (int k = 0; k <= block.nz; ++k)
     for (int j = 0; j <= block.ny; ++j)

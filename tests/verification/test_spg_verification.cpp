@@ -30,6 +30,7 @@
 #include "../support/hex_block.hpp"
 #include "../support/wave_front.hpp"
 #include "../support/fixed_random.hpp"
+#include "../support/spg_deck.hpp"
 
 using namespace solver;
 
@@ -41,21 +42,11 @@ using test_support::ifield;
 
 using test_support::Block;
 
-// *SECTION_SOLID_SPG `secid` with DX = `dilation`, the kernel KERNEL, SMSTEP and FS given.
-std::string spg_section(int secid, double dilation, int kernel, int smstep, double fs) {
-  return "*SECTION_SOLID_SPG\n" + ifield(secid) + ifield(47) + "\n" + field(dilation) + field(dilation) + field(dilation) +
-         ifield(0) + ifield(kernel) + field(0.0) + ifield(smstep) + "\n" + ifield(1) + field(fs) + field(0.0) + ifield(3) + "\n";
-}
+using test_support::part;
+using test_support::spg_section;
+using test_support::steel;
 
-std::string part(int pid, int secid, int mid) {
-  return "*PART\npart " + std::to_string(pid) + "\n" + ifield(pid) + ifield(secid) + ifield(mid) + "\n";
-}
-
-constexpr double rho = 7.85e-3, E = 210000.0, nu = 0.3;  // mm, ms, g, N, MPa
-
-std::string steel(int mid, double yield, double tangent) {
-  return "*MAT_PLASTIC_KINEMATIC\n" + ifield(mid) + field(rho) + field(E) + field(nu) + field(yield) + field(tangent) + "\n";
-}
+constexpr double rho = test_support::steel_density, E = test_support::steel_modulus, nu = test_support::steel_poisson;  // mm, ms, g, N, MPa
 
 struct Totals {
   Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero();

@@ -57,7 +57,7 @@ class FastenerContact {
 
  private:
   FastenerContactDefinition definition_;
-  std::vector<int> node_part_;
+  std::vector<int> node_entry_;             // per node: its entry in by_part_ (-1: no deformable part)
   Vec3 start_centre_;                      // the body's centre at the start
   std::vector<Vec3> force_, previous_force_, previous_x_;  // per node
   std::vector<double> initial_depth_;                      // per node: the depth it started at, less what it has come out since
