@@ -133,8 +133,10 @@ Impact throw_block(const Vec3& corner, const Vec3& velocity, double friction, do
   }
   const GlobalState& g = domain.global();
   r.block_momentum_change = block_momentum() - block_start;
-  r.momentum_error = (g.momentum - start.momentum).norm() / scale;
-  r.energy_ratio = (g.kinetic + g.internal + g.contact) / start.kinetic;
+  if (scale > 0.0) {  // a block thrown at all: the errors are relative to its motion
+    r.momentum_error = (g.momentum - start.momentum).norm() / scale;
+    r.energy_ratio = (g.kinetic + g.internal + g.contact) / start.kinetic;
+  }
   r.fastener_velocity = domain.velocities()[kBlockNodes];
   return r;
 }
