@@ -19,7 +19,7 @@ add_library(solver
   src/rigid_body.cpp
   src/rk_shape.cpp
   src/shell_bt.cpp
-  src/shell_contact.cpp
+  src/surface_contact.cpp
   src/fastener_contact.cpp
   src/domain.cpp
   src/material.cpp

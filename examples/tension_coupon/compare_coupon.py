@@ -7,7 +7,9 @@ where each bar separated (the mean x of the particles flagged failed in the last
 
 Usage: compare_coupon.py [--twoscale BIN] [--single DIR] [--two DIR] [--run] [-o coupon_force.png]
   --run       runs both decks first (twoscale run single_scale.k -o DIR, two_scale.k -o DIR)
-  --check P   exits 1 unless the curves agree within P percent up to the peak force
+  --check P   exits 1 unless the curves agree within P percent of the peak force up to the first
+              broken bond (and so up to the peak, which comes before it), the first bond breaks
+              within 5 % of the same time in both, and both bars separate inside the SPG zone
 (needs python3-h5py and python3-matplotlib, which scripts/setup installs)
 """
 import argparse
@@ -27,6 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SPEED = 20.0  # mm/ms at each end, reached over the first RAMP
 RAMP = 0.01  # ms
 START = 0.005  # ms: the first microseconds of the start ring (inertia), not compared
+SPG_HALF_LENGTH = 4.0  # mm: make_coupon.py's MC-SPG zone, |x| < 4 mm
 
 
 def elongation(t):
@@ -71,7 +74,7 @@ def main():
     parser.add_argument("--single", default="single_out", help="results of single_scale.k (default single_out)")
     parser.add_argument("--two", default="two_out", help="results of two_scale.k (default two_out)")
     parser.add_argument("--run", action="store_true", help="run both decks first")
-    parser.add_argument("--check", type=float, help="fail unless the curves agree within this percent up to the peak")
+    parser.add_argument("--check", type=float, help="fail unless the curves agree within this percent up to the first broken bond")
     parser.add_argument("-o", "--output", default="coupon_force.png", help="PNG to write (default coupon_force.png)")
     args = parser.parse_args()
     if args.run:
@@ -104,8 +107,17 @@ def main():
     print(f"compare_coupon.py: peak force {scale / 1000:.2f} kN at t = {peak_time:.4f} ms; largest difference "
           f"{to_peak:.2f} % of it up to the peak, {to_onset:.2f} % up to the first broken bond (t = {onset:.4f} ms); "
           f"separated at: single scale {where[0]}, two scale {where[1]}; written to {args.output}")
-    if args.check is not None and to_peak > args.check:
-        sys.exit(f"compare_coupon.py: the curves differ by {to_peak:.2f} % up to the peak (more than {args.check} %)")
+    if args.check is None:
+        return
+    onsets = first_break(args.single), first_break(args.two)
+    if not np.isfinite(onset) or max(to_peak, to_onset) > args.check:
+        sys.exit(f"compare_coupon.py: the curves differ by {max(to_peak, to_onset):.2f} % up to the first broken bond "
+                 f"(t = {onset:.4f} ms; more than {args.check} %)")
+    # 5 %: the bars neck alike, so their first bonds break at nearly one elongation (2 % apart measured).
+    if abs(onsets[1] - onsets[0]) > 0.05 * onsets[0]:
+        sys.exit(f"compare_coupon.py: first broken bond at {onsets[0]:.4f} ms (single scale) against {onsets[1]:.4f} ms (two scale)")
+    if any(p is None or p > SPG_HALF_LENGTH for p in places):
+        sys.exit(f"compare_coupon.py: the bars do not both separate inside the SPG zone (|x| < {SPG_HALF_LENGTH} mm): {where}")
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const std::int64_t own_material = entry.material ? w.material(*entry.material) : 0;
   const std::int64_t rigid_material = ids.material++, fastener_part = ids.part++;
   std::vector<std::int64_t> meso_parts{fastener_part}, tied, touching;
+  std::vector<std::vector<std::int64_t>> sheet_parts;
   const double reach = std::max(head, 0.5 * f.nut_diameter);  // beyond it no node can touch the fastener
   std::vector<JointWriter::Band> bands;  // per sheet: host part, band nodes
   for (std::size_t k = 0; k < layers.size(); ++k) {
@@ -41,6 +42,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     if (mid == material_of_part.end()) throw std::runtime_error("shell part " + std::to_string(layer.part) + " has no *PART with a material");
     const std::int64_t spg_part = ids.part++, solid_part = ids.part++;
     meso_parts.push_back(spg_part), meso_parts.push_back(solid_part);
+    sheet_parts.push_back({spg_part, solid_part});
     const std::string sheet = title + ", sheet " + std::to_string(k + 1) + " (part " + std::to_string(layer.part) + ")";
     const std::int64_t sheet_material = entry.material ? own_material : mid->second;
     w.part(spg_part, sheet + ", MC-SPG ring", spg_section, sheet_material);
@@ -110,6 +112,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", 0.5 * f.shank_diameter, head_face - f.head_height,
            nut_face + (screw ? 0.5 * f.shank_diameter : f.nut_height), bears * f.head_diameter, head_face, bears * f.nut_diameter, nut_face);
   }
+  w.sheet_contacts(sheet_parts, entry.attachment.friction);
   w.finish(id, meso_parts, bands, nodes, elements, joint);
   return joint;
 }

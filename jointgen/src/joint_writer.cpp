@@ -79,6 +79,19 @@ std::int64_t JointWriter::set(std::string_view kind, const std::vector<std::int6
   return id;
 }
 
+void JointWriter::sheet_contacts(const std::vector<std::vector<std::int64_t>>& sheet_parts, double friction) {
+  for (std::size_t k = 0; k + 1 < sheet_parts.size(); ++k) {
+    const std::int64_t first = set("PART", sheet_parts[k]), second = set("PART", sheet_parts[k + 1]);
+    keyword("CONTACT_AUTOMATIC_SURFACE_TO_SURFACE");
+    card("$     SSID      MSID     SSTYP     MSTYP");
+    card("{:10d}{:10d}{:10d}{:10d}", first, second, 2, 2);
+    card("$       FS        FD");
+    card("{:10.4g}{:10.4g}", friction, friction);
+    card("$      SFS       SFM");
+    card("{:10.4g}{:10.4g}", 1.0, 1.0);
+  }
+}
+
 std::int64_t JointWriter::spg_section(const database::SpgSettings& spg, double fs) {
   const std::int64_t id = ids_.section++;
   keyword("SECTION_SOLID_SPG");

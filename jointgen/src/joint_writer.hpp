@@ -53,6 +53,11 @@ class JointWriter {
   /// *SET_NODE_LIST or *SET_PART_LIST (`kind` "NODE" or "PART") with a new set id; returns it.
   std::int64_t set(std::string_view kind, const std::vector<std::int64_t>& members);
 
+  /// The sheets' contact with each other in the patch (they would pass through each other near
+  /// the joint otherwise): *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE between the meso parts of each
+  /// pair of adjacent sheets (`sheet_parts` in stack order), Coulomb friction `friction`.
+  void sheet_contacts(const std::vector<std::vector<std::int64_t>>& sheet_parts, double friction);
+
   /// *SECTION_SOLID_SPG (ELFORM 47, MC-SPG with ITB 3) with the entry's DX and KERNEL and failure
   /// strain `fs`; returns its new id.
   std::int64_t spg_section(const database::SpgSettings& spg, double fs);

@@ -44,6 +44,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   const std::int64_t nugget_mid = w.material(nugget_material), nugget_part = ids.part++;
   w.part(nugget_part, title + ", nugget (MC-SPG)", nugget_section, nugget_mid);
   std::vector<std::int64_t> meso_parts{nugget_part};
+  std::vector<std::vector<std::int64_t>> sheet_parts;  // the nugget in neither: it is both sheets
   std::vector<JointWriter::Band> bands;
   // The first sheet's top core face (its node ids by in-plane position), the quads on it, and
   // the second sheet's disc with its bottom core face taken from there (fused) or bridged.
@@ -56,6 +57,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
     if (mid == material_of_part.end()) throw std::runtime_error("shell part " + std::to_string(layer.part) + " has no *PART with a material");
     const std::int64_t haz_part = ids.part++, spg_part = ids.part++, solid_part = ids.part++;
     meso_parts.insert(meso_parts.end(), {haz_part, spg_part, solid_part});
+    sheet_parts.push_back({haz_part, spg_part, solid_part});
     const std::string sheet = title + ", sheet " + std::to_string(k + 1) + " (part " + std::to_string(layer.part) + ")";
     w.part(haz_part, sheet + ", heat-affected ring (MC-SPG)", haz_section, mid->second);
     w.part(spg_part, sheet + ", MC-SPG ring", spg_section, mid->second);
@@ -115,6 +117,9 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
       if (std::hypot(disc.nodes[n][0], disc.nodes[n][1]) > patch.solid_radius - patch.coupling_band - tol) band.push_back(id_of[n]);
     bands.emplace_back(layer.part, std::move(band));
   }
+  // The sheets outside the nugget touch each other (pressed together beside a weld in shear,
+  // apart in peel).
+  w.sheet_contacts(sheet_parts, entry.attachment.friction);
   w.finish(id, meso_parts, bands, nodes, elements, joint);
   return joint;
 }

@@ -168,15 +168,18 @@ std::vector<KeywordSchema> builtin_schemas() {
   k.push_back(keyword("HOURGLASS", {title_option()},
                       {card("hgid:i ihq:i=0 qm:r=0.1 ibq:i q1:r=1.5 q2:r=0.06 qb:r=0.1 qw:r=0.1")}));
 
-  k.push_back(keyword(
-      "CONTACT_AUTOMATIC_SINGLE_SURFACE", {id_option()},
-      {card("ssid:i=0 msid:i=0 sstyp:i=0 mstyp:i=0 sboxid:i=0 mboxid:i=0 spr:i=0 mpr:i=0"),
+  // The automatic contacts share their cards (the single surface's MSID and MSTYP unused).
+  auto contact_cards = [] {
+    return std::vector{card("ssid:i=0 msid:i=0 sstyp:i=0 mstyp:i=0 sboxid:i=0 mboxid:i=0 spr:i=0 mpr:i=0"),
        card("fs:r=0 fd:r=0 dc:r=0 vc:r=0 vdc:r=0 penchk:i=0 bt:r=0 dt:r=1e20"),
        card("sfs:r=1 sfm:r=1 sst:r mst:r sfst:r=1 sfmt:r=1 fsf:r=1 vsf:r=1"),
        optional_card("soft:i=0 sofscl:r=0.1 lcidab:i=0 maxpar:r=1.025 sbopt:i=2 depth:i=2 bsort:i frcfrq:i=1"),
        optional_card("penmax:r=0 thkopt:i=0 shlthk:i=0 snlog:i=0 isym:i=0 i2d3d:i=0 sldthk:r=0 sldstf:r=0"),
        optional_card("igap:i=1 ignore:i=0 dprfac:r=0 dtstif:r=0 edgek:r=0 unused:r flangl:r=0 cid_rcf:i=0"),
-       optional_card("q2tri:i=0 dtpchk:r=0 sfnbr:r=0 fnlscl:r=0 dnlscl:r=0 tcso:i=0 tiedid:i=0 shledg:i=0")}));
+       optional_card("q2tri:i=0 dtpchk:r=0 sfnbr:r=0 fnlscl:r=0 dnlscl:r=0 tcso:i=0 tiedid:i=0 shledg:i=0")};
+  };
+  k.push_back(keyword("CONTACT_AUTOMATIC_SINGLE_SURFACE", {id_option()}, contact_cards()));
+  k.push_back(keyword("CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", {id_option()}, contact_cards()));
 
   // The project's two-scale keywords (LS-DYNA has none for this; docs/keywords.md documents
   // every field): meso domains, their immersed coupling to shells, and the subcycling control.

@@ -170,6 +170,15 @@ Domain::Domain(const Model& model) : model_(model) {
     fastener_contacts_.emplace_back(definition, std::move(node_part), bodies_[static_cast<std::size_t>(definition.rigid_body)]);
     fastener_nodes_.insert(fastener_nodes_.end(), definition.nodes.begin(), definition.nodes.end());
   }
+  // Each surface contact node's deformable body, for the contacts' load by body.
+  for (const SurfaceContact& contact : contacts_)
+    for (int node : contact.nodes()) {
+      const int group = deformable_part_at(static_cast<std::size_t>(node));
+      if (group < 0) continue;
+      auto it = std::find_if(contact_load_.begin(), contact_load_.end(), [&](const auto& e) { return std::get<0>(e) == group; });
+      if (it == contact_load_.end()) contact_load_.emplace_back(group, Vec3::Zero(), Vec3::Zero()), it = contact_load_.end() - 1;
+      contact_node_entry_.emplace_back(node, static_cast<int>(it - contact_load_.begin()));
+    }
   std::sort(fastener_nodes_.begin(), fastener_nodes_.end());
   fastener_nodes_.erase(std::unique(fastener_nodes_.begin(), fastener_nodes_.end()), fastener_nodes_.end());
   if (!fastener_contacts_.empty()) fastener_force_.assign(n, Vec3::Zero());
@@ -573,7 +582,18 @@ std::optional<NumericalFailure> Domain::prepare() {
   const double stiffness_step = contacts_.empty() && fastener_contacts_.empty() ? 0.0 : stable_step_ > 0.0 ? stable_step_ : stable_time_step();
   if (!contacts_.empty()) {
     std::fill(contact_force_.begin(), contact_force_.end(), Vec3::Zero());
-    for (ShellContact& contact : contacts_) contact.add_forces(time_, x_, v_, mass_, stiffness_step, contact_force_);
+    if (particles_ && !particles_->empty()) {
+      cracked_node_.resize(x_.size(), 0);
+      for (std::size_t p = 0; p < particles_->size(); ++p)
+        cracked_node_[static_cast<std::size_t>(particles_->nodes()[p])] = particles_->cracked(p) ? 1 : 0;
+    }
+    for (SurfaceContact& contact : contacts_) contact.add_forces(time_, x_, v_, mass_, stiffness_step, cracked_node_, contact_force_);
+    for (auto& [group, force, moment] : contact_load_) force.setZero(), moment.setZero();
+    for (const auto& [node, entry] : contact_node_entry_) {
+      auto& [group, force, moment] = contact_load_[static_cast<std::size_t>(entry)];
+      force += contact_force_[static_cast<std::size_t>(node)];
+      moment += x_[static_cast<std::size_t>(node)].cross(contact_force_[static_cast<std::size_t>(node)]);
+    }
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(static_cast<std::ptrdiff_t>(x_.size())))
     for (std::ptrdiff_t n = 0; n < static_cast<std::ptrdiff_t>(x_.size()); ++n)
       force_[static_cast<std::size_t>(n)] -= contact_force_[static_cast<std::size_t>(n)];  // force_ holds internal forces

@@ -97,7 +97,7 @@ void Builder::second_pass(const KeywordBlock& b) {
   else if (base == "INITIAL_VELOCITY_NODE") initial_velocity_node(b);
   else if (base == "CONTROL_TERMINATION") termination(b);
   else if (base == "CONTROL_TIMESTEP") timestep(b);
-  else if (base == "CONTACT_AUTOMATIC_SINGLE_SURFACE") contact(b);
+  else if (base == "CONTACT_AUTOMATIC_SINGLE_SURFACE" || base == "CONTACT_AUTOMATIC_SURFACE_TO_SURFACE") contact(b);
   else if (base == "CONTROL_TWOSCALE") control_two_scale(b);
   else if (base == "TWOSCALE_MESO_DOMAIN") pending_meso_domains_.push_back(&b);
   else if (base == "TWOSCALE_COUPLING_SHELL") pending_couplings_.push_back(&b);

@@ -135,8 +135,9 @@ void write_summary(std::FILE* log, const Model& model, TwoScaleSystem& system) {
                model.prescribed.size());
   std::fprintf(log, "  total mass %.6g\n", system.total_mass());
   for (std::size_t c = 0; c < model.contacts.size(); ++c)
-    std::fprintf(log, "  contact %zu (automatic single surface): %zu parts, friction %.3g/%.3g\n", c + 1,
-                 model.contacts[c].parts.size(), model.contacts[c].static_friction, model.contacts[c].dynamic_friction);
+    std::fprintf(log, "  contact %zu (automatic %s): %zu + %zu parts, friction %.3g/%.3g\n", c + 1,
+                 model.contacts[c].second_parts.empty() ? "single surface" : "surface to surface", model.contacts[c].parts.size(),
+                 model.contacts[c].second_parts.size(), model.contacts[c].static_friction, model.contacts[c].dynamic_friction);
   for (std::size_t p = 0; p < model.parts.size(); ++p)
     std::fprintf(log, "  part %lld '%s': mass %.6g\n", static_cast<long long>(model.parts[p].id),
                  model.parts[p].heading.c_str(), part_mass[p]);

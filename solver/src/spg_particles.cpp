@@ -275,6 +275,8 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
   std::merge(broken_.begin(), broken_.end(), found.begin(), found.end(), std::back_inserter(merged));
   merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
   broken_.swap(merged);
+  cracked_.resize(size(), 0);
+  for (const std::uint64_t key : found) cracked_[key >> 32] = 1, cracked_[key & 0xffffffffU] = 1;
   return true;
 }
 

@@ -21,7 +21,17 @@ DomainModel extract(const Model& whole, const std::vector<int>& domain_of_node, 
   m.thickness_update = whole.thickness_update, m.mass_scaling_step = whole.mass_scaling_step;
   m.output.glstat = whole.output.glstat, m.output.nodout = whole.output.nodout;
   m.output.bndout = whole.output.bndout, m.output.d3plot = whole.output.d3plot;
-  if (domain < 0) m.contacts = whole.contacts;  // shell contacts: shells are macro
+  // A single-surface contact is the shells' (macro); a surface-to-surface one acts where its
+  // parts are (the builder checked they are in one place).
+  for (const ContactDefinition& contact : whole.contacts) {
+    int owner = -1;
+    if (!contact.second_parts.empty())
+      for (std::size_t d = 0; d < whole.meso_domains.size(); ++d) {
+        const auto& parts = whole.meso_domains[d].parts;
+        if (std::find(parts.begin(), parts.end(), contact.parts.front()) != parts.end()) owner = static_cast<int>(d);
+      }
+    if (owner == domain) m.contacts.push_back(contact);
+  }
   for (std::size_t n = 0; n < whole.n_nodes(); ++n) {
     if (domain_of_node[n] != domain) continue;
     local_node[n] = static_cast<int>(out.node.size());

@@ -211,14 +211,20 @@ MesoReport TwoScaleSystem::report(std::size_t d, const MesoReport* previous_wind
   r.added_mass = meso.added_mass();
   r.finite = meso.all_finite();
   // The joint force: what the first sheet (the deformable body, its parts sharing nodes, of lowest
-  // part index: a sheet's SPG and hexahedron rings) puts on the fastener, by ties and contact;
-  // the fastener's net force is only its inertia.
+  // part index: a sheet's SPG and hexahedron rings) puts on the fastener, by ties and contact,
+  // and on the other sheets by their contact; the fastener's net force is only its inertia.
   r.fastener_force.setZero(), r.fastener_moment.setZero();
   const std::vector<Domain::BodyLoad> bodies = meso.rigid_body_loads();
-  for (const Domain::BodyLoad& load : bodies) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Domain::BodyLoad& load = bodies[b];
     const auto first = std::min_element(load.by_part.begin(), load.by_part.end(),
-                                        [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
-    if (first != load.by_part.end()) r.fastener_force += std::get<1>(*first), r.fastener_moment += std::get<2>(*first);
+                                        [](const auto& a, const auto& c) { return std::get<0>(a) < std::get<0>(c); });
+    if (first == load.by_part.end()) continue;
+    r.fastener_force += std::get<1>(*first), r.fastener_moment += std::get<2>(*first);
+    if (b > 0) continue;  // the sheets' contact counted once, about the first fastener's centre
+    const Vec3& centre = meso.rigid_bodies()[b].centre;
+    for (const auto& [group, force, moment] : meso.contact_loads())
+      if (group == std::get<0>(*first)) r.fastener_force -= force, r.fastener_moment -= moment - centre.cross(force);
   }
   if (bodies.empty() && !domain_couplings_[d].empty()) {
     // No fastener (a weld): the load the first coupling's shells put on the domain, its moment

@@ -28,7 +28,7 @@ twoscale_cli_test(normal 0 ${decks}/single_shell_tension.k)
 twoscale_cli_test(missing_section 2 ${decks}/missing_section.k
                   OUTPUT_HAS "missing_section.k:25:1: error: *PART secid: section 7 does not exist")
 twoscale_cli_test(unsupported_contact_type 2 ${decks}/unsupported_contact_type.k
-                  OUTPUT_HAS "error: *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE: not supported by the solver")
+                  OUTPUT_HAS "error: *CONTACT_AUTOMATIC_NODES_TO_SURFACE: not supported by the solver")
 twoscale_cli_test(unstable_time_step 3 ${decks}/unstable_time_step.k OUTPUT_HAS "numerical failure: energy balance broken")
 twoscale_cli_test(coupling_without_host 2 ${decks}/coupling_without_host.k
                   OUTPUT_HAS "coupling_without_host.k:48: *TWOSCALE_COUPLING_SHELL nsid: coupling 1: 4 coupling points find no host shell within half its thickness plus the tolerance: nodes 101, 102, 103, 104 (nothing was run)")
@@ -79,3 +79,5 @@ set_tests_properties(jointgen_import_remove_check PROPERTIES LABELS fast)
 verification_tests(spg_kernel_verification_tests test_spg_kernels.cpp)
 
 verification_tests(fastener_contact_verification_tests test_fastener_contact.cpp)
+
+verification_tests(surface_contact_verification_tests test_surface_contact.cpp)

@@ -59,7 +59,7 @@ struct Attachment {
   enum class Hole { tied, contact } hole = Hole::tied;  ///< hole surface tied to the fastener, or in contact with it
   bool head_contact = true;                            ///< head (and nut) bear on the sheets
   double thread_engagement = 0.0;                      ///< screws: thread length engaged in the bottom sheet
-  double friction = 0.2;                               ///< Coulomb coefficient between fastener and sheets (contact)
+  double friction = 0.2;                               ///< Coulomb coefficient between fastener and sheets (contact), and between the sheets
 };
 
 /// A material for the joint's own parts (a weld's nugget), or to override the host sheet's.

@@ -14,7 +14,7 @@
 #include "solver/model.hpp"
 #include "solver/parallel.hpp"
 #include "solver/rigid_body.hpp"
-#include "solver/shell_contact.hpp"
+#include "solver/surface_contact.hpp"
 #include "solver/spg_particles.hpp"
 
 namespace solver {
@@ -56,7 +56,7 @@ class Domain {
   /// n_solids on). With mass scaling (DT2MS), adds the
   /// mass that keeps every shell at its target step (solids are not mass-scaled yet).
   double stable_time_step(int* controlling_element = nullptr);
-  [[nodiscard]] const std::vector<ShellContact>& contacts() const { return contacts_; }
+  [[nodiscard]] const std::vector<SurfaceContact>& contacts() const { return contacts_; }
   [[nodiscard]] const std::vector<FastenerContact>& fastener_contacts() const { return fastener_contacts_; }
   /// True when every position, velocity, thickness and stress is finite (a frame can be written).
   [[nodiscard]] bool all_finite() const;
@@ -97,6 +97,12 @@ class Domain {
     std::vector<std::tuple<int, Vec3, Vec3>> by_part;  ///< part, force, moment
   };
   [[nodiscard]] const std::vector<BodyLoad>& rigid_body_loads() const { return body_load_; }
+  /// The rigid bodies' state (Model::rigid_bodies order).
+  [[nodiscard]] const std::vector<RigidBody>& rigid_bodies() const { return bodies_; }
+  /// The surface contacts' load in the last step on each deformable body (named as in BodyLoad)
+  /// that has contact nodes: part, force, moment about the origin. A joint's sheets pass load to
+  /// each other this way besides through the fastener.
+  [[nodiscard]] const std::vector<std::tuple<int, Vec3, Vec3>>& contact_loads() const { return contact_load_; }
   /// Reactions of the prescribed motions (in Model::prescribed order) and of the SPC nodes
   /// (one entry for all of them), from the last step.
   [[nodiscard]] const std::vector<Reaction>& reactions() const { return reactions_; }
@@ -134,7 +140,7 @@ class Domain {
   std::vector<Vec3> x_, v_, w_, force_, moment_;
   std::vector<double> mass_, inertia_;
   std::vector<ShellElementState> elements_;
-  std::vector<ShellContact> contacts_;
+  std::vector<SurfaceContact> contacts_;
   std::vector<Vec3> contact_force_, previous_contact_force_;
   std::vector<FastenerContact> fastener_contacts_;
   std::vector<int> fastener_nodes_;    // every node of a fastener contact, once
@@ -162,6 +168,9 @@ class Domain {
   std::vector<MaterialLaw> laws_;
   std::optional<SpgParticles> particles_;               // set once the nodal masses are known
   std::vector<RigidBody> bodies_;                       // one per Model::rigid_bodies entry
+  std::vector<std::tuple<int, Vec3, Vec3>> contact_load_;  // per deformable body with contact nodes
+  std::vector<std::pair<int, int>> contact_node_entry_;   // contact node, its entry in contact_load_
+  std::vector<std::uint8_t> cracked_node_;               // per node: an MC-SPG particle that has lost a bond
   std::vector<BodyLoad> body_load_;                     // per body, the last step's
   std::vector<std::vector<int>> body_node_part_;        // per body, per node: its entry in by_part (-1: none)
   std::vector<std::vector<Vec3>> body_offsets_;         // per body, its nodes relative to the centre (body frame)                    // one per material

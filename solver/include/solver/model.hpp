@@ -47,9 +47,13 @@ struct PrescribedMotion {
   int rigid_body = -1;         ///< _RIGID: index into Model::rigid_bodies (and `nodes` is empty)
 };
 
-/// *CONTACT_AUTOMATIC_SINGLE_SURFACE between the shells of a set of parts.
+/// *CONTACT_AUTOMATIC_SINGLE_SURFACE between the shells of a set of parts, or
+/// *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE between two sets (surface_contact.hpp).
 struct ContactDefinition {
   std::vector<int> parts;           ///< part indices; every part when the deck gives SSID = 0
+  /// *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE: the second surface's part indices (MSID), each side's
+  /// nodes against the other's shells and solid faces; empty: single surface (shells only).
+  std::vector<int> second_parts;
   double static_friction = 0.0, dynamic_friction = 0.0, decay = 0.0;  ///< FS, FD, DC
   double penalty_scale = 1.0;       ///< SFS x SOFSCL / 0.1: multiplies the soft-constraint stiffness
   double thickness_scale = 1.0;     ///< SFST: multiplies the shell thickness used for the offsets

@@ -110,6 +110,8 @@ class SpgParticles {
   [[nodiscard]] const NeighbourLists& bonds() const { return kernel_.neighbours(); }
   [[nodiscard]] bool failed(std::size_t p) const { return !kernel_.regular(p); }
   [[nodiscard]] std::size_t broken_bonds() const { return broken_.size(); }
+  /// Whether particle p has lost a bond (it lies at a crack or a torn edge).
+  [[nodiscard]] bool cracked(std::size_t p) const { return p < cracked_.size() && cracked_[p] != 0; }
   [[nodiscard]] std::size_t n_failed() const { return kernel_.n_singular(); }
   [[nodiscard]] std::int64_t kernel_updates() const { return kernel_updates_; }
   [[nodiscard]] int part(std::size_t p) const { return part_[p]; }
@@ -136,6 +138,7 @@ class SpgParticles {
   std::vector<Vec3> v_hat_, v_hat_old_;
   NeighbourLists bonds_;             // Lagrangian: the neighbours of the start
   std::vector<std::uint64_t> broken_;  // broken pairs (min << 32 | max), sorted
+  std::vector<std::uint8_t> cracked_;  // per particle: 1 once it has lost a bond
   SpgKernel kernel_;
   std::int64_t steps_since_update_ = 0, kernel_updates_ = 0;
   bool kernel_due_ = false;             // set by update(), acted on by update_kernel()

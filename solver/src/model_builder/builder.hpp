@@ -149,6 +149,7 @@ class Builder {
   std::vector<PendingPart> pending_parts_;
   std::vector<PendingYieldCurve> pending_yield_curves_;
   std::vector<const KeywordBlock*> pending_contacts_, pending_fastener_contacts_;
+  std::vector<const KeywordBlock*> contact_blocks_;  // the block of each of model_.contacts
   std::vector<const KeywordBlock*> pending_meso_domains_, pending_couplings_;
   std::vector<std::int64_t> part_hourglass_;
   bool lobatto_ = false;

@@ -1,5 +1,5 @@
-// Model builder: contacts. *CONTACT_AUTOMATIC_SINGLE_SURFACE, kept until the parts are known
-// (its SSID names parts or part sets), then turned into ContactDefinitions;
+// Model builder: contacts. *CONTACT_AUTOMATIC_SINGLE_SURFACE and _SURFACE_TO_SURFACE, kept until
+// the parts are known (SSID and MSID name parts or part sets), then turned into ContactDefinitions;
 // *TWOSCALE_FASTENER_CONTACT, kept until the rigid bodies are known (its PID names one).
 
 #include <algorithm>
@@ -19,22 +19,37 @@ void Builder::link_contacts(const std::unordered_map<std::int64_t, int>& part_in
     const std::size_t first = index_of(b, *c1);
     auto card = [&](std::size_t k) { return first + k < b.cards.size() ? &b.cards[first + k] : nullptr; };
     ContactDefinition d;
-    const std::int64_t ssid = c1->integer("ssid"), sstyp = c1->integer("sstyp");
-    auto add_part = [&](std::int64_t id, const char* field) {
-      auto it = part_index.find(id);
-      if (it == part_index.end()) error(b, *c1, field, "part " + std::to_string(id) + " does not exist");
-      else d.parts.push_back(it->second);
+    // A surface's parts from its id and type fields (SSID/SSTYP or MSID/MSTYP).
+    auto surface = [&](const char* id_field, const char* type_field, std::vector<int>& parts) {
+      const std::int64_t id = c1->integer(id_field), type = c1->integer(type_field);
+      auto add_part = [&](std::int64_t pid) {
+        auto it = part_index.find(pid);
+        if (it == part_index.end()) error(b, *c1, id_field, "part " + std::to_string(pid) + " does not exist");
+        else parts.push_back(it->second);
+      };
+      if (id == 0 || type == 5) {
+        for (std::size_t p = 0; p < model_.parts.size(); ++p) parts.push_back(static_cast<int>(p));
+      } else if (type == 2) {
+        auto it = part_sets_.find(id);
+        if (it == part_sets_.end()) error(b, *c1, id_field, "part set " + std::to_string(id) + " does not exist");
+        else for (std::int64_t pid : it->second) add_part(pid);
+      } else if (type == 3) {
+        add_part(id);
+      } else {
+        error(b, *c1, type_field, std::string(type_field == std::string("sstyp") ? "SSTYP=" : "MSTYP=") + std::to_string(type) +
+                                      " is not supported (2 part set, 3 part, 5 all, or an id of 0)");
+      }
     };
-    if (ssid == 0 || sstyp == 5) {
-      for (std::size_t p = 0; p < model_.parts.size(); ++p) d.parts.push_back(static_cast<int>(p));
-    } else if (sstyp == 2) {
-      auto it = part_sets_.find(ssid);
-      if (it == part_sets_.end()) error(b, *c1, "ssid", "part set " + std::to_string(ssid) + " does not exist");
-      else for (std::int64_t id : it->second) add_part(id, "ssid");
-    } else if (sstyp == 3) {
-      add_part(ssid, "ssid");
-    } else {
-      error(b, *c1, "sstyp", "SSTYP=" + std::to_string(sstyp) + " is not supported (2 part set, 3 part, 5 all, or SSID=0)");
+    surface("ssid", "sstyp", d.parts);
+    if (b.name.find("SURFACE_TO_SURFACE") != std::string::npos) {
+      if (c1->integer("ssid") == 0 || c1->integer("msid") == 0)
+        error(b, *c1, c1->integer("ssid") == 0 ? "ssid" : "msid", "a surface-to-surface contact needs both surfaces (SSID and MSID)");
+      else surface("msid", "mstyp", d.second_parts);
+      for (int p : d.parts)
+        if (std::find(d.second_parts.begin(), d.second_parts.end(), p) != d.second_parts.end()) {
+          error(b, *c1, "msid", "part " + std::to_string(model_.parts[static_cast<std::size_t>(p)].id) + " is on both surfaces");
+          break;
+        }
     }
     if (const CardRecord* c2 = card(1)) {
       d.static_friction = c2->real("fs");
@@ -64,7 +79,9 @@ void Builder::link_contacts(const std::unordered_map<std::int64_t, int>& part_in
         }
     // The soft-constraint stiffness 0.1 m / dt^2 is LS-DYNA's SOFT = 1 with SOFSCL = 0.1.
     d.penalty_scale *= sofscl / 0.1;
+    if (d.parts.empty()) continue;  // reported above
     model_.contacts.push_back(std::move(d));
+    contact_blocks_.push_back(&b);
   }
 }
 

@@ -69,6 +69,17 @@ void Builder::link_two_scale() {
     }
     model_.meso_domains.push_back(std::move(d));
   }
+  // A surface-to-surface contact lies in one scale: all its parts in one meso domain, or none.
+  for (std::size_t k = 0; k < model_.contacts.size(); ++k) {
+    const ContactDefinition& contact = model_.contacts[k];
+    if (contact.second_parts.empty()) continue;
+    const int first = domain_of_part[static_cast<std::size_t>(contact.parts.front())];
+    auto elsewhere = [&](int p) { return domain_of_part[static_cast<std::size_t>(p)] != first; };
+    if (std::any_of(contact.parts.begin(), contact.parts.end(), elsewhere) ||
+        std::any_of(contact.second_parts.begin(), contact.second_parts.end(), elsewhere))
+      error(*contact_blocks_[k], *main_card(*contact_blocks_[k]), "msid",
+            "the contact's parts are in different scales or meso domains: a contact acts within one domain");
+  }
   // Every node belongs to at most one domain (the macro model is domain -1): the scales meet only
   // through the coupling, never through a shared node.
   const int unset = -2;

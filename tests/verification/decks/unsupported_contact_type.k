@@ -44,7 +44,7 @@ plate
          1
                  0.0                 0.2
                  1.0                 0.2
-*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+*CONTACT_AUTOMATIC_NODES_TO_SURFACE
          0         0         5
 
 

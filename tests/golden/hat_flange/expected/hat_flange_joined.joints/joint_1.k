@@ -987,12 +987,25 @@ weld-4 joint 1, sheet 2 (part 2), solid ring
          9         4         1
 *SET_PART_LIST
          3
+         4         5         6
+*SET_PART_LIST
+         4
+         7         8         9
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+         3         4         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+         5
          3         4         5         6         7         8         9
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         1         3
+         1         5
 *SET_NODE_LIST
-         4
+         6
       1620      1621      1622      1623      1624      1625      1626      1627
       1628      1629      1630      1631      1632      1633      1634      1635
       1636      1637      1638      1639      1640      1641      1642      1643
@@ -1006,13 +1019,13 @@ $      DID      PSID
       1700      1701      1702      1703      1704      1705      1706      1707
       1708      1709      1710      1711      1712      1713      1714      1715
 *SET_PART_LIST
-         5
+         7
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       101         1         5         4         0         1         1
+       101         1         7         6         0         1         1
 *SET_NODE_LIST
-         6
+         8
       1958      1959      1960      1961      1962      1963      1964      1965
       1966      1967      1968      1969      1970      1971      1972      1973
       1974      1975      1976      1977      1978      1979      1980      1981
@@ -1026,9 +1039,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       2038      2039      2040      2041      2042      2043      2044      2045
       2046      2047      2048      2049      2050      2051      2052      2053
 *SET_PART_LIST
-         7
+         9
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       102         1         7         6         0         1         1
+       102         1         9         8         0         1         1
 *END

@@ -986,13 +986,26 @@ weld-4 joint 2, sheet 2 (part 2), MC-SPG ring
 weld-4 joint 2, sheet 2 (part 2), solid ring
         16         8         1
 *SET_PART_LIST
-         8
+        10
+        11        12        13
+*SET_PART_LIST
+        11
+        14        15        16
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        10        11         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        12
         10        11        12        13        14        15        16
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         2         8
+         2        12
 *SET_NODE_LIST
-         9
+        13
       2247      2248      2249      2250      2251      2252      2253      2254
       2255      2256      2257      2258      2259      2260      2261      2262
       2263      2264      2265      2266      2267      2268      2269      2270
@@ -1006,13 +1019,13 @@ $      DID      PSID
       2327      2328      2329      2330      2331      2332      2333      2334
       2335      2336      2337      2338      2339      2340      2341      2342
 *SET_PART_LIST
-        10
+        14
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       201         2        10         9         0         1         1
+       201         2        14        13         0         1         1
 *SET_NODE_LIST
-        11
+        15
       2585      2586      2587      2588      2589      2590      2591      2592
       2593      2594      2595      2596      2597      2598      2599      2600
       2601      2602      2603      2604      2605      2606      2607      2608
@@ -1026,9 +1039,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       2665      2666      2667      2668      2669      2670      2671      2672
       2673      2674      2675      2676      2677      2678      2679      2680
 *SET_PART_LIST
-        12
+        16
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       202         2        12        11         0         1         1
+       202         2        16        15         0         1         1
 *END

@@ -986,13 +986,26 @@ weld-4 joint 3, sheet 2 (part 2), MC-SPG ring
 weld-4 joint 3, sheet 2 (part 2), solid ring
         23        12         1
 *SET_PART_LIST
-        13
+        17
+        18        19        20
+*SET_PART_LIST
+        18
+        21        22        23
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        17        18         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        19
         17        18        19        20        21        22        23
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         3        13
+         3        19
 *SET_NODE_LIST
-        14
+        20
       2874      2875      2876      2877      2878      2879      2880      2881
       2882      2883      2884      2885      2886      2887      2888      2889
       2890      2891      2892      2893      2894      2895      2896      2897
@@ -1006,13 +1019,13 @@ $      DID      PSID
       2954      2955      2956      2957      2958      2959      2960      2961
       2962      2963      2964      2965      2966      2967      2968      2969
 *SET_PART_LIST
-        15
+        21
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       301         3        15        14         0         1         1
+       301         3        21        20         0         1         1
 *SET_NODE_LIST
-        16
+        22
       3212      3213      3214      3215      3216      3217      3218      3219
       3220      3221      3222      3223      3224      3225      3226      3227
       3228      3229      3230      3231      3232      3233      3234      3235
@@ -1026,9 +1039,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       3292      3293      3294      3295      3296      3297      3298      3299
       3300      3301      3302      3303      3304      3305      3306      3307
 *SET_PART_LIST
-        17
+        23
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       302         3        17        16         0         1         1
+       302         3        23        22         0         1         1
 *END

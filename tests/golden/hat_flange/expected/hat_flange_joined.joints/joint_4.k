@@ -986,13 +986,26 @@ weld-4 joint 4, sheet 2 (part 2), MC-SPG ring
 weld-4 joint 4, sheet 2 (part 2), solid ring
         30        16         1
 *SET_PART_LIST
-        18
+        24
+        25        26        27
+*SET_PART_LIST
+        25
+        28        29        30
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        24        25         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        26
         24        25        26        27        28        29        30
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         4        18
+         4        26
 *SET_NODE_LIST
-        19
+        27
       3501      3502      3503      3504      3505      3506      3507      3508
       3509      3510      3511      3512      3513      3514      3515      3516
       3517      3518      3519      3520      3521      3522      3523      3524
@@ -1006,13 +1019,13 @@ $      DID      PSID
       3581      3582      3583      3584      3585      3586      3587      3588
       3589      3590      3591      3592      3593      3594      3595      3596
 *SET_PART_LIST
-        20
+        28
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       401         4        20        19         0         1         1
+       401         4        28        27         0         1         1
 *SET_NODE_LIST
-        21
+        29
       3839      3840      3841      3842      3843      3844      3845      3846
       3847      3848      3849      3850      3851      3852      3853      3854
       3855      3856      3857      3858      3859      3860      3861      3862
@@ -1026,9 +1039,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       3919      3920      3921      3922      3923      3924      3925      3926
       3927      3928      3929      3930      3931      3932      3933      3934
 *SET_PART_LIST
-        22
+        30
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       402         4        22        21         0         1         1
+       402         4        30        29         0         1         1
 *END

@@ -986,13 +986,26 @@ weld-4 joint 5, sheet 2 (part 2), MC-SPG ring
 weld-4 joint 5, sheet 2 (part 2), solid ring
         37        20         1
 *SET_PART_LIST
-        23
+        31
+        32        33        34
+*SET_PART_LIST
+        32
+        35        36        37
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        31        32         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        33
         31        32        33        34        35        36        37
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         5        23
+         5        33
 *SET_NODE_LIST
-        24
+        34
       4128      4129      4130      4131      4132      4133      4134      4135
       4136      4137      4138      4139      4140      4141      4142      4143
       4144      4145      4146      4147      4148      4149      4150      4151
@@ -1006,13 +1019,13 @@ $      DID      PSID
       4208      4209      4210      4211      4212      4213      4214      4215
       4216      4217      4218      4219      4220      4221      4222      4223
 *SET_PART_LIST
-        25
+        35
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       501         5        25        24         0         1         1
+       501         5        35        34         0         1         1
 *SET_NODE_LIST
-        26
+        36
       4466      4467      4468      4469      4470      4471      4472      4473
       4474      4475      4476      4477      4478      4479      4480      4481
       4482      4483      4484      4485      4486      4487      4488      4489
@@ -1026,9 +1039,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       4546      4547      4548      4549      4550      4551      4552      4553
       4554      4555      4556      4557      4558      4559      4560      4561
 *SET_PART_LIST
-        27
+        37
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       502         5        27        26         0         1         1
+       502         5        37        36         0         1         1
 *END

@@ -986,13 +986,26 @@ weld-4 joint 6, sheet 2 (part 2), MC-SPG ring
 weld-4 joint 6, sheet 2 (part 2), solid ring
         44        24         1
 *SET_PART_LIST
-        28
+        38
+        39        40        41
+*SET_PART_LIST
+        39
+        42        43        44
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        38        39         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        40
         38        39        40        41        42        43        44
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         6        28
+         6        40
 *SET_NODE_LIST
-        29
+        41
       4755      4756      4757      4758      4759      4760      4761      4762
       4763      4764      4765      4766      4767      4768      4769      4770
       4771      4772      4773      4774      4775      4776      4777      4778
@@ -1006,13 +1019,13 @@ $      DID      PSID
       4835      4836      4837      4838      4839      4840      4841      4842
       4843      4844      4845      4846      4847      4848      4849      4850
 *SET_PART_LIST
-        30
+        42
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       601         6        30        29         0         1         1
+       601         6        42        41         0         1         1
 *SET_NODE_LIST
-        31
+        43
       5093      5094      5095      5096      5097      5098      5099      5100
       5101      5102      5103      5104      5105      5106      5107      5108
       5109      5110      5111      5112      5113      5114      5115      5116
@@ -1026,9 +1039,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       5173      5174      5175      5176      5177      5178      5179      5180
       5181      5182      5183      5184      5185      5186      5187      5188
 *SET_PART_LIST
-        32
+        44
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       602         6        32        31         0         1         1
+       602         6        44        43         0         1         1
 *END

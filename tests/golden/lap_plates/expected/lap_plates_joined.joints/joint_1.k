@@ -2394,12 +2394,25 @@ $       RS       ZS1       ZS2        RH        ZH        RN        ZN
          3      -4.5       6.7         5      -0.5         5       1.5
 *SET_PART_LIST
          4
+         4         5
+*SET_PART_LIST
+         5
+         6         7
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+         4         5         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+         6
          3         4         5         6         7
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         1         4
+         1         6
 *SET_NODE_LIST
-         5
+         7
       1183      1184      1185      1186      1187      1188      1189      1190
       1193      1194      1195      1196      1199      1200      1201      1202
       1205      1206      1207      1208      1211      1212      1213      1214
@@ -2421,13 +2434,13 @@ $      DID      PSID
       1397      1398      1399      1400      1403      1404      1405      1406
       1409      1410      1411      1412      1415      1416      1417      1418
 *SET_PART_LIST
-         6
+         8
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       101         1         6         5         0         1         1
+       101         1         8         7         0         1         1
 *SET_NODE_LIST
-         7
+         9
       1743      1744      1745      1746      1747      1748      1749      1750
       1753      1754      1755      1756      1759      1760      1761      1762
       1765      1766      1767      1768      1771      1772      1773      1774
@@ -2449,9 +2462,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       1957      1958      1959      1960      1963      1964      1965      1966
       1969      1970      1971      1972      1975      1976      1977      1978
 *SET_PART_LIST
-         8
+        10
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       102         1         8         7         0         1         1
+       102         1        10         9         0         1         1
 *END

@@ -1728,7 +1728,7 @@ screw-M5 joint 2, rigid screw
 *MAT_RIGID
          3   0.00785    210000       0.3
 *SET_NODE_LIST
-         9
+        11
       2796      2797      2800      2801      2812      2814      2820      2822
       2828      2830      2836      2838      2844      2846      2852      2854
       2860      2862      2868      2870      2876      2878      2884      2886
@@ -1738,9 +1738,9 @@ screw-M5 joint 2, rigid screw
       2988      2990      2996      2998      3004      3006      3012      3014
       3020      3022      3028      3030      3036      3038      3044      3046
 *CONSTRAINED_EXTRA_NODES_SET
-         8         9
+         8        11
 *SET_NODE_LIST
-        10
+        12
       2411      2412      2413      2414      2415      2416      2417      2418
       2419      2420      2421      2422      2423      2424      2425      2426
       2427      2428      2429      2430      2431      2432      2433      2434
@@ -1775,19 +1775,32 @@ screw-M5 joint 2, rigid screw
       2771      2772      2777      2778      2783      2784      2789      2790
 *TWOSCALE_FASTENER_CONTACT
 $      PID      NSID      FRIC       SFS
-         8        10       0.2         1
+         8        12       0.2         1
 $       XC        YC        ZC        AX        AY        AZ
         45        15         0         0         0         1
 $       RS       ZS1       ZS2        RH        ZH        RN        ZN
        2.5      -3.5         4       5.5      -0.5         0       1.5
 *SET_PART_LIST
-        11
+        13
+         9        10
+*SET_PART_LIST
+        14
+        11        12
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        13        14         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        15
          8         9        10        11        12
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         2        11
+         2        15
 *SET_NODE_LIST
-        12
+        16
       2607      2608      2609      2610      2611      2612      2613      2614
       2617      2618      2619      2620      2623      2624      2625      2626
       2629      2630      2631      2632      2635      2636      2637      2638
@@ -1805,13 +1818,13 @@ $      DID      PSID
       2773      2774      2775      2776      2779      2780      2781      2782
       2785      2786      2787      2788      2791      2792      2793      2794
 *SET_PART_LIST
-        13
+        17
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       201         2        13        12         0         1         1
+       201         2        17        16         0         1         1
 *SET_NODE_LIST
-        14
+        18
       3055      3056      3057      3058      3059      3060      3061      3062
       3065      3066      3067      3068      3071      3072      3073      3074
       3077      3078      3079      3080      3083      3084      3085      3086
@@ -1829,9 +1842,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       3221      3222      3223      3224      3227      3228      3229      3230
       3233      3234      3235      3236      3239      3240      3241      3242
 *SET_PART_LIST
-        15
+        19
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       202         2        15        14         0         1         1
+       202         2        19        18         0         1         1
 *END

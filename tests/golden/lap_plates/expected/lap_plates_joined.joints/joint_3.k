@@ -1345,13 +1345,26 @@ weld-5 joint 3, sheet 2 (part 2), MC-SPG ring
 weld-5 joint 3, sheet 2 (part 2), solid ring
         19         8         1
 *SET_PART_LIST
-        16
+        20
+        14        15        16
+*SET_PART_LIST
+        21
+        17        18        19
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE
+$     SSID      MSID     SSTYP     MSTYP
+        20        21         2         2
+$       FS        FD
+       0.2       0.2
+$      SFS       SFM
+         1         1
+*SET_PART_LIST
+        22
         13        14        15        16        17        18        19
 *TWOSCALE_MESO_DOMAIN
 $      DID      PSID
-         3        16
+         3        22
 *SET_NODE_LIST
-        17
+        23
       3739      3740      3741      3742      3743      3744      3745      3746
       3749      3750      3751      3752      3755      3756      3757      3758
       3761      3762      3763      3764      3767      3768      3769      3770
@@ -1367,13 +1380,13 @@ $      DID      PSID
       3881      3882      3883      3884      3887      3888      3889      3890
       3893      3894      3895      3896      3899      3900      3901      3902
 *SET_PART_LIST
-        18
+        24
          1
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       301         3        18        17         0         1         1
+       301         3        24        23         0         1         1
 *SET_NODE_LIST
-        19
+        25
       4203      4204      4205      4206      4207      4208      4209      4210
       4213      4214      4215      4216      4219      4220      4221      4222
       4225      4226      4227      4228      4231      4232      4233      4234
@@ -1389,9 +1402,9 @@ $      CID       DID      SSID      NSID       TOL      IROT      ITHK
       4345      4346      4347      4348      4351      4352      4353      4354
       4357      4358      4359      4360      4363      4364      4365      4366
 *SET_PART_LIST
-        20
+        26
          2
 *TWOSCALE_COUPLING_SHELL
 $      CID       DID      SSID      NSID       TOL      IROT      ITHK
-       302         3        20        19         0         1         1
+       302         3        26        25         0         1         1
 *END

@@ -1,10 +1,11 @@
-#include "solver/shell_contact.hpp"
+#include "solver/surface_contact.hpp"
 
 #include "solver/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace solver {
 namespace {
@@ -63,17 +64,96 @@ SegmentPoint closest_on_segment(const Vec3& p, const std::vector<Vec3>& x, const
   return best;
 }
 
+
+// The faces of an eight-node solid (*ELEMENT_SOLID order), each ordered so that its normal (the
+// cross product of its diagonals) points out of a solid of positive volume.
+constexpr std::array<std::array<int, 4>, 6> solid_faces{{{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
+
+// A segment's normal from its diagonals (a triangle N3 = N4 gets its own normal), not normalised.
+Vec3 segment_normal(const std::vector<Vec3>& x, const std::array<int, 4>& seg) {
+  auto at = [&](int k) -> const Vec3& { return x[static_cast<std::size_t>(seg[static_cast<std::size_t>(k)])]; };
+  return (at(2) - at(0)).cross(at(3) - at(1));
+}
+
+// A solid's exterior face: its corners (outward order; N3 = N4 where two corners coincide), the
+// side it belongs to, and its reach behind it: half its element's depth along its normal.
+struct SolidFace {
+  std::array<int, 4> corners;
+  int side;
+  double depth;
+};
+
+// The faces of the solids of each side that no other solid of that side shares.
+std::vector<SolidFace> exterior_solid_faces(const Model& model, const std::vector<int>& side_of_part) {
+  struct Candidate {
+    std::array<int, 4> key;  // sorted corners
+    int side;
+    std::size_t element, face;
+  };
+  std::vector<Candidate> all;
+  for (std::size_t e = 0; e < model.n_solids(); ++e) {
+    const int side = side_of_part[static_cast<std::size_t>(model.solid_part[e])];
+    if (side < 0) continue;
+    for (std::size_t f = 0; f < solid_faces.size(); ++f) {
+      std::array<int, 4> key;
+      for (std::size_t k = 0; k < 4; ++k) key[k] = model.solid_nodes[e][static_cast<std::size_t>(solid_faces[f][k])];
+      std::sort(key.begin(), key.end());
+      all.push_back({key, side, e, f});
+    }
+  }
+  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return std::tie(a.side, a.key) < std::tie(b.side, b.key); });
+  std::vector<SolidFace> faces;
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i + 1;
+    while (j < all.size() && all[j].side == all[i].side && all[j].key == all[i].key) ++j;
+    if (j == i + 1) {  // exterior: no other solid of its side has it
+      const auto& nodes = model.solid_nodes[all[i].element];
+      std::array<int, 4> c;
+      for (std::size_t k = 0; k < 4; ++k) c[k] = nodes[static_cast<std::size_t>(solid_faces[all[i].face][k])];
+      // Coinciding corners (a degenerate solid): the distinct ones in their order, as a triangle.
+      std::vector<int> distinct;
+      for (std::size_t k = 0; k < 4; ++k)
+        if (c[k] != c[(k + 1) % 4]) distinct.push_back(c[k]);
+      if (distinct.size() >= 3) {
+        if (distinct.size() == 3) c = {distinct[0], distinct[1], distinct[2], distinct[2]};
+        Vec3 centre = Vec3::Zero(), face_centre = Vec3::Zero();
+        for (int n : nodes) centre += model.position[static_cast<std::size_t>(n)] / 8.0;
+        for (int n : c) face_centre += model.position[static_cast<std::size_t>(n)] / 4.0;
+        const Vec3 normal = segment_normal(model.position, c).normalized();
+        faces.push_back({c, all[i].side, std::abs((face_centre - centre).dot(normal))});
+      }
+    }
+    i = j;
+  }
+  return faces;
+}
+
 }  // namespace
 
-ShellContact::ShellContact(const Model& model, const ContactDefinition& definition,
-                           const std::vector<double>& shell_thickness)
-    : model_(model), definition_(definition) {
-  std::vector<char> in_part(model.parts.size(), 0);
-  for (int p : definition.parts) in_part[static_cast<std::size_t>(p)] = 1;
+SurfaceContact::SurfaceContact(const Model& model, const ContactDefinition& definition,
+                               const std::vector<double>& shell_thickness)
+    : model_(model), definition_(definition), two_surface_(!definition.second_parts.empty()) {
+  std::vector<int> side_of_part(model.parts.size(), -1);
+  for (int p : definition.parts) side_of_part[static_cast<std::size_t>(p)] = 0;
+  for (int p : definition.second_parts) side_of_part[static_cast<std::size_t>(p)] = 1;
   std::vector<double> thickness_at(model.n_nodes(), -1.0);
+  std::vector<std::uint8_t> side_at(model.n_nodes(), 0);
   double largest = 0.0;
+  auto add_segment = [&](const std::array<int, 4>& c, double thickness, double depth, int side) {
+    auto at = [&](int k) { return model.position[static_cast<std::size_t>(c[static_cast<std::size_t>(k)])]; };
+    segments_.push_back(c);
+    segment_thickness_.push_back(thickness);
+    segment_depth_.push_back(depth);
+    segment_side_.push_back(static_cast<std::uint8_t>(side));
+    for (int n : c) {
+      thickness_at[static_cast<std::size_t>(n)] = std::max(thickness_at[static_cast<std::size_t>(n)], thickness);
+      side_at[static_cast<std::size_t>(n)] = static_cast<std::uint8_t>(side);
+    }
+    largest = std::max({largest, (at(2) - at(0)).norm(), (at(3) - at(1)).norm()});
+  };
   for (std::size_t e = 0; e < model.n_shells(); ++e) {
-    if (!in_part[static_cast<std::size_t>(model.shell_part[e])]) continue;
+    const int side = side_of_part[static_cast<std::size_t>(model.shell_part[e])];
+    if (side < 0) continue;
     const auto& c = model.shell_nodes[e];
     auto at = [&](int k) { return model.position[static_cast<std::size_t>(c[static_cast<std::size_t>(k)])]; };
     double shortest = std::numeric_limits<double>::infinity();
@@ -84,13 +164,13 @@ ShellContact::ShellContact(const Model& model, const ContactDefinition& definiti
     // one element apart would overlap and push a flat mesh apart.
     double t = definition.thickness > 0.0 ? definition.thickness : definition.thickness_scale * shell_thickness[e];
     if (t > 0.5 * shortest) t = 0.5 * shortest, ++n_thinned_;
-    segments_.push_back(c);
-    segment_thickness_.push_back(t);
-    for (int n : c) thickness_at[static_cast<std::size_t>(n)] = std::max(thickness_at[static_cast<std::size_t>(n)], t);
-    largest = std::max({largest, (at(2) - at(0)).norm(), (at(3) - at(1)).norm()});
+    add_segment(c, t, 0.0, side);
   }
+  if (two_surface_)
+    for (const SolidFace& face : exterior_solid_faces(model, side_of_part)) add_segment(face.corners, 0.0, face.depth, face.side);
   for (std::size_t n = 0; n < thickness_at.size(); ++n)
-    if (thickness_at[n] >= 0.0) nodes_.push_back(static_cast<int>(n)), node_thickness_.push_back(thickness_at[n]);
+    if (thickness_at[n] >= 0.0)
+      nodes_.push_back(static_cast<int>(n)), node_thickness_.push_back(thickness_at[n]), node_side_.push_back(side_at[n]);
   // The nodes each contact node shares an element with: a segment touching any of them is a
   // neighbour, whose closeness is the mesh's own shape, not contact.
   std::vector<std::vector<int>> around(model.n_nodes());
@@ -110,14 +190,14 @@ ShellContact::ShellContact(const Model& model, const ContactDefinition& definiti
   margin_ = 0.25 * largest;
 }
 
-void ShellContact::search(const std::vector<Vec3>& x) {
+void SurfaceContact::search(const std::vector<Vec3>& x) {
   ++n_searches_;
   candidates_.clear();
   x_at_search_ = x;
   if (segments_.empty()) return;
   double thickest = 0.0;
-  for (double t : segment_thickness_) thickest = std::max(thickest, t);
-  const double reach = thickest + margin_;  // half thicknesses of both sides plus the margin
+  for (std::size_t k = 0; k < segments_.size(); ++k) thickest = std::max({thickest, segment_thickness_[k], segment_depth_[k]});
+  const double reach = thickest + margin_;  // half thicknesses of both sides (or a face's depth) plus the margin
   // Bounding boxes of the segments, grown by the reach; a uniform grid of cells at least as large.
   const std::size_t n_segments = segments_.size();
   low_.resize(n_segments), high_.resize(n_segments);
@@ -172,20 +252,22 @@ void ShellContact::search(const std::vector<Vec3>& x) {
     for (std::size_t at = cell_offset_[k0]; at < cell_offset_[k0 + 1]; ++at) {
       const auto s = static_cast<std::size_t>(cell_segments_[at]);
       if ((p.array() < low_[s].array()).any() || (p.array() > high_[s].array()).any()) continue;
+      if (two_surface_ && node_side_[c] == segment_side_[s]) continue;  // surface to surface: across only
       bool neighbour = false;  // its own element, or one that shares a node with it
       for (int n : segments_[s]) neighbour |= std::binary_search(first, last, n);
       if (neighbour) continue;
       // Keep the pair only if the node is within reach plus margin of the segment itself.
       const double distance = (p - closest_on_segment(p, x, segments_[s]).point).norm();
-      const double pair_reach = 0.5 * (node_thickness_[c] + segment_thickness_[s]);
+      const double pair_reach = is_face(s) ? segment_depth_[s] : 0.5 * (node_thickness_[c] + segment_thickness_[s]);
       if (distance <= pair_reach + margin_) pairs.list.emplace_back(static_cast<int>(c), static_cast<int>(s));
     }
   });
   candidates_ = std::move(found.list);
 }
 
-void ShellContact::add_forces(double time, const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                              const std::vector<double>& mass, double dt, std::vector<Vec3>& force) {
+void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const std::vector<Vec3>& v,
+                                const std::vector<double>& mass, double dt, std::span<const std::uint8_t> cracked,
+                                std::vector<Vec3>& force) {
   n_active_ = 0;
   if (time < definition_.birth || time > definition_.death || !(dt > 0.0)) return;
   // A new search every 25 calls, or sooner when a node has moved a fifth of the margin (pairs
@@ -199,11 +281,57 @@ void ShellContact::add_forces(double time, const std::vector<Vec3>& x, const std
   const double stiffness_factor = 0.1 * definition_.penalty_scale / (dt * dt);
   // Pairs are evaluated in parallel into per-pair results, then added to the nodes in pair order:
   // the same forces whatever the number of threads.
-  pair_force_.resize(candidates_.size());
-  pair_corner_.resize(candidates_.size());
-  pair_weight_.resize(candidates_.size());
-  pair_active_.assign(candidates_.size(), 0);
-  const auto n_pairs = static_cast<std::ptrdiff_t>(candidates_.size());
+  const std::size_t n = candidates_.size();
+  pair_force_.resize(n);
+  pair_corner_.resize(n);
+  pair_weight_.resize(n);
+  pair_active_.assign(n, 0);
+  pair_distance_.assign(n, std::numeric_limits<double>::infinity());
+  pair_overlap_.assign(n, 0.0);
+  const auto n_pairs = static_cast<std::ptrdiff_t>(n);
+  // Solid faces first: each pair's distance and how far the node lies behind the face.
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(n_pairs))
+  for (std::ptrdiff_t i = 0; i < n_pairs; ++i) {
+    const auto [c, s] = candidates_[static_cast<std::size_t>(i)];
+    if (!is_face(static_cast<std::size_t>(s))) continue;
+    const auto& seg = segments_[static_cast<std::size_t>(s)];
+    // A face with a cracked corner (an MC-SPG particle that has lost a bond) is no surface: the
+    // crack's faces are not tracked. Its particles still touch the other side's faces as nodes.
+    if (!cracked.empty() && std::any_of(seg.begin(), seg.end(), [&](int k) { return cracked[static_cast<std::size_t>(k)] != 0; })) continue;
+    const Vec3& p = x[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(c)])];
+    const Vec3 d = p - closest_on_segment(p, x, seg).point;
+    pair_distance_[static_cast<std::size_t>(i)] = d.norm();
+    const double behind = -d.dot(segment_normal(x, seg).normalized());
+    if (behind > 0.0 && behind <= segment_depth_[static_cast<std::size_t>(s)]) pair_overlap_[static_cast<std::size_t>(i)] = behind;
+  }
+  // A node behind solid faces is in contact with the face nearest to it only (its candidates are
+  // consecutive): near a hole's edge it may lie behind the faces on both sides of the edge, but
+  // it touches the one it is closest to (and none when that one is in front). Its force follows
+  // its overlap beyond the one it had when it came into contact (which shrinks as it comes out):
+  // surfaces that approach enter by a step's motion, but a node found deep behind a face at once
+  // (a face turned as a torn sheet folds) would otherwise be thrown out with energy made.
+  face_in_contact_.resize(nodes_.size(), 0);
+  face_allowance_.resize(nodes_.size(), 0.0);
+  std::vector<std::uint8_t>& touching = face_touching_;
+  touching.assign(nodes_.size(), 0);
+  for (std::size_t first = 0, last = 0; first < n; first = last) {
+    last = first + 1;
+    while (last < n && candidates_[last].first == candidates_[first].first) ++last;
+    std::size_t nearest = first;
+    for (std::size_t i = first; i < last; ++i)
+      if (pair_distance_[i] < pair_distance_[nearest]) nearest = i;
+    const auto c = static_cast<std::size_t>(candidates_[first].first);
+    for (std::size_t i = first; i < last; ++i)
+      if (i != nearest || !std::isfinite(pair_distance_[i])) pair_overlap_[i] = 0.0;
+    const double overlap = pair_overlap_[nearest];
+    if (!(overlap > 0.0)) continue;
+    double& allowance = face_allowance_[c];
+    allowance = face_in_contact_[c] ? std::min(allowance, overlap) : overlap;
+    touching[c] = 1;
+    pair_overlap_[nearest] = overlap - allowance;
+  }
+  face_in_contact_.swap(touching);
+  // Forces: every shell pair in reach, and each node's face pair.
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_pairs))
   for (std::ptrdiff_t i = 0; i < n_pairs; ++i) {
     const auto [c, s] = candidates_[static_cast<std::size_t>(i)];
@@ -211,17 +339,20 @@ void ShellContact::add_forces(double time, const std::vector<Vec3>& x, const std
     const auto& seg = segments_[static_cast<std::size_t>(s)];
     const Vec3& p = x[node];
     const auto [point, corner, w] = closest_on_segment(p, x, seg);
-    const double reach = 0.5 * (node_thickness_[static_cast<std::size_t>(c)] + segment_thickness_[static_cast<std::size_t>(s)]);
-    const Vec3 d = p - point;
-    const double distance = d.norm();
-    if (distance >= reach) continue;
     Vec3 normal;
-    if (distance > 1e-9 * reach) {
-      normal = d / distance;
-    } else {  // on the mid-surface: push along the segment normal
-      normal = (x[static_cast<std::size_t>(seg[2])] - x[static_cast<std::size_t>(seg[0])])
-                   .cross(x[static_cast<std::size_t>(seg[3])] - x[static_cast<std::size_t>(seg[1])])
-                   .normalized();
+    double overlap = 0.0;
+    if (is_face(static_cast<std::size_t>(s))) {
+      overlap = pair_overlap_[static_cast<std::size_t>(i)];
+      if (!(overlap > 0.0)) continue;
+      normal = segment_normal(x, seg).normalized();  // pushed out along the face's normal
+    } else {
+      const Vec3 d = p - point;
+      const double distance = d.norm();
+      const double reach = 0.5 * (node_thickness_[static_cast<std::size_t>(c)] + segment_thickness_[static_cast<std::size_t>(s)]);
+      if (distance >= reach) continue;
+      if (distance > 1e-9 * reach) normal = d / distance;
+      else normal = segment_normal(x, seg).normalized();  // on the mid-surface: push along the segment normal
+      overlap = reach - distance;
     }
     double segment_mass = 0.0;
     Vec3 segment_velocity = Vec3::Zero();
@@ -230,9 +361,12 @@ void ShellContact::add_forces(double time, const std::vector<Vec3>& x, const std
       segment_velocity += w[k] * v[static_cast<std::size_t>(corner[k])];
     }
     const double m_node = mass[node];
+    // Massless: a node whose motion another model drives (a meso domain's coupled band, its mass
+    // in the shells); the soft constraint puts no force on it.
+    if (!(m_node > 0.0) || !(segment_mass > 0.0)) continue;
     const double m_pair = m_node * segment_mass / (m_node + segment_mass);
     const double k = stiffness_factor * m_pair;  // soft constraint: stable for any masses
-    const double normal_force = k * (reach - distance);
+    const double normal_force = k * overlap;
     Vec3 f = normal_force * normal;
     // Coulomb friction, regularised: never more than what would stop the sliding within a step.
     const Vec3 relative = v[node] - segment_velocity;
@@ -249,7 +383,7 @@ void ShellContact::add_forces(double time, const std::vector<Vec3>& x, const std
     pair_weight_[static_cast<std::size_t>(i)] = w;
     pair_active_[static_cast<std::size_t>(i)] = 1;
   }
-  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (!pair_active_[i]) continue;
     ++n_active_;
     const Vec3& f = pair_force_[i];
