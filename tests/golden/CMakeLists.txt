@@ -13,3 +13,7 @@ foreach(case ${golden_cases})
 endforeach()
 add_custom_target(golden-regenerate ${regenerate} DEPENDS jointgen deck twoscale
                   COMMENT "regenerating the golden decks in ${CMAKE_CURRENT_SOURCE_DIR}" VERBATIM)
+# The lap_plates joints against numbers worked out by hand (check_by_hand.py): ids, the ring
+# formula's node and element counts, every meso part's volume and the rigid bolt's mass.
+add_test(NAME golden_lap_plates_by_hand COMMAND ${DEBIAN_PYTHON3_FOR_DECKS} ${CMAKE_CURRENT_SOURCE_DIR}/check_by_hand.py ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(golden_lap_plates_by_hand PROPERTIES LABELS fast)
