@@ -44,6 +44,7 @@ add_test(NAME twoscale_field_output_thickness
 set_tests_properties(twoscale_field_output_thickness PROPERTIES LABELS fast)
 
 verification_tests(solid_verification_tests test_solid_verification.cpp)
+verification_tests(taylor_bar_verification_tests test_taylor_bar.cpp)
 
 verification_tests(spg_verification_tests test_spg_verification.cpp)
 
