@@ -163,13 +163,19 @@ class FileReader {
     }
     if (const toml::table* a = table(t, "attachment", at, false)) {
       const std::string here = at + ".attachment";
-      only(*a, {"hole", "head_contact", "thread_engagement", "friction"}, here);
+      only(*a, {"hole", "head_contact", "thread_engagement", "friction", "preload", "preload_time"}, here);
       const std::string hole = (*a)["hole"].value_or(std::string("tied"));
       if (hole == "contact") e.attachment.hole = Attachment::Hole::contact;
       else if (hole != "tied") problem(line(a->get("hole"), *a), here + ".hole", "must be \"tied\" or \"contact\"");
       e.attachment.head_contact = (*a)["head_contact"].value_or(true);
       e.attachment.thread_engagement = number(*a, "thread_engagement", here, 0.0, true);
       e.attachment.friction = number(*a, "friction", here, 0.2, true);
+      e.attachment.preload = number(*a, "preload", here, 0.0, true);
+      e.attachment.preload_time = number(*a, "preload_time", here, 0.02, true);
+      if (e.attachment.preload > 0.0 && (family != JointFamily::bolt || e.attachment.hole != Attachment::Hole::contact || !e.attachment.head_contact))
+        problem(line(a->get("preload"), *a), here + ".preload", "a preload needs a bolt in contact with its head and nut (hole = \"contact\")");
+      if (e.attachment.preload > 0.0 && !(e.attachment.preload_time > 0.0))
+        problem(line(a->get("preload_time"), *a), here + ".preload_time", "a preload needs a positive time to apply it over");
       if (family == JointFamily::screw && e.attachment.thread_engagement <= 0.0)
         problem(line(a->get("thread_engagement"), *a), here + ".thread_engagement", "a screw engages a thread: give its length");
       // In contact the shank must start clear of the hole it passes through (the top sheet's, for a screw).

@@ -103,8 +103,9 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     const std::int64_t touching_set = w.set("NODE", touching);
     const Vec at = frame.place({0.0, 0.0, 0.0});
     w.keyword("TWOSCALE_FASTENER_CONTACT");
-    w.card("$      PID      NSID      FRIC       SFS");
-    w.card("{:10d}{:10d}{:10.4g}{:10.4g}", fastener_part, touching_set, entry.attachment.friction, 1.0);
+    w.card("$      PID      NSID      FRIC       SFS   PRELOAD      TPRE");
+    w.card("{:10d}{:10d}{:10.4g}{:10.4g}{:10.6g}{:10.4g}", fastener_part, touching_set, entry.attachment.friction, 1.0,
+           entry.attachment.preload, entry.attachment.preload > 0.0 ? entry.attachment.preload_time : 0.0);
     w.card("$       XC        YC        ZC        AX        AY        AZ");
     w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", at[0], at[1], at[2], frame.axis[0], frame.axis[1], frame.axis[2]);
     w.card("$       RS       ZS1       ZS2        RH        ZH        RN        ZN");

@@ -603,7 +603,7 @@ std::optional<NumericalFailure> Domain::prepare() {
     const auto t2 = std::chrono::steady_clock::now();
     for (int node : fastener_nodes_) fastener_force_[static_cast<std::size_t>(node)].setZero();
     for (FastenerContact& contact : fastener_contacts_)
-      contact.add_forces(x_, v_, mass_, bodies_[static_cast<std::size_t>(contact.rigid_body())], stiffness_step, fastener_force_);
+      contact.add_forces(time_, x_, v_, mass_, bodies_[static_cast<std::size_t>(contact.rigid_body())], stiffness_step, fastener_force_);
     for (int node : fastener_nodes_) force_[static_cast<std::size_t>(node)] -= fastener_force_[static_cast<std::size_t>(node)];
     contact_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   }
@@ -689,7 +689,8 @@ std::optional<NumericalFailure> Domain::step(double dt) {
   }
   global_.external_work += work;
   global_.contact -= contact_work;  // what the contact forces took out of the motion
-  for (const FastenerContact& contact : fastener_contacts_) global_.contact += contact.energy_increment();
+  for (const FastenerContact& contact : fastener_contacts_)
+    global_.contact += contact.energy_increment(), global_.external_work += contact.preload_work_increment();
   if (!contacts_.empty()) previous_contact_force_.swap(contact_force_);  // zeroed at the next step
   global_.kinetic = kinetic;
   global_.momentum = momentum;

@@ -58,15 +58,27 @@ std::pair<double, Vec3> FastenerContact::penetration(const Vec3& p) const {
   std::pair<double, Vec3> deepest{0.0, Vec3::Zero()};
   for (const auto& piece : {cylinder_depth(d.shank_radius, d.shank_start, d.shank_end, r, z, radial, d.axis),
                             cylinder_depth(d.head_radius, d.shank_start, d.head_face, r, z, radial, d.axis),
-                            cylinder_depth(d.nut_radius, d.nut_face, d.shank_end, r, z, radial, d.axis)})
+                            cylinder_depth(d.nut_radius, d.nut_face - nut_travel_, d.shank_end, r, z, radial, d.axis)})
     if (piece.first > deepest.first) deepest = piece;
   return deepest;
 }
 
-void FastenerContact::add_forces(std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> mass,
+void FastenerContact::add_forces(double time, std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> mass,
                                  const RigidBody& body, double dt, std::span<Vec3> applied) {
   const std::size_t n = definition_.nodes.size();
   const double stiffness_factor = dt > 0.0 ? 0.1 * definition_.penalty_scale / (dt * dt) : 0.0;
+  // Preload: draw the nut's face in by a fifth of what its contacts' penalty says is missing (the
+  // sheets' own compliance makes that an under-estimate: no overshoot); while nothing touches it
+  // yet, with the penalty of all the contact's nodes (far stiffer: small steps, no blow).
+  const double travel_before = nut_travel_;
+  if (definition_.preload > 0.0 && time < definition_.preload_time) {
+    double all = 0.0;
+    if (nut_stiffness_ <= 0.0)
+      for (int node : definition_.nodes) all += stiffness_factor * mass[static_cast<std::size_t>(node)];
+    const double target = definition_.preload * std::min(1.0, 2.0 * time / definition_.preload_time);
+    const double stiffness = nut_stiffness_ > 0.0 ? nut_stiffness_ : all;
+    if (stiffness > 0.0) nut_travel_ += std::max(0.0, 0.2 * (target - nut_force_) / stiffness);
+  }
   const Vec3 w = angular_velocity(body);
   const Mat3 to_start = body.rotation.transpose();
   const auto count = static_cast<std::ptrdiff_t>(n);
@@ -99,13 +111,18 @@ void FastenerContact::add_forces(std::span<const Vec3> x, std::span<const Vec3> 
   body_force_.setZero(), body_moment_.setZero();
   for (auto& [part, f, m] : by_part_) f.setZero(), m.setZero();
   n_active_ = 0;
-  double work = 0.0;
+  double work = 0.0, nut_force = 0.0, nut_stiffness = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const auto node = static_cast<std::size_t>(definition_.nodes[k]);
     if (!first_call_) work += 0.5 * (previous_force_[k] + force_[k]).dot(x[node] - previous_x_[k]);
     previous_x_[k] = x[node];
     if (force_[k].isZero(0.0)) continue;
     ++n_active_;
+    // Under the nut: pushed back towards the head, along the axis.
+    const double along = -force_[k].dot(body.rotation * definition_.axis);
+    if (definition_.preload > 0.0 && along > 0.0 && (x[node] - body.centre).dot(body.rotation * definition_.axis) > 0.0 &&
+        std::abs(along) > 0.5 * force_[k].norm())
+      nut_force += along, nut_stiffness += stiffness_factor * mass[node];
     applied[node] += force_[k];
     const Vec3 on_body = -force_[k], moment = (x[node] - body.centre).cross(on_body);
     body_force_ += on_body, body_moment_ += moment;
@@ -116,6 +133,13 @@ void FastenerContact::add_forces(std::span<const Vec3> x, std::span<const Vec3> 
     work += 0.5 * (previous_body_force_ + body_force_).dot(body.centre - previous_centre_);
     work += 0.5 * (previous_body_moment_ + body_moment_).dot(rotation_vector(body.rotation * previous_rotation_.transpose()));
   }
+  // The wrench's work: the face drawn in by `travel` against the nodes where they are now, its
+  // force rising by the penalty's stiffness times the travel to what it is now: the mean force
+  // over the travel, times the travel.
+  const double travel = nut_travel_ - travel_before;
+  preload_work_increment_ = travel * (nut_force - 0.5 * nut_stiffness * travel);
+  if (definition_.preload > 0.0) nut_force_ = nut_force, nut_stiffness_ = nut_stiffness;
+  work -= preload_work_increment_;  // the contact's energy: what it took from the motion, and what the wrench put in
   first_call_ = false;
   previous_force_.swap(force_);
   previous_body_force_ = body_force_, previous_body_moment_ = body_moment_;

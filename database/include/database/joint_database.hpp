@@ -60,6 +60,8 @@ struct Attachment {
   bool head_contact = true;                            ///< head (and nut) bear on the sheets
   double thread_engagement = 0.0;                      ///< screws: thread length engaged in the bottom sheet
   double friction = 0.2;                               ///< Coulomb coefficient between fastener and sheets (contact), and between the sheets
+  double preload = 0.0;                                ///< bolts in contact: clamp force (N; 0: none), reached over half of preload_time
+  double preload_time = 0.02;                          ///< ms over which the preload is applied and held (*TWOSCALE_FASTENER_CONTACT TPRE)
 };
 
 /// A material for the joint's own parts (a weld's nugget), or to override the host sheet's.

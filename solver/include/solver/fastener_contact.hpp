@@ -15,6 +15,12 @@
 // the penalty's stored energy plus the friction's dissipation) is kept by the trapezoid rule on
 // each step's motion, as the shell contact's; glstat.csv reports it in `contact`.
 //
+// Preload (PRELOAD, TPRE): over TPRE the nut's bearing face is drawn along the axis towards the
+// head, as a nut turned on its thread, until the sheets under it push back with the preload
+// (ramped up over the first half of TPRE, then held); after TPRE the face stays where it is and
+// the fastener is rigid. What drawing the face does (its force times its travel) is external
+// work: the wrench's.
+//
 // Units: the model's. Ownership: owns its per-node state; the definition is copied.
 
 #include <cstddef>
@@ -34,10 +40,11 @@ class FastenerContact {
   /// centre and orientation then define the shape's frame). Precondition: sizes match.
   FastenerContact(const FastenerContactDefinition& definition, std::vector<int> node_part, const RigidBody& body);
 
-  /// The forces at positions `x` (t^n) with velocities `v` (t^{n-1/2}) and the body's state
-  /// (its position at t^n, its velocities at t^{n-1/2}); `mass` the nodal masses, `dt` the stable
-  /// step. Adds the forces on the nodes to `applied` (external convention) and keeps the body's.
-  void add_forces(std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> mass, const RigidBody& body,
+  /// The forces at time t^n, positions `x` (t^n) with velocities `v` (t^{n-1/2}) and the body's
+  /// state (its position at t^n, its velocities at t^{n-1/2}); `mass` the nodal masses, `dt` the
+  /// stable step. Adds the forces on the nodes to `applied` (external convention) and keeps the
+  /// body's.
+  void add_forces(double time, std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> mass, const RigidBody& body,
                   double dt, std::span<Vec3> applied);
 
   [[nodiscard]] int rigid_body() const { return definition_.rigid_body; }
@@ -50,6 +57,11 @@ class FastenerContact {
   [[nodiscard]] double energy_increment() const { return energy_increment_; }
   /// Nodes in contact at the last call.
   [[nodiscard]] std::size_t n_active() const { return n_active_; }
+  /// The preload: how far the nut's face has been drawn in, the force under it at the last call
+  /// (along the axis), and the wrench's work at the last call (external work).
+  [[nodiscard]] double nut_travel() const { return nut_travel_; }
+  [[nodiscard]] double nut_force() const { return nut_force_; }
+  [[nodiscard]] double preload_work_increment() const { return preload_work_increment_; }
 
   /// Depth of a point inside the shape (<= 0 outside) and the outward normal of the face it
   /// leaves through, both in the shape's frame at the start. Exposed for tests.
@@ -67,6 +79,8 @@ class FastenerContact {
   Mat3 previous_rotation_ = Mat3::Identity();
   std::vector<std::tuple<int, Vec3, Vec3>> by_part_;
   double energy_ = 0.0, energy_increment_ = 0.0;
+  double nut_travel_ = 0.0, nut_force_ = 0.0, nut_stiffness_ = 0.0;  // preload state (nut_stiffness_: its contacts' penalty sum)
+  double preload_work_increment_ = 0.0;
   std::size_t n_active_ = 0;
   bool first_call_ = true;
 };

@@ -117,6 +117,9 @@ void Builder::link_fastener_contacts() {
     d.friction = c1->real("fric");
     d.penalty_scale = c1->real("sfs") > 0.0 ? c1->real("sfs") : 1.0;
     if (d.friction < 0.0) error(b, *c1, "fric", "the friction coefficient must not be negative");
+    d.preload = c1->real("preload"), d.preload_time = c1->real("tpre");
+    if (d.preload < 0.0) error(b, *c1, "preload", "the preload must not be negative");
+    else if (d.preload > 0.0 && !(d.preload_time > 0.0)) error(b, *c1, "tpre", "a preload needs the time (TPRE > 0) it is applied over");
     d.point = Vec3(axis_card.real("xc"), axis_card.real("yc"), axis_card.real("zc"));
     d.axis = Vec3(axis_card.real("ax"), axis_card.real("ay"), axis_card.real("az"));
     if (!(d.axis.norm() > 0.0)) error(b, axis_card, "az", "the fastener's axis (AX, AY, AZ) must not be zero");
@@ -129,6 +132,7 @@ void Builder::link_fastener_contacts() {
     if (d.head_radius < 0.0 || d.nut_radius < 0.0) error(b, shape, d.head_radius < 0.0 ? "rh" : "rn", "a radius must not be negative");
     if (d.head_radius > 0.0 && !(d.head_face > d.shank_start && d.head_face < d.shank_end))
       error(b, shape, "zh", "the head's bearing face (ZH) must lie between the shank's ends");
+    if (d.preload > 0.0 && !(d.nut_radius > 0.0)) error(b, *c1, "preload", "a preload needs a nut (RN > 0) to draw");
     if (d.nut_radius > 0.0 && !(d.nut_face > d.shank_start && d.nut_face < d.shank_end && (d.head_radius <= 0.0 || d.nut_face > d.head_face)))
       error(b, shape, "zn", "the nut's bearing face (ZN) must lie between the head's face and the shank's end");
     model_.fastener_contacts.push_back(std::move(d));

@@ -124,3 +124,35 @@ TEST(JointDatabase, AFastenerInContactNeedsAHoleWiderThanItsShank) {
             std::string::npos) << text;
   EXPECT_TRUE(db.entries().empty()) << text;
 }
+
+// A preload belongs to a bolt in contact and needs a time to be drawn up over; a good one is read
+// with its values (N, ms).
+TEST(JointDatabase, APreloadBelongsToABoltInContact) {
+  keyword::testing::TempDir dir;
+  const std::string bolt_rest =
+      "fastener = { shank_diameter = 6.0, hole_diameter = 6.6, head_diameter = 10.0, head_height = 4.0, nut_diameter = 10.0, "
+      "nut_height = 5.2, density = 7.85e-3 }\npatch = { spg_radius = 6.5, solid_radius = 9.5, coupling_band = 1.0 }\n"
+      "spacing = { coarse = 0.5, medium = 0.35, fine = 0.25 }\n";
+  dir.write("bolt.toml", "schema = 1\nfamily = \"bolt\"\n"
+                         "[[joint]]\nsize = \"M6\"\n" + bolt_rest +
+                         "attachment = { hole = \"contact\", preload = 10000.0, preload_time = 0.03 }\n"  // line 8
+                         "[[joint]]\nsize = \"M8\"\n" + bolt_rest +
+                         "attachment = { hole = \"tied\", preload = 10000.0 }\n"                          // line 14
+                         "[[joint]]\nsize = \"M10\"\n" + bolt_rest +
+                         "attachment = { hole = \"contact\", preload = 10000.0, preload_time = 0.0 }\n");  // line 20
+  std::vector<DatabaseProblem> problems;
+  const JointDatabase db = JointDatabase::load(dir.path(), problems);
+  const std::string text = all(problems), file = (dir.path() / "bolt.toml").string();
+  EXPECT_NE(text.find(file + ":14: error: joint[2].attachment.preload: a preload needs a bolt in contact"), std::string::npos) << text;
+  EXPECT_NE(text.find(file + ":20: error: joint[3].attachment.preload_time: a preload needs a positive time"), std::string::npos) << text;
+  ASSERT_EQ(problems.size(), 2u) << text;
+  keyword::testing::TempDir good;
+  good.write("bolt.toml", "schema = 1\nfamily = \"bolt\"\n[[joint]]\nsize = \"M6\"\n" + bolt_rest +
+                          "attachment = { hole = \"contact\", preload = 10000.0, preload_time = 0.03 }\n");
+  problems.clear();
+  const JointDatabase read = JointDatabase::load(good.path(), problems);
+  ASSERT_TRUE(problems.empty()) << all(problems);
+  ASSERT_EQ(read.entries().size(), 1u);
+  EXPECT_EQ(read.entries().front().attachment.preload, 10000.0);
+  EXPECT_EQ(read.entries().front().attachment.preload_time, 0.03);
+}

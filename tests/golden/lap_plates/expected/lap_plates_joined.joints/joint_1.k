@@ -2386,8 +2386,8 @@ bolt-M6 joint 1, rigid bolt
       1717      1718      1719      1720      1723      1724      1725      1726
       1727      1728      1731      1732      1733      1734      1735      1736
 *TWOSCALE_FASTENER_CONTACT
-$      PID      NSID      FRIC       SFS
-         3         3       0.2         1
+$      PID      NSID      FRIC       SFS   PRELOAD      TPRE
+         3         3       0.2         1         0         0
 $       XC        YC        ZC        AX        AY        AZ
         22        15         0         0         0         1
 $       RS       ZS1       ZS2        RH        ZH        RN        ZN

@@ -1774,8 +1774,8 @@ screw-M5 joint 2, rigid screw
       2747      2748      2753      2754      2759      2760      2765      2766
       2771      2772      2777      2778      2783      2784      2789      2790
 *TWOSCALE_FASTENER_CONTACT
-$      PID      NSID      FRIC       SFS
-         8        12       0.2         1
+$      PID      NSID      FRIC       SFS   PRELOAD      TPRE
+         8        12       0.2         1         0         0
 $       XC        YC        ZC        AX        AY        AZ
         45        15         0         0         0         1
 $       RS       ZS1       ZS2        RH        ZH        RN        ZN
