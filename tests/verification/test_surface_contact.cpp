@@ -6,6 +6,7 @@
 //    penetration a small fraction of the element size; without the contact card it goes in;
 //  - the same onto a block of MC-SPG particles (the sheets' rings at a hole are particles);
 //  - sliding while it hits: the friction impulse is the coefficient times the normal impulse;
+//  - blocks placed into each other are not thrown apart;
 //  - bad cards named at their fields.
 
 #include <gtest/gtest.h>
@@ -160,6 +161,26 @@ TEST(SurfaceContact, SlidingTheFrictionImpulseIsMuTimesTheNormalOne) {
   ASSERT_GT(r.upper_momentum_change.z(), 0.0) << "no normal impulse";
   EXPECT_NEAR(-r.upper_momentum_change.x() / r.upper_momentum_change.z(), mu, 0.02 * mu);
   EXPECT_LT(r.momentum_error, 1e-10);
+}
+
+// Blocks that start 0.1 mm into each other (a mesh placed so) are not thrown apart: a node's force
+// follows its overlap beyond the one it had on coming into contact. Without that rule they fly
+// apart with 289 N mm of kinetic energy (measured); with it, below 1e-9 N mm.
+TEST(SurfaceContact, BlocksStartingInsideEachOtherAreNotThrownApart) {
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n";
+  d += block(1, 1, Vec3::Zero(), Vec3::Zero()) + block(2, 1001, Vec3(0.125, 0.125, 0.4), Vec3::Zero());
+  d += test_support::part(1, 1, 1) + test_support::part(2, 1, 1) + "*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n";
+  d += "*MAT_ELASTIC\n" + ifield(1) + field(test_support::steel_density) + field(test_support::steel_modulus) +
+       field(test_support::steel_poisson) + "\n" + contact(0.2) + "*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  double most = 0.0;
+  while (domain.time() < 0.02) {
+    const auto failure = domain.step(domain.stable_time_step());
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+    most = std::max(most, domain.global().kinetic);
+  }
+  EXPECT_LT(most, 1e-9);
 }
 
 // A surface-to-surface contact without its second surface, and one with a part on both sides.

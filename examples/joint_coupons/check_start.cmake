@@ -1,0 +1,31 @@
+# The coupon tests' start (cmake -P; PYTHON, JOINTGEN, TWOSCALE, SOURCE (this folder), OUT): the
+# committed decks are what make_coupons.py writes, jointgen puts each family's joint at each
+# coupon's site, and one joint of each coupon runs its first 0.005 ms.
+include(${SOURCE}/../../cmake/GeneratedIsCurrent.cmake)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+foreach(coupon lap_shear cross_tension coach_peel)
+  require_generated(${PYTHON} ${SOURCE}/make_coupons.py ${coupon} ${OUT}/${coupon}.k ${SOURCE}/${coupon}.k)
+endforeach()
+foreach(case "lap_shear|45,15,0.5|weld" "cross_tension|0,0,0.5|bolt" "coach_peel|15,15,0.5|screw")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 coupon)
+  list(GET case 1 site)
+  list(GET case 2 run_family)
+  foreach(family bolt screw weld)
+    set(size M6)
+    if(family STREQUAL "weld")
+      set(size 5)
+    endif()
+    execute_process(COMMAND ${JOINTGEN} add-${family} ${SOURCE}/${coupon}.k --at ${site} --type ${size} --resolution coarse
+                            -o ${OUT}/${family}_${coupon}.k RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "${family} ${size} 1: sheets of parts 1 and 2")
+      message(FATAL_ERROR "jointgen add-${family} on ${coupon}.k: exit ${rc}\n${out}${err}")
+    endif()
+  endforeach()
+  execute_process(COMMAND ${TWOSCALE} run ${OUT}/${run_family}_${coupon}.k -o ${OUT}/${run_family}_${coupon} --end-time 0.005 --quiet
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "twoscale run of ${run_family}_${coupon}.k: exit ${rc} (see ${OUT}/${run_family}_${coupon}/messages.log)")
+  endif()
+endforeach()
