@@ -171,6 +171,7 @@ class Domain {
   std::vector<std::tuple<int, Vec3, Vec3>> contact_load_;  // per deformable body with contact nodes
   std::vector<std::pair<int, int>> contact_node_entry_;   // contact node, its entry in contact_load_
   std::vector<std::uint8_t> cracked_node_;               // per node: an MC-SPG particle that has lost a bond
+  double contact_step_ = 0.0;                            // the largest stable step so far: the contacts' penalty step
   std::vector<BodyLoad> body_load_;                     // per body, the last step's
   std::vector<std::vector<int>> body_node_part_;        // per body, per node: its entry in by_part (-1: none)
   std::vector<std::vector<Vec3>> body_offsets_;         // per body, its nodes relative to the centre (body frame)                    // one per material

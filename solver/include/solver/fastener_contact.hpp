@@ -42,7 +42,7 @@ class FastenerContact {
 
   /// The forces at time t^n, positions `x` (t^n) with velocities `v` (t^{n-1/2}) and the body's
   /// state (its position at t^n, its velocities at t^{n-1/2}); `mass` the nodal masses, `dt` the
-  /// stable step. Adds the forces on the nodes to `applied` (external convention) and keeps the
+  /// penalty's step (the domain's largest stable step so far). Adds the forces on the nodes to `applied` (external convention) and keeps the
   /// body's.
   void add_forces(double time, std::span<const Vec3> x, std::span<const Vec3> v, std::span<const double> mass, const RigidBody& body,
                   double dt, std::span<Vec3> applied);

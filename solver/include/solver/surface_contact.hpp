@@ -30,8 +30,8 @@ class SurfaceContact {
   SurfaceContact(const Model& model, const ContactDefinition& definition, const std::vector<double>& shell_thickness);
 
   /// Adds the contact forces for positions `x` and velocities `v` (mid-step) into `force`.
-  /// `mass` are the nodal masses, `dt` the stable step (not a step shortened to meet an output or
-  /// end time: the penalty stiffness scales with 1/dt^2); `cracked` flags the nodes of MC-SPG
+  /// `mass` are the nodal masses, `dt` the penalty's step (the domain's largest stable step so
+  /// far, never one shortened to meet an output or end time: the stiffness scales with 1/dt^2); `cracked` flags the nodes of MC-SPG
   /// particles that have lost a bond (empty: none), whose solid faces are no contact surface.
   void add_forces(double time, const std::vector<Vec3>& x, const std::vector<Vec3>& v, const std::vector<double>& mass,
                   double dt, std::span<const std::uint8_t> cracked, std::vector<Vec3>& force);
