@@ -2,13 +2,13 @@
 """Checks a full single-joint run (examples/single_joint, 0.2 ms) against what the physics says:
 
   - normal termination, every number finite, energy_ratio within 1 % at every glstat row (the
-    stability criterion; measured within 7e-4 at coarse);
+    stability criterion; measured within 6e-4 at coarse);
   - load path, as Newton's second law of the lower sheet: the impulse its pulled edge put in
     (bndout) less the impulse the joint took from it (jntforc fx, the lower sheet's load on the
     bolt and, through the sheets' contact, on the upper sheet) is the momentum of the sheet (its
     shells and its meso patch) moving off at the edge's 10 mm/ms once the joint has failed;
     averaged over the last 0.05 ms, where the free sheet's ringing (the edge's reaction still
-    swings by several kN) averages out, within 5 % (0.25 % measured at the example's coarse
+    swings by several kN) averages out, within 5 % (1.3 % measured at the example's coarse
     joint; before the sheets' contact 0.4 % at medium, and the fine joint's 7 % not explained:
     its torn fragments carried 1 N ms of it, and the histories' 0.005 ms rows sample its
     chattering contact force coarsely);
