@@ -10,6 +10,9 @@ jointgen's output:
     N = 4 max(2, round(pi/2 r_round / h)) nodes round every circle (r_round the SPG radius),
     round((r_out - r_in) / h) elements across each ring and round(t / h) through the thickness;
     the rigid shank is a ring too (radii 0.4, 0.7 and 1 of the shank's, r_round 0.7 of it);
+  - the sheets' contact (jointgen/README.md): one *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE per joint
+    between the part sets of its two sheets' meso parts (a weld's nugget in neither), with the
+    entry's friction 0.2;
   - volumes and masses from the geometry: each meso part's volume is its annulus (or the weld's
     nugget disc through both sheets) times t, times N sin(2 pi / N) / (2 pi): the ring's
     circles are N-gons through nodes on the circle; the rigid bolt's mass is its density times
@@ -138,10 +141,29 @@ def main():
                polygon(n) * math.pi * (3.5**2 - 2.5**2) * T, 1e-6)
         expect(f"weld: sheet {sheet} SPG ring volume", v[f"{name}, MC-SPG ring"], polygon(n) * math.pi * (4.5**2 - 3.5**2) * T, 1e-6)
         expect(f"weld: sheet {sheet} solid ring volume", v[f"{name}, solid ring"], polygon(n) * math.pi * (7.0**2 - 4.5**2) * T, 1e-6)
+    # The sheets' contact: its two part sets are the two sheets' meso parts, by their titles.
+    for k in (1, 2, 3):
+        lines = open(f"{golden}/lap_plates/expected/lap_plates_joined.joints/joint_{k}.k").read().splitlines()
+        sets, contacts = {}, []
+        for i, text in enumerate(lines):
+            if text.strip() == "*SET_PART_LIST":
+                sets[int(lines[i + 1][:10])] = {int(lines[i + 2][c:c + 10]) for c in range(0, len(lines[i + 2].rstrip()), 10)}
+            if text.strip() == "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE":
+                data = [t for t in lines[i + 1:i + 7] if not t.startswith("$")]
+                contacts.append((int(data[0][:10]), int(data[0][10:20]), float(data[1][:10])))
+        parts = joints[k - 1][3]
+        sheet = lambda n: {pid for title, pid in parts.items() if f"sheet {n} (part {n})" in title}
+        if len(contacts) != 1:
+            problems.append(f"joint {k}: {len(contacts)} sheet contacts, by hand 1")
+            continue
+        first, second, friction = contacts[0]
+        if sets.get(first) != sheet(1) or sets.get(second) != sheet(2) or friction != 0.2:
+            problems.append(f"joint {k}: sheet contact between parts {sets.get(first)} and {sets.get(second)} (friction {friction}), "
+                            f"by hand {sheet(1)} and {sheet(2)} (0.2)")
     if problems:
         sys.exit("check_by_hand.py: " + "; ".join(problems))
-    print("check_by_hand.py: ids, the bolt's and the screw's node and element counts, and every meso part's volume agree with "
-          "the hand-worked numbers")
+    print("check_by_hand.py: ids, the bolt's and the screw's node and element counts, every meso part's volume and the sheets' "
+          "contacts agree with the hand-worked numbers")
 
 
 if __name__ == "__main__":
