@@ -57,6 +57,13 @@ EXPECTED = {
 }
 
 
+# Where a joint fails well before its coupon deck's end, its run stops sooner: a torn joint's
+# particle step falls to a fifth or less (the meso-speed issue), so the rest of the deck's time
+# would cost more than the whole failure. Measured: the weld's lap shear has failed (its force
+# below a tenth of its peak) by 0.08 ms, the screw's cross tension by 0.44 ms.
+END_TIME = {("weld", "lap_shear"): 0.1, ("screw", "cross_tension"): 0.47}
+
+
 def separation(t):
     """The grips' separation at times t: each grip ramps to make_coupons.SPEED over make_coupons.RAMP."""
     t, ramp = np.asarray(t, dtype=float), make_coupons.RAMP
@@ -75,7 +82,8 @@ def run_case(args, family, coupon, folder, threads):
     deck = os.path.join(folder, "joined.k")
     subprocess.run([args.jointgen, command, os.path.join(HERE, f"{coupon}.k"), "--at", site, "--type", size,
                     "--resolution", args.resolution, "-o", deck], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run([args.twoscale, "run", deck, "-o", results, "--quiet", "--threads", str(threads)], check=True)
+    end = ["--end-time", str(END_TIME[family, coupon])] if (family, coupon) in END_TIME else []
+    subprocess.run([args.twoscale, "run", deck, "-o", results, "--quiet", "--threads", str(threads)] + end, check=True)
     return results
 
 

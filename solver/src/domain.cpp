@@ -578,11 +578,10 @@ std::optional<NumericalFailure> Domain::prepare() {
   const auto t1 = std::chrono::steady_clock::now();
   element_seconds_ += std::chrono::duration<double>(t1 - t0).count();
   if (failure) return failure;
-  // The contacts' penalties follow the stable step, not a last step cut short to meet the end time.
-  // They stiffen with the largest stable step so far, not the present one: a step that shrinks (a
-  // meso domain tearing) must not stiffen a penalty that holds a penetration (a bolt's clamp),
-  // which would make energy; LS-DYNA's soft constraint likewise keeps its initial step unless it
-  // grows.
+  // The contacts' penalties follow the largest stable step so far: not a last step cut short to
+  // meet the end time, and not a step that shrinks (a meso domain tearing), which would stiffen a
+  // penalty that holds a penetration (a bolt's clamp) and make energy; LS-DYNA's soft constraint
+  // likewise keeps its initial step unless the step grows.
   const double present_step = contacts_.empty() && fastener_contacts_.empty() ? 0.0 : stable_step_ > 0.0 ? stable_step_ : stable_time_step();
   contact_step_ = std::max(contact_step_, present_step);
   const double stiffness_step = contact_step_;

@@ -7,7 +7,7 @@
 //  - the same onto a block of MC-SPG particles (the sheets' rings at a hole are particles);
 //  - sliding while it hits: the friction impulse is the coefficient times the normal impulse;
 //  - blocks placed into each other are not thrown apart;
-//  - bad cards named at their fields.
+//  - a contact across the scales, and bad cards, named at their fields.
 
 #include <gtest/gtest.h>
 
@@ -181,6 +181,24 @@ TEST(SurfaceContact, BlocksStartingInsideEachOtherAreNotThrownApart) {
     most = std::max(most, domain.global().kinetic);
   }
   EXPECT_LT(most, 1e-9);
+}
+
+// A contact between a part in a meso domain and one left in the macro model is an input error,
+// not a contact silently dropped when the domains are split.
+TEST(SurfaceContact, AContactAcrossScalesIsAnError) {
+  const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(1, 1, Vec3::Zero(), Vec3::Zero()) +
+                           block(2, 1001, Vec3(0.0, 0.0, 0.6), Vec3::Zero()) + test_support::part(1, 1, 1) + test_support::part(2, 1, 1) +
+                           "*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n*MAT_ELASTIC\n" + ifield(1) + field(test_support::steel_density) +
+                           field(test_support::steel_modulus) + "\n" + contact(0.2) + "*SET_PART_LIST\n" + ifield(9) + "\n" + ifield(1) +
+                           "\n*TWOSCALE_MESO_DOMAIN\n" + ifield(1) + ifield(9) + "\n*END\n";
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/surface_contact_scales.k", diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors());
+  (void)build_model(parsed, diagnostics);
+  bool named = false;
+  for (const auto& d : diagnostics.all())
+    named |= d.severity == keyword::Severity::error && d.field == "msid" && d.message.find("different scales") != std::string::npos;
+  EXPECT_TRUE(named);
 }
 
 // A surface-to-surface contact without its second surface, and one with a part on both sides.
