@@ -15,11 +15,13 @@ bolt, a screw and a spot weld, and says how each joint failed:
     and the failure mode that follows from it (MODES below);
   - the energy balance (worst energy_ratio of glstat.csv once work has been done).
 Writes DIR/coupons.md (the table), DIR/coupons.csv, DIR/<coupon>_force.png (the three families'
-force curves) and DIR/<coupon>_torn.png (each joint's particles at the end).
+force curves) and DIR/<coupon>_torn.png (where each joint tore: its particles at their start by
+the bonds they lost).
 
 Usage: run_coupons.py [--jointgen BIN] [--twoscale BIN] [--resolution R] [--jobs N] [--only CASE ...] [--check] -o DIR
   CASE: family_coupon, e.g. weld_cross_tension (default: all nine)
   --jobs N  cases run at once, each on its share of the cores (default 1)
+  --no-run  only read the results there are (a run stopped early is read up to where it got)
   --check  exits 1 unless every case ends normally with energy within 1 % and fails in its
            textbook mode (EXPECTED below)
 (needs python3-h5py and python3-matplotlib, which scripts/setup installs)
@@ -71,9 +73,12 @@ def separation(t):
 
 
 def run_case(args, family, coupon, folder, threads):
-    """Makes and runs one case unless its results say it ended normally; returns the results folder."""
+    """Makes and runs one case unless its results say it ended normally (or --no-run); returns
+    the results folder (None when --no-run finds none)."""
     results = os.path.join(folder, "results")
     log = os.path.join(results, "messages.log")
+    if args.no_run:
+        return results if os.path.exists(os.path.join(results, "jntforc.csv")) else None
     if os.path.exists(log) and "normal termination" in open(log).read():
         return results
     os.makedirs(folder, exist_ok=True)
@@ -130,8 +135,7 @@ def lost_bonds(folder, results, coupon):
         frames = sorted(int(k) for k in f["frames"])
         lost = f[f"frames/{frames[0]}/particle_intact_bonds"][()] - f[f"frames/{frames[-1]}/particle_intact_bonds"][()]
         part, x = f["mesh/particle_part_id"][()], f["mesh/coordinates"][()][f["mesh/particle_node"][()]]
-        final = f[f"frames/{frames[-1]}/position"][()][f["mesh/particle_node"][()]]
-        failed = f[f"frames/{frames[-1]}/particle_failed"][()] > 0
+        start = f[f"frames/{frames[0]}/position"][()][f["mesh/particle_node"][()]]
     roles = part_roles(folder)
     by_role = {}
     for pid, role in roles.items():
@@ -143,7 +147,7 @@ def lost_bonds(folder, results, coupon):
             mine = np.isin(part, [p for p, r in roles.items() if r.endswith(sheet)])
             front = (x[:, 0] - site[0]) * sign > 0.0
             ahead[sheet] = (int(lost[mine & front].sum()), int(lost[mine & ~front].sum()))
-    return by_role, ahead, dict(x=final, failed=failed, lost=lost, part=part)
+    return by_role, ahead, dict(x0=start, lost=lost, part=part)
 
 
 def failure_mode(family, by_role, ahead):
@@ -205,21 +209,23 @@ def plot_forces(cases, coupon, path):
 
 
 def plot_torn(cases, coupon, path):
-    """Each joint's particles at the end, seen along the coupon's width: coloured by the bonds
-    each particle lost, failed ones black."""
-    figure, axes = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4), constrained_layout=True, squeeze=False)
-    view = (0, 2) if coupon != "lap_shear" else (0, 1)
+    """Where each joint tore: its particles at their start, seen along the joint's axis, coloured
+    by the bonds each lost (each lower-sheet particle left, each upper-sheet one right of the
+    other's, so that both sheets show)."""
+    figure, axes = plt.subplots(1, len(cases), figsize=(5 * len(cases), 3.2), constrained_layout=True, squeeze=False)
+    site = make_coupons.coupon(coupon)[1]
     for ax, c in zip(axes[0], cases):
         p = c["particles"]
-        intact = ~p["failed"]
-        ax.scatter(p["x"][intact, view[0]], p["x"][intact, view[1]], c=np.minimum(p["lost"][intact], 10), cmap="viridis",
-                   vmin=0, vmax=10, s=2)
-        ax.scatter(p["x"][~intact, view[0]], p["x"][~intact, view[1]], c="k", s=2)
+        upper = p["x0"][:, 2] > site[2]
+        for sheet, shift in ((~upper, -11.0), (upper, 11.0)):
+            points = ax.scatter(p["x0"][sheet, 0] - site[0] + shift, p["x0"][sheet, 1] - site[1], c=np.minimum(p["lost"][sheet], 10),
+                                cmap="viridis", vmin=0, vmax=10, s=3)
         ax.set_aspect("equal")
-        ax.set_title(f"{c['family']}: {c['mode']} ({c['lost']} bonds lost)")
-        ax.set_xlabel("xyz"[view[0]] + " [mm]")
-        ax.set_ylabel("xyz"[view[1]] + " [mm]")
-    figure.suptitle(f"{coupon.replace('_', ' ')} at the end: particles by bonds lost (yellow: 10 or more), failed black")
+        ax.set_title(f"{c['family']}: {c['mode']}, lower sheet | upper sheet", fontsize=10)
+        ax.set_xticks([])
+        ax.set_yticks([])
+    figure.colorbar(points, ax=axes[0].tolist(), label="bonds lost per particle (10 or more: yellow)")
+    figure.suptitle(f"{coupon.replace('_', ' ')}: where the joints tore (particles at their start)")
     figure.savefig(path, dpi=100)
     plt.close(figure)
 
@@ -239,7 +245,8 @@ def write_tables(cases, out):
             r = c["by_role"]
             haz = sum(v for k, v in r.items() if k.startswith("haz"))
             spg = sum(v for k, v in r.items() if k.startswith("spg"))
-            stream.write(f"| {c['family']} | {c['coupon'].replace('_', ' ')} | {c['peak'] / 1000:.2f} kN | {c['at_peak']:.2f} mm | "
+            stopped = "" if c["normal"] else f" (stopped at {c['curve'][0][-1]:.1f} mm)"
+            stream.write(f"| {c['family']} | {c['coupon'].replace('_', ' ')}{stopped} | {c['peak'] / 1000:.2f} kN | {c['at_peak']:.2f} mm | "
                          f"{number(c['failure'], '.2f')}{'' if not math.isfinite(c['failure']) else ' mm'} | {c['mode']} | {c['torn']} | "
                          f"{r.get('nugget', 0)} / {haz} / {spg} |\n")
 
@@ -250,6 +257,7 @@ def main():
     parser.add_argument("--twoscale", default="twoscale")
     parser.add_argument("--resolution", default="coarse")
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--no-run", action="store_true", help="only read the results there are")
     parser.add_argument("--only", nargs="*", help="cases to run, e.g. bolt_lap_shear")
     parser.add_argument("--check", action="store_true", help="fail unless every case fails in its textbook mode")
     parser.add_argument("-o", "--output", required=True)
@@ -262,6 +270,8 @@ def main():
         results = dict(zip(wanted, pool.map(lambda case: run_case(args, *case, folder[case], threads), wanted)))
     cases = []
     for family, coupon in wanted:
+        if results[family, coupon] is None:
+            continue
         cases.append(analyse(family, coupon, folder[family, coupon], results[family, coupon]))
         c = cases[-1]
         print(f"{family} {coupon}: peak {c['peak']:.0f} N at {c['at_peak']:.2f} mm, failed at {c['failure']:.2f} mm, "
