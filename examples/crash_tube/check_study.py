@@ -4,13 +4,12 @@ says it shows, and for what the report must hold:
 
   - both cases finished; joint_peaks.csv has a row per case and joint 1-5, 1'-5';
   - the tube is symmetric about its middle plane x = 0: each joint's peak equals its primed twin's
-    within 3 % (the README's figure: 2.4 % at most measured; the fold's asymmetry is seeded only
-    by round-off, and a bolt's rattling peaks are sampled at the histories' 0.01 ms rows), or
-    within 10 N for a joint that carries next to nothing;
+    within 3 % (the README's figure: 2.3 % at most measured; the fold's asymmetry is seeded only
+    by round-off, and the peaks are sampled at the histories' 0.01 ms rows), or within 10 N for a
+    joint that carries next to nothing;
   - not checked: the paper's Fig. 14 ordering (the screw pair draws the highest load of its row).
-    With the joints in contact it does not hold at 3 mm of crush (README), and the row's highest
-    peaks are impacts of the unpreloaded bolts rattling in their clearances: no ordering of peaks
-    is defensible until the bolts are preloaded;
+    With the joints in contact it does not hold at 3 mm of crush (README: the screws carry less
+    than the bolts there), so there is no ordering to hold;
   - summary.md says whether case II absorbs more or less energy than case I, in the direction
     summary.csv's numbers give, and calls a difference within the runs' balance errors none;
   - the four plots exist.
