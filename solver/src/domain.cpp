@@ -175,13 +175,24 @@ Domain::Domain(const Model& model) : model_(model) {
     for (int node : contact.nodes()) {
       const int group = deformable_part_at(static_cast<std::size_t>(node));
       if (group < 0) continue;
-      auto it = std::find_if(contact_load_.begin(), contact_load_.end(), [&](const auto& e) { return std::get<0>(e) == group; });
-      if (it == contact_load_.end()) contact_load_.emplace_back(group, Vec3::Zero(), Vec3::Zero()), it = contact_load_.end() - 1;
-      contact_node_entry_.emplace_back(node, static_cast<int>(it - contact_load_.begin()));
+      auto it = std::find(contact_body_.begin(), contact_body_.end(), group);
+      if (it == contact_body_.end()) contact_body_.push_back(group), it = contact_body_.end() - 1;
+      contact_node_entry_.emplace_back(node, static_cast<int>(it - contact_body_.begin()));
     }
   std::sort(fastener_nodes_.begin(), fastener_nodes_.end());
   fastener_nodes_.erase(std::unique(fastener_nodes_.begin(), fastener_nodes_.end()), fastener_nodes_.end());
   if (!fastener_contacts_.empty()) fastener_force_.assign(n, Vec3::Zero());
+}
+
+std::vector<std::tuple<int, Vec3, Vec3>> Domain::contact_loads() const {
+  std::vector<std::tuple<int, Vec3, Vec3>> loads;
+  for (int body : contact_body_) loads.emplace_back(body, Vec3::Zero(), Vec3::Zero());
+  for (const auto& [node, entry] : contact_node_entry_) {
+    auto& [body, force, moment] = loads[static_cast<std::size_t>(entry)];
+    force += contact_force_[static_cast<std::size_t>(node)];
+    moment += x_[static_cast<std::size_t>(node)].cross(contact_force_[static_cast<std::size_t>(node)]);
+  }
+  return loads;
 }
 
 int Domain::deformable_part_at(std::size_t n) const {
@@ -587,18 +598,13 @@ std::optional<NumericalFailure> Domain::prepare() {
   const double stiffness_step = contact_step_;
   if (!contacts_.empty()) {
     std::fill(contact_force_.begin(), contact_force_.end(), Vec3::Zero());
-    if (particles_ && !particles_->empty()) {
-      cracked_node_.resize(x_.size(), 0);
+    if (particles_ && !particles_->empty() && (cracked_node_.empty() || particles_->broken_bonds() != cracked_at_bonds_)) {
+      cracked_node_.resize(x_.size(), 0);  // renewed only when bonds have broken since
       for (std::size_t p = 0; p < particles_->size(); ++p)
         cracked_node_[static_cast<std::size_t>(particles_->nodes()[p])] = particles_->cracked(p) ? 1 : 0;
+      cracked_at_bonds_ = particles_->broken_bonds();
     }
     for (SurfaceContact& contact : contacts_) contact.add_forces(time_, x_, v_, mass_, stiffness_step, cracked_node_, contact_force_);
-    for (auto& [group, force, moment] : contact_load_) force.setZero(), moment.setZero();
-    for (const auto& [node, entry] : contact_node_entry_) {
-      auto& [group, force, moment] = contact_load_[static_cast<std::size_t>(entry)];
-      force += contact_force_[static_cast<std::size_t>(node)];
-      moment += x_[static_cast<std::size_t>(node)].cross(contact_force_[static_cast<std::size_t>(node)]);
-    }
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(static_cast<std::ptrdiff_t>(x_.size())))
     for (std::ptrdiff_t n = 0; n < static_cast<std::ptrdiff_t>(x_.size()); ++n)
       force_[static_cast<std::size_t>(n)] -= contact_force_[static_cast<std::size_t>(n)];  // force_ holds internal forces

@@ -288,8 +288,10 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
   pair_active_.assign(n, 0);
   pair_distance_.assign(n, std::numeric_limits<double>::infinity());
   pair_overlap_.assign(n, 0.0);
+  pair_normal_.resize(n);
   const auto n_pairs = static_cast<std::ptrdiff_t>(n);
-  // Solid faces first: each pair's distance and how far the node lies behind the face.
+  // Solid faces first: each pair's closest point, distance and how far the node lies behind the
+  // face (kept for the forces below).
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_pairs))
   for (std::ptrdiff_t i = 0; i < n_pairs; ++i) {
     const auto [c, s] = candidates_[static_cast<std::size_t>(i)];
@@ -298,11 +300,15 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
     // A face with a cracked corner (an MC-SPG particle that has lost a bond) is no surface: the
     // crack's faces are not tracked. Its particles still touch the other side's faces as nodes.
     if (!cracked.empty() && std::any_of(seg.begin(), seg.end(), [&](int k) { return cracked[static_cast<std::size_t>(k)] != 0; })) continue;
+    const auto k = static_cast<std::size_t>(i);
     const Vec3& p = x[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(c)])];
-    const Vec3 d = p - closest_on_segment(p, x, seg).point;
-    pair_distance_[static_cast<std::size_t>(i)] = d.norm();
-    const double behind = -d.dot(segment_normal(x, seg).normalized());
-    if (behind > 0.0 && behind <= segment_depth_[static_cast<std::size_t>(s)]) pair_overlap_[static_cast<std::size_t>(i)] = behind;
+    const auto [point, corner, w] = closest_on_segment(p, x, seg);
+    const Vec3 d = p - point;
+    pair_corner_[k] = corner, pair_weight_[k] = w;
+    pair_normal_[k] = segment_normal(x, seg).normalized();
+    pair_distance_[k] = d.norm();
+    const double behind = -d.dot(pair_normal_[k]);
+    if (behind > 0.0 && behind <= segment_depth_[static_cast<std::size_t>(s)]) pair_overlap_[k] = behind;
   }
   // A node behind solid faces is in contact with the face nearest to it only (its candidates are
   // consecutive): near a hole's edge it may lie behind the faces on both sides of the edge, but
@@ -314,7 +320,7 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
   face_allowance_.resize(nodes_.size(), 0.0);
   std::vector<std::uint8_t>& touching = face_touching_;
   touching.assign(nodes_.size(), 0);
-  for (std::size_t first = 0, last = 0; first < n; first = last) {
+  for (std::size_t first = 0, last = 0; two_surface_ && first < n; first = last) {  // faces only in surface to surface
     last = first + 1;
     while (last < n && candidates_[last].first == candidates_[first].first) ++last;
     std::size_t nearest = first;
@@ -335,17 +341,19 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_pairs))
   for (std::ptrdiff_t i = 0; i < n_pairs; ++i) {
     const auto [c, s] = candidates_[static_cast<std::size_t>(i)];
+    const auto k_pair = static_cast<std::size_t>(i);
     const auto node = static_cast<std::size_t>(nodes_[static_cast<std::size_t>(c)]);
     const auto& seg = segments_[static_cast<std::size_t>(s)];
     const Vec3& p = x[node];
-    const auto [point, corner, w] = closest_on_segment(p, x, seg);
     Vec3 normal;
     double overlap = 0.0;
-    if (is_face(static_cast<std::size_t>(s))) {
-      overlap = pair_overlap_[static_cast<std::size_t>(i)];
+    if (is_face(static_cast<std::size_t>(s))) {  // its closest point and normal from above
+      overlap = pair_overlap_[k_pair];
       if (!(overlap > 0.0)) continue;
-      normal = segment_normal(x, seg).normalized();  // pushed out along the face's normal
+      normal = pair_normal_[k_pair];  // pushed out along the face's normal
     } else {
+      const auto [point, corner, w] = closest_on_segment(p, x, seg);
+      pair_corner_[k_pair] = corner, pair_weight_[k_pair] = w;
       const Vec3 d = p - point;
       const double distance = d.norm();
       const double reach = 0.5 * (node_thickness_[static_cast<std::size_t>(c)] + segment_thickness_[static_cast<std::size_t>(s)]);
@@ -354,6 +362,8 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
       else normal = segment_normal(x, seg).normalized();  // on the mid-surface: push along the segment normal
       overlap = reach - distance;
     }
+    const auto& corner = pair_corner_[k_pair];
+    const auto& w = pair_weight_[k_pair];
     double segment_mass = 0.0;
     Vec3 segment_velocity = Vec3::Zero();
     for (std::size_t k = 0; k < 3; ++k) {
@@ -378,10 +388,8 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
       const double friction = std::min(mu * normal_force, k * slip * dt);
       f -= (friction / slip) * tangential;
     }
-    pair_force_[static_cast<std::size_t>(i)] = f;
-    pair_corner_[static_cast<std::size_t>(i)] = corner;
-    pair_weight_[static_cast<std::size_t>(i)] = w;
-    pair_active_[static_cast<std::size_t>(i)] = 1;
+    pair_force_[k_pair] = f;
+    pair_active_[k_pair] = 1;
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!pair_active_[i]) continue;

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +44,20 @@ inline solver::Model build(const std::string& text) {
   for (const auto& x : md.all()) messages += keyword::to_string(x) + "\n";
   EXPECT_FALSE(md.has_errors()) << messages;
   return model;
+}
+
+/// The errors building the model of a deck given as text reports (the deck itself must read
+/// without error, else the calling test fails).
+inline std::vector<keyword::Diagnostic> build_errors(const std::string& text) {
+  keyword::Diagnostics d;
+  const keyword::Deck deck = keyword::read_deck_text(text, "/tmp/verification.k", d);
+  EXPECT_FALSE(d.has_errors());
+  keyword::Diagnostics md;
+  (void)solver::build_model(deck, md);
+  std::vector<keyword::Diagnostic> errors;
+  for (const auto& x : md.all())
+    if (x.severity == keyword::Severity::error) errors.push_back(x);
+  return errors;
 }
 
 }  // namespace test_support

@@ -285,13 +285,8 @@ TEST(FastenerContact, BadPreloadsAreNamedAtTheirFields) {
   for (const auto& [card, field_name] : {std::pair{rigid_fastener(0.2, -0.25, 0.25, 100.0, 0.0), "tpre"},
                                          std::pair{rigid_fastener(0.2, -0.25, 0.25, -1.0, 0.05), "preload"}}) {
     const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(Vec3(1.2, -0.5, -0.25), Vec3::Zero()) + card + "*END\n";
-    keyword::Diagnostics diagnostics;
-    const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/fastener_preload.k", diagnostics);
-    ASSERT_FALSE(diagnostics.has_errors());
-    (void)build_model(parsed, diagnostics);
     std::string fields;
-    for (const auto& d : diagnostics.all())
-      if (d.severity == keyword::Severity::error) fields += d.field + " ";
+    for (const auto& d : test_support::build_errors(deck)) fields += d.field + " ";
     EXPECT_EQ(fields, std::string(field_name) + " ");
   }
 }

@@ -191,13 +191,8 @@ TEST(SurfaceContact, AContactAcrossScalesIsAnError) {
                            "*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n*MAT_ELASTIC\n" + ifield(1) + field(test_support::steel_density) +
                            field(test_support::steel_modulus) + "\n" + contact(0.2) + "*SET_PART_LIST\n" + ifield(9) + "\n" + ifield(1) +
                            "\n*TWOSCALE_MESO_DOMAIN\n" + ifield(1) + ifield(9) + "\n*END\n";
-  keyword::Diagnostics diagnostics;
-  const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/surface_contact_scales.k", diagnostics);
-  ASSERT_FALSE(diagnostics.has_errors());
-  (void)build_model(parsed, diagnostics);
   bool named = false;
-  for (const auto& d : diagnostics.all())
-    named |= d.severity == keyword::Severity::error && d.field == "msid" && d.message.find("different scales") != std::string::npos;
+  for (const auto& d : test_support::build_errors(deck)) named |= d.field == "msid" && d.message.find("different scales") != std::string::npos;
   EXPECT_TRUE(named);
 }
 
@@ -208,13 +203,8 @@ TEST(SurfaceContact, BadCardsAreNamedAtTheirFields) {
                              "\n*MAT_ELASTIC\n" + ifield(1) + field(test_support::steel_density) + field(test_support::steel_modulus) + "\n";
   for (const auto& [card, expected] : {std::pair{contact(0.2, 1, 0), "needs both surfaces"}, std::pair{contact(0.2, 1, 1), "on both surfaces"}}) {
     const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + blocks + card + "*END\n";
-    keyword::Diagnostics diagnostics;
-    const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/surface_contact.k", diagnostics);
-    ASSERT_FALSE(diagnostics.has_errors());
-    (void)build_model(parsed, diagnostics);
     bool named = false;
-    for (const auto& d : diagnostics.all())
-      named |= d.severity == keyword::Severity::error && d.field == "msid" && d.message.find(expected) != std::string::npos;
+    for (const auto& d : test_support::build_errors(deck)) named |= d.field == "msid" && d.message.find(expected) != std::string::npos;
     EXPECT_TRUE(named) << expected;
   }
 }

@@ -99,10 +99,10 @@ class Domain {
   [[nodiscard]] const std::vector<BodyLoad>& rigid_body_loads() const { return body_load_; }
   /// The rigid bodies' state (Model::rigid_bodies order).
   [[nodiscard]] const std::vector<RigidBody>& rigid_bodies() const { return bodies_; }
-  /// The surface contacts' load in the last step on each deformable body (named as in BodyLoad)
-  /// that has contact nodes: part, force, moment about the origin. A joint's sheets pass load to
-  /// each other this way besides through the fastener.
-  [[nodiscard]] const std::vector<std::tuple<int, Vec3, Vec3>>& contact_loads() const { return contact_load_; }
+  /// After prepare(): the surface contacts' load now on each deformable body (named as in
+  /// BodyLoad) that has contact nodes: part, force, moment about the origin. A joint's sheets pass
+  /// load to each other this way besides through the fastener.
+  [[nodiscard]] std::vector<std::tuple<int, Vec3, Vec3>> contact_loads() const;
   /// Reactions of the prescribed motions (in Model::prescribed order) and of the SPC nodes
   /// (one entry for all of them), from the last step.
   [[nodiscard]] const std::vector<Reaction>& reactions() const { return reactions_; }
@@ -168,9 +168,10 @@ class Domain {
   std::vector<MaterialLaw> laws_;
   std::optional<SpgParticles> particles_;               // set once the nodal masses are known
   std::vector<RigidBody> bodies_;                       // one per Model::rigid_bodies entry
-  std::vector<std::tuple<int, Vec3, Vec3>> contact_load_;  // per deformable body with contact nodes
-  std::vector<std::pair<int, int>> contact_node_entry_;   // contact node, its entry in contact_load_
+  std::vector<int> contact_body_;                         // the deformable bodies with surface-contact nodes
+  std::vector<std::pair<int, int>> contact_node_entry_;   // contact node, its body's entry in contact_body_
   std::vector<std::uint8_t> cracked_node_;               // per node: an MC-SPG particle that has lost a bond
+  std::size_t cracked_at_bonds_ = 0;                     // the broken bonds cracked_node_ was made at
   double contact_step_ = 0.0;                            // the largest stable step so far: the contacts' penalty step
   std::vector<BodyLoad> body_load_;                     // per body, the last step's
   std::vector<std::vector<int>> body_node_part_;        // per body, per node: its entry in by_part (-1: none)

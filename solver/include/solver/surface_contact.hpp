@@ -77,6 +77,7 @@ class SurfaceContact {
   std::vector<std::uint8_t> pair_active_;
   std::vector<double> pair_distance_;  // a solid face's pair: the node's distance to the face
   std::vector<double> pair_overlap_;   // a solid face's pair: how far the node is in beyond its allowance
+  std::vector<Vec3> pair_normal_;      // a solid face's pair: the face's unit normal
   // Per contact node, against solid faces: in contact at the last call, and the overlap it had
   // when it came into contact (shrinking as it comes out); a buffer for the next call's flags.
   std::vector<std::uint8_t> face_in_contact_, face_touching_;

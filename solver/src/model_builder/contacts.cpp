@@ -3,6 +3,7 @@
 // *TWOSCALE_FASTENER_CONTACT, kept until the rigid bodies are known (its PID names one).
 
 #include <algorithm>
+#include <cctype>
 #include <variant>
 
 #include "builder.hpp"
@@ -36,8 +37,9 @@ void Builder::link_contacts(const std::unordered_map<std::int64_t, int>& part_in
       } else if (type == 3) {
         add_part(id);
       } else {
-        error(b, *c1, type_field, std::string(type_field == std::string("sstyp") ? "SSTYP=" : "MSTYP=") + std::to_string(type) +
-                                      " is not supported (2 part set, 3 part, 5 all, or an id of 0)");
+        std::string name(type_field);
+        std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+        error(b, *c1, type_field, name + "=" + std::to_string(type) + " is not supported (2 part set, 3 part, 5 all, or an id of 0)");
       }
     };
     surface("ssid", "sstyp", d.parts);
