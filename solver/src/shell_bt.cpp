@@ -108,6 +108,7 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const MaterialLaw& law,
   const double kappa = section.shear_factor;
   // Through-thickness integration of the resultants: N = sum sigma w t/2, M = -sum z sigma w t/2.
   double N[3] = {0, 0, 0}, M[3] = {0, 0, 0}, power = 0.0, thickness_strain = 0.0;
+  double slope_moment = 0.0, slope_norm = 0.0;  // least-squares fit of the points' thickness strains in zeta
   const auto& zeta = section.points.zeta;
   const auto& weight = section.points.weight;
   for (std::size_t g = 0; g < zeta.size(); ++g) {
@@ -115,7 +116,9 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const MaterialLaw& law,
     const std::array<double, 3> increment{dt * (dx + z * kx), dt * (dy + z * ky), 0.5 * dt * (gxy + z * kxy)};
     ShellPointState& p = state.points[g];
     const std::array<double, 3> before = p.stress;
-    thickness_strain += 0.5 * weight[g] * update_plane_stress(law, increment, p);
+    const double thinning = update_plane_stress(law, increment, p);
+    thickness_strain += 0.5 * weight[g] * thinning;
+    slope_moment += weight[g] * zeta[g] * thinning, slope_norm += weight[g] * zeta[g] * zeta[g];
     // Stress power by the midpoint rule: sigma_mid : d eps.
     power += w * (0.5 * (before[0] + p.stress[0]) * increment[0] + 0.5 * (before[1] + p.stress[1]) * increment[1] +
                   (before[2] + p.stress[2]) * increment[2]);
@@ -201,7 +204,10 @@ void shell_bt_forces(const ShellNodes& nodes, double dt, const MaterialLaw& law,
   }
   out.internal_power = A * power + hourglass_power;
   out.hourglass_power = hourglass_power;
-  if (section.update_thickness) state.thickness = t * (1.0 + thickness_strain);  // mean over the points
+  if (section.update_thickness) {
+    state.thickness = t * (1.0 + thickness_strain);  // mean over the points
+    if (slope_norm > 0.0) state.thickness_strain_slope += slope_moment / slope_norm;
+  }
 }
 
 }  // namespace solver

@@ -233,6 +233,8 @@ ShellCoupling::ShellCoupling(const ShellCouplingDefinition& definition, const Tw
     offset_.push_back(std::fabs(p.zeta) * p.director);
   }
   last_thickness_ = host_thickness_;
+  last_slope_.assign(points_.size(), 0.0);
+  bow_.assign(points_.size(), Vec3::Zero());
   // Each point's stiffness from the hexahedra around it.
   std::vector<int> point_of_node(meso.n_nodes(), -1);
   for (std::size_t k = 0; k < points_.size(); ++k) point_of_node[static_cast<std::size_t>(points_[k].node)] = static_cast<int>(k);
@@ -280,18 +282,40 @@ void ShellCoupling::drive(const Domain& macro, double window, std::span<const Ve
       foot += p.weight[a] * x[n], spin += p.weight[a] * w[n];
     }
     if (offsets_) {
-      p.director = rotate(p.director, window * spin).normalized();
-      double stretch = 1.0;
-      if (follow_thickness_) {
-        // The shells' thickness is that of their last force evaluation, at the window's start:
-        // carried to its end at the rate of the last window, so that the rim thins with the
-        // shell instead of a window behind it.
-        const double now = macro.shell_thickness(static_cast<std::size_t>(p.host));
-        const double ahead = last_window_ > 0.0 ? now + (now - last_thickness_[k]) * window / last_window_ : now;
-        last_thickness_[k] = now;
-        stretch = ahead / host_thickness_[k];
+      // The host's mid-surface bows between its nodes where their rotations differ: the flat
+      // facet's chord misses it by kappa s (h - s) / 2 in bending (a transverse shear at the rim
+      // as large as the bending strain when the shells are as long as the sheet is thick). Each
+      // node's rotation carried to the point, u_a = w_a x (foot - x_a), blended with N_a and
+      // halved, is that bow to second order (exact for a quadratic mid-surface, zero for a rigid
+      // or twisted one); the bow turns with the point's spin.
+      Vec3 bowing = Vec3::Zero();
+      for (std::size_t a = 0; a < 4; ++a) {
+        const auto n = static_cast<std::size_t>(host_nodes_[k][a]);
+        bowing += 0.5 * p.weight[a] * w[n].cross(foot - x[n]);
       }
-      offset_[k] = std::fabs(p.zeta) * stretch * p.director;
+      bow_[k] += window * (bowing + spin.cross(bow_[k]));
+      foot += bow_[k];
+      p.director = rotate(p.director, window * spin).normalized();
+      double length = std::fabs(p.zeta);
+      if (follow_thickness_) {
+        // The normal update of Eq. 31 (the deformation along the thickness): the point's
+        // distance from the mid-surface at its height zeta_hat = 2 zeta / t0 follows the
+        // host's thickness strain there, e(zeta_hat) = e0 + e1 zeta_hat (linear through the
+        // thickness of a plane-stress shell), integrated from the mid-surface:
+        //   s = (t / 2) (zeta_hat + e1 zeta_hat^2 / 2),
+        // so that the rim of a bent block thins on its stretched side and thickens on the other
+        // as the shell's fibres do. The shells' values are those of their last force evaluation,
+        // at the window's start: carried to its end at the rate of the last window, so that the
+        // rim follows the shell instead of a window behind it.
+        const auto host = static_cast<std::size_t>(p.host);
+        const double now = macro.shell_thickness(host), slope_now = macro.element_states()[host].thickness_strain_slope;
+        const double ahead = last_window_ > 0.0 ? now + (now - last_thickness_[k]) * window / last_window_ : now;
+        const double slope = last_window_ > 0.0 ? slope_now + (slope_now - last_slope_[k]) * window / last_window_ : slope_now;
+        last_thickness_[k] = now, last_slope_[k] = slope_now;
+        const double zeta_hat = 2.0 * p.zeta / host_thickness_[k];
+        length = 0.5 * ahead * std::fabs(zeta_hat + 0.5 * slope * zeta_hat * zeta_hat);
+      }
+      offset_[k] = length * p.director;
     }
     velocity[k] = (foot + offset_[k] - point_x[k]) / window;
   }
@@ -299,9 +323,22 @@ void ShellCoupling::drive(const Domain& macro, double window, std::span<const Ve
 }
 
 void ShellCoupling::gather(std::span<const Vec3> point_impulse, Domain& macro) const {
+  const std::vector<Vec3>& x = macro.positions();
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    const Vec3 moment = offsets_ ? Vec3(offset_[k].cross(point_impulse[k])) : Vec3::Zero();
-    for (std::size_t a = 0; a < 4; ++a) macro.add_impulse(host_nodes_[k][a], points_[k].weight[a] * point_impulse[k], points_[k].weight[a] * moment);
+    const Vec3& J = point_impulse[k];
+    if (!offsets_) {
+      for (std::size_t a = 0; a < 4; ++a) macro.add_impulse(host_nodes_[k][a], points_[k].weight[a] * J, Vec3::Zero());
+      continue;
+    }
+    // The transpose of drive(): v_p = sum_a N_a (v_a + w_a x (bow + d_p) + w_a x (chord - x_a) / 2).
+    Vec3 chord = Vec3::Zero();
+    for (std::size_t a = 0; a < 4; ++a) chord += points_[k].weight[a] * x[static_cast<std::size_t>(host_nodes_[k][a])];
+    const Vec3 moment = (bow_[k] + offset_[k]).cross(J);
+    for (std::size_t a = 0; a < 4; ++a) {
+      const double N = points_[k].weight[a];
+      const Vec3 lever = 0.5 * (chord - x[static_cast<std::size_t>(host_nodes_[k][a])]);
+      macro.add_impulse(host_nodes_[k][a], N * J, N * (moment + lever.cross(J)));
+    }
   }
 }
 

@@ -199,13 +199,12 @@ TEST(ShellCoupling, MembraneStretchGivesTheShellStressInEveryHexahedron) {
 // Cylindrical bending of the plate at a curvature rate of 0.01 /mm/ms to 1e-3 /mm (every plate
 // node moved: w = kappa x^2 / 2 about the centre line x = 6, the fibres turned by -kappa x): the
 // shells carry sigma_xx = -E kappa z / (1 - nu^2), and the block, driven only at its rim, takes
-// the same slope through its four layers of hexahedra. Compared: each hexahedron's sigma_xx
-// against that slope at its centre's height, three cells (1.5 thicknesses) in from the rim. At
-// the rim the offsets follow the shells' mean thickness but not the Poisson thinning that
-// varies with z in bending, so the fibres there cannot thin: a boundary layer that decays over
-// about a thickness (measured 15 %, 4.6 %, 2.4 %, 1.5 %, 0.9 % of the surface stress at 0 to 4
-// cells in; the same with the rate ten times lower or higher, and with QM 0.1 to 0.001, so it
-// is neither dynamics nor hourglass control).
+// the same slope through its four layers of hexahedra, the rim's cells included. Two things
+// make the rim right (measured worst deviation at the rim / three cells in, of the surface
+// stress): the mid-surface's bow between the shells' nodes (with the flat facet only: 14 % /
+// 0.7 %) and the fibres' Poisson thinning that varies with z (with the mean thickness only:
+// 3.2 % / 1.4 %); with both, 0.6 % / 0.3 %, the hexahedra's own error. 2 % is the bound
+// on the boundary layer.
 TEST(ShellCoupling, PureBendingGivesTheShellSlopeThroughTheBlock) {
   const double rate = 0.01, centre = 6.0;
   Assembly a;
@@ -229,11 +228,10 @@ TEST(ShellCoupling, PureBendingGivesTheShellSlopeThroughTheBlock) {
   const double shell_slope = fit / norm;
   EXPECT_NEAR(shell_slope, -E * rate * system.macro().global().time / (1.0 - nu * nu), 1e-3 * std::fabs(slope));
   double worst = 0.0;
-  const int inset = 3;  // cells from the rim
   const auto& hexes = system.meso_domain(0).solid_states();
   for (int k = 0; k < a.block_layers; ++k)
-    for (int j = inset; j < a.block_cells - inset; ++j)
-      for (int i = inset; i < a.block_cells - inset; ++i) {
+    for (int j = 0; j < a.block_cells; ++j)
+      for (int i = 0; i < a.block_cells; ++i) {
         const double z = a.corner.z() + (k + 0.5) * a.hz;
         const double sigma = hexes[static_cast<std::size_t>((k * a.block_cells + j) * a.block_cells + i)].point.stress[0];
         worst = std::max(worst, std::fabs(sigma - slope * z) / std::fabs(slope * 0.5));

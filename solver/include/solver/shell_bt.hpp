@@ -51,6 +51,10 @@ struct ShellElementState {
   std::array<double, 2> transverse_shear{};  ///< sigma_xz, sigma_yz (elastic, constant through t)
   std::array<double, 5> hourglass{};         ///< Q: bending x, y; transverse w; membrane x, y (stiffness form)
   double thickness = 0.0;                    ///< current (updated from the thickness strain)
+  /// The thickness strain's change per unit zeta (its slope from the mid-surface to the top
+  /// surface, zeta = 1), summed over the cycles: a bent plane-stress shell thins on its
+  /// stretched side and thickens on the other. The coupling moves its points' offsets with it.
+  double thickness_strain_slope = 0.0;
 };
 
 ShellElementState initial_state(const ShellSection& section);

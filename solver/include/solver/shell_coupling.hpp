@@ -4,7 +4,9 @@
 //   x_p = sum_a N_a(xi_p, eta_p) x_a + d_p,
 // with d_p its offset from the host's mid-surface. IROT = 1 (Eqs. 31-32): d_p turns with the
 // interpolated angular velocity of the host's nodes, and with ITHK = 1 its length follows the
-// host's thickness (a plane-stress shell thins as the meso solid does). IROT = 0 (Eqs. 29-30):
+// host's thickness strain at the point's height (Eq. 31's update along the normal: a plane-stress
+// shell thins, and in bending thins on one side and thickens on the other, as the meso solid
+// does). IROT = 0 (Eqs. 29-30):
 // d_p stays as it was. The transpose carries the meso model's impulses back (Eq. 33):
 //   J_a += N_a J_p,   H_a += N_a d_p x J_p   (H only with IROT = 1),
 // so that linear momentum is kept exactly and the exchange does no work of its own:
@@ -89,6 +91,8 @@ class ShellCoupling {
   std::vector<double> point_stiffness_;         // per point: k_p
   std::vector<Vec3> offset_;                     // per point: d_p at the last window's end
   std::vector<double> last_thickness_;           // per point: its host's thickness at the last window's start
+  std::vector<double> last_slope_;               // per point: its host's thickness strain slope then
+  std::vector<Vec3> bow_;                        // per point: its mid-surface point's distance from the host's flat facet
   double last_window_ = 0.0;
 };
 

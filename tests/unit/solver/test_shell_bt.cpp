@@ -124,7 +124,8 @@ TEST(ShellBT, MembranePatchTestOnADistortedQuad) {
 
 TEST(ShellBT, PureBendingStoresTheEnergyOfThePlateStiffness) {
   const Material m = ElasticMaterial{rho, E, nu};
-  const ShellSection s = section(2);  // two Gauss points integrate z^2 exactly
+  ShellSection s = section(2);  // two Gauss points integrate z^2 exactly
+  s.update_thickness = true;
   ShellNodes n;
   n.x = {Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 5, 0), Vec3(0, 5, 0)};
   const double curvature_rate = 2e-4;  // d(theta_y)/dx: bending about y
@@ -144,6 +145,10 @@ TEST(ShellBT, PureBendingStoresTheEnergyOfThePlateStiffness) {
   // The outer point's stress: E/(1-nu^2) z kappa.
   const double z = 0.5 * t * s.points.zeta.back();
   EXPECT_NEAR(state.points.back().stress[0], E / (1 - nu * nu) * z * kappa, 1e-9);
+  // Plane stress with eps_yy = 0: eps_zz = -nu / (1 - nu) z kappa, thinning on the stretched
+  // side and thickening on the other as much; the mean thickness stays.
+  EXPECT_NEAR(state.thickness, t, 1e-15 * t);
+  EXPECT_NEAR(state.thickness_strain_slope, -nu / (1 - nu) * kappa * 0.5 * t, 1e-12 * kappa * t);
 }
 
 TEST(ShellBT, TimeStepIsTheSideOverThePlateWaveSpeed) {
