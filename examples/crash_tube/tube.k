@@ -18,6 +18,11 @@ $#  dtinit    tssfac      isdo    tslimt     dt2ms      lctm     erode     ms1st
 *CONTROL_SHELL
 $#  wrpang     esort     irnxx    istupd
       20.0         0        -1         1
+$ Torn particles' steep gradients would cut the joints' step: mass on them holds it at half
+$ the first, within 5 % of each joint's mass (messages.log reports what was added).
+*CONTROL_TWOSCALE
+$#   tssfm     nsmax     nsfix      dist     msfac     msmax
+       0.0      1000         0         0       0.5      0.05
 *DATABASE_GLSTAT
 $#      dt
       0.01

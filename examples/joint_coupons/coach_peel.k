@@ -5,6 +5,9 @@ coach peel coupon: two 1 mm sheets for one joint
        0.6
 *CONTROL_SHELL
         20         0        -1         1
+*CONTROL_TWOSCALE
+$#   tssfm     nsmax     nsfix      dist     msfac     msmax
+         0      1000         0         0       0.5      0.05
 *DATABASE_GLSTAT
      0.005
 *DATABASE_BNDOUT

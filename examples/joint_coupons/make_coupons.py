@@ -73,6 +73,7 @@ def deck(name):
     sheets, _ = coupon(name)
     out = ["*KEYWORD", "*TITLE", f"{name.replace('_', ' ')} coupon: two 1 mm sheets for one joint",
            "*CONTROL_TERMINATION", f"{END[name]:10.4g}", "*CONTROL_SHELL", f"{20.0:10.4g}{0:10d}{-1:10d}{1:10d}",
+           "*CONTROL_TWOSCALE", "$#   tssfm     nsmax     nsfix      dist     msfac     msmax", f"{0.0:10.4g}{1000:10d}{0:10d}{0:10d}{0.5:10.4g}{0.05:10.4g}",
            "*DATABASE_GLSTAT", f"{0.005:10.4g}", "*DATABASE_BNDOUT", f"{0.005:10.4g}",
            "*DATABASE_BINARY_D3PLOT", f"{0.025:10.4g}", "*NODE"]
     node = lambda s, i, j, n: 1 + s * 10000 + j * n + i

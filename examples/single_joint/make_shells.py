@@ -20,6 +20,7 @@ def cards(ids):
 def deck():
     out = ["*KEYWORD", "*TITLE", "single joint: two 1 mm sheets for one rigid bolt (paper Section 4.2)",
            "*CONTROL_TERMINATION", f"{END:10.4g}", "*CONTROL_SHELL", f"{20.0:10.4g}{0:10d}{-1:10d}{1:10d}",
+           "*CONTROL_TWOSCALE", "$#   tssfm     nsmax     nsfix      dist     msfac     msmax", f"{0.0:10.4g}{1000:10d}{0:10d}{0:10d}{0.5:10.4g}{0.05:10.4g}",
            "*DATABASE_GLSTAT", f"{0.005:10.4g}", "*DATABASE_BNDOUT", f"{0.005:10.4g}",
            "*DATABASE_BINARY_D3PLOT", f"{0.025:10.4g}", "*NODE"]
     sheets = [(1, 0.0, 0.0), (2, 30.0, T)]  # part, x0, z

@@ -346,6 +346,30 @@ void Domain::add_element_mass(std::size_t e, double mass) {
   added_mass_ += mass;
 }
 
+void Domain::hold_particle_step(double floor, double budget) {
+  particle_step_floor_ = floor, particle_mass_budget_ = budget;
+}
+
+// Torn particles' steep one-sided gradients raise their stiffness bound tens of times over the
+// intact lattice's (a crack tip in the screw's coach peel: a particle with 19 of its 31 bonds
+// bounds its step at a third, with 17 at an eighth); mass on those few holds the whole domain's
+// step, as DT2MS does for shells.
+void Domain::hold_particle_step_now() {
+  if (particle_target_step_ == 0.0) {
+    particle_target_step_ = particle_step_floor_ * particles_->stable_time_step(particle_step_elsewhere_);
+    particle_mass_budget_ *= total_mass();
+  }
+  const double left = particle_mass_budget_ - added_mass_;
+  particle_budget_reached_ =
+      particles_->hold_step(particle_target_step_, left, particle_step_elsewhere_, mass_, particle_mass_added_);
+  for (const auto& [p, mass] : particle_mass_added_) {
+    added_mass_ += mass;
+    // The added mass moves with the particle from now on: the kinetic energy it takes is work
+    // done on the model, as a load's is.
+    global_.external_work += 0.5 * mass * particles_->momentum_velocity(static_cast<std::size_t>(p)).squaredNorm();
+  }
+}
+
 double Domain::stable_time_step(int* controlling_element) {
   const auto n_shells = static_cast<std::ptrdiff_t>(model_.n_shells());
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_shells))
@@ -418,6 +442,7 @@ double Domain::stable_time_step(int* controlling_element) {
                                                             : solid_time_step_[(corners_[c] - shell_count * 4) / 8]);
       particle_step_elsewhere_[p] = step;
     }
+    if (particle_step_floor_ > 0.0 && !particle_budget_reached_) hold_particle_step_now();
     int particle = -1;
     const double step = particles_->stable_time_step(particle_step_elsewhere_, &particle);
     if (step < overall.dt) overall = {step, static_cast<int>(shell_count + model_.n_solids()) + particle};

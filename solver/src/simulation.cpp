@@ -256,6 +256,11 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
     std::fprintf(log, "  meso domain %lld (rank %d): %lld substeps, %d to %d per macro step, last substep %.6g, wall %.3f s\n",
                  static_cast<long long>(s.id), s.rank, static_cast<long long>(s.substeps), s.smallest_ratio, s.largest_ratio, s.last_step,
                  s.seconds);
+    if (model.two_scale.particle_step_floor > 0.0) {
+      std::fprintf(log, "    particles' step held at MSFAC %.3g of the first: added mass %.6g, %.3g %% of the domain's mass (budget MSMAX %.3g%s)\n",
+                   model.two_scale.particle_step_floor, s.added_mass, 100.0 * s.added_mass / system.meso_mass(d),
+                   model.two_scale.particle_mass_budget, s.mass_budget_reached ? ", reached: the step fell below the floor after" : "");
+    }
   }
   std::fprintf(log, "  cycles %lld, end time %.6g, wall %.3f s, %.3f us per element-cycle\n", static_cast<long long>(result.cycles),
                result.end_time, result.seconds, 1e6 * result.seconds / element_cycles);

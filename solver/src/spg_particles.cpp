@@ -385,19 +385,43 @@ double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, in
       return *this;
     }
   };
-  const double growth = std::max(volume_growth_, 1.0);
   const Smallest smallest = block_reduce<Smallest>(size(), [&](std::size_t i, Smallest& m) {
-    const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
-    const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
     // Stiffnesses at a node add: so do the squared frequencies of the particle and of the other
     // elements at its node (2 / their step).
     const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
-    const double omega_squared = modulus * growth * bound_[i] / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
+    const double omega_squared = stiffness(i) / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
     const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
     if (step < m.dt) m = {step, static_cast<int>(i)};
   });
   if (controlling) *controlling = smallest.particle;
   return smallest.dt;
+}
+
+double SpgParticles::stiffness(std::size_t i) const {
+  const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
+  const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
+  return modulus * std::max(volume_growth_, 1.0) * bound_[i];
+}
+
+bool SpgParticles::hold_step(double target, double budget, std::span<const double> step_elsewhere, std::span<double> node_mass,
+                               std::vector<std::pair<int, double>>& added) {
+  added.clear();
+  double used = 0.0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
+    // The squared frequency the particle may have beside the other elements at its node; where
+    // those alone are too fast for the target, mass here would not help.
+    const double room = 4.0 / (target * target) - (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
+    if (!(room > 0.0)) continue;
+    const double needed = stiffness(i) / room - mass_[i];
+    if (!(needed > 0.0)) continue;
+    if (used + needed > budget) return true;  // in particle order, so that the same particles get it on any thread count
+    used += needed;
+    mass_[i] += needed;
+    node_mass[static_cast<std::size_t>(node_[i])] += needed;
+    added.emplace_back(static_cast<int>(i), needed);
+  }
+  return false;
 }
 
 int SpgParticles::intact_bonds(std::size_t p) const { return static_cast<int>(kernel_.neighbours().count(p)) - 1; }

@@ -31,7 +31,7 @@ std::vector<double> pack(const MesoReport& r) {
   const GlobalState& g = r.global;
   out.insert(out.end(), {g.time, g.dt, g.kinetic, g.external_work, g.internal, g.hourglass, g.contact, g.momentum.x(), g.momentum.y(),
                          g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(), g.angular_momentum.z()});
-  out.insert(out.end(), {static_cast<double>(r.broken_bonds), r.added_mass, r.finite ? 1.0 : 0.0});
+  out.insert(out.end(), {static_cast<double>(r.broken_bonds), r.added_mass, r.mass_budget_reached ? 1.0 : 0.0, r.finite ? 1.0 : 0.0});
   for (const Vec3* v : {&r.fastener_force, &r.fastener_moment}) out.insert(out.end(), {v->x(), v->y(), v->z()});
   out.push_back(static_cast<double>(r.reactions.size()));
   for (const Reaction& reaction : r.reactions)
@@ -62,6 +62,7 @@ MesoReport unpack(const std::vector<double>& in, const MesoReport& shape) {
   g.contact = next(), g.momentum = vec(), g.angular_momentum = vec();
   r.broken_bonds = static_cast<std::size_t>(next());
   r.added_mass = next();
+  r.mass_budget_reached = next() != 0.0;
   r.finite = next() != 0.0;
   r.fastener_force = vec(), r.fastener_moment = vec();
   r.reactions.resize(static_cast<std::size_t>(next()));
@@ -97,6 +98,7 @@ TwoScaleSystem::TwoScaleSystem(const Model& whole, const MesoExchange* exchange)
   for (std::size_t d = 0; d < split_.meso.size(); ++d) {
     split_.meso[d].model.time_step_scale = meso_scale(whole, whole.meso_domains[d]);
     meso_.push_back(std::make_unique<Domain>(split_.meso[d].model));
+    meso_.back()->hold_particle_step(control_.particle_step_floor, control_.particle_mass_budget);
   }
   for (const PrescribedMotion& motion : whole.prescribed) reaction_names_.push_back({"prescribed", motion.set_id, Vec3::Zero(), Vec3::Zero()});
   reaction_names_.push_back({"spc", 0, Vec3::Zero(), Vec3::Zero()});
@@ -209,6 +211,7 @@ MesoReport TwoScaleSystem::report(std::size_t d, const MesoReport* previous_wind
   r.global = meso.global();
   r.broken_bonds = meso.particles().broken_bonds();
   r.added_mass = meso.added_mass();
+  r.mass_budget_reached = meso.particle_mass_budget_reached();
   r.finite = meso.all_finite();
   // The joint force: what the first sheet (the deformable body, its parts sharing nodes, of lowest
   // part index: a sheet's SPG and hexahedron rings) puts on the fastener, by ties and contact,
@@ -413,7 +416,10 @@ std::vector<TwoScaleSystem::FastenerLoad> TwoScaleSystem::fastener_loads() const
 
 std::vector<MesoDomainStatistics> TwoScaleSystem::statistics() const {
   std::vector<MesoDomainStatistics> out;
-  for (const MesoReport& r : reports_) out.push_back(r.statistics);
+  for (const MesoReport& r : reports_) {
+    out.push_back(r.statistics);
+    out.back().added_mass = r.added_mass, out.back().mass_budget_reached = r.mass_budget_reached;
+  }
   return out;
 }
 

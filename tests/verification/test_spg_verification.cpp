@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -457,4 +458,112 @@ TEST(SpgRun, PartsThatMeetOnlyThroughAThirdDoNotBond) {
     }
   EXPECT_GT(a_to_b, 0);
   EXPECT_GT(c_to_b, 0);
+}
+
+namespace {
+
+struct TearResult {
+  double first_step = 0.0, smallest_step = 0.0;  // the stable step at the start, and its smallest
+  double added_mass = 0.0, mass = 0.0;           // hold_particle_step's, and the plate's
+  double worst_energy_ratio = 1.0, peak_force = 0.0;
+  std::size_t broken_bonds = 0;
+  bool budget_reached = false;
+};
+
+// An 8 x 1 x 8 mm sheet of particles (0.5 mm spacing, three through the thickness as in a
+// joint's ring; FS 0.05), its bottom edge held and its top edge pulled up at 2 mm/ms over
+// x <= 6 mm: the sheet tears from under the pulled part towards the free corner, a crack front of
+// one-sided neighbourhoods moving through it for 0.3 ms. hold_particle_step(floor, budget) with
+// floor > 0.
+TearResult tear(double floor, double budget) {
+  const Block block{16, 2, 16, 0.5};
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
+  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 0.05) + steel(1, 200.0, 2000.0);
+  std::string bottom, top;
+  int held = 0, pulled = 0;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 16; ++i) {
+      bottom += ifield(block.node(i, j, 0)) + (++held % 8 == 0 ? "\n" : "");
+      if (i <= 12) top += ifield(block.node(i, j, 16)) + (++pulled % 8 == 0 ? "\n" : "");
+    }
+  d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(2) + "\n" + top + "\n";
+  d += "*BOUNDARY_SPC_SET\n" + ifield(1) + ifield(0) + ifield(1) + ifield(1) + ifield(1) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(2.0) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
+       field(10.0, 20) + field(1.0, 20) + "\n*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  if (floor > 0.0) domain.hold_particle_step(floor, budget);
+  TearResult r;
+  r.mass = domain.total_mass();
+  r.first_step = r.smallest_step = domain.stable_time_step();
+  while (domain.time() < 0.3 - 1e-12) {
+    const double stable = domain.stable_time_step();
+    r.smallest_step = std::min(r.smallest_step, stable);
+    if (const auto failure = domain.step(std::min(stable, 0.3 - domain.time()))) {
+      ADD_FAILURE() << failure->message;
+      return r;
+    }
+    for (const Reaction& reaction : domain.reactions())
+      if (reaction.set == 2) r.peak_force = std::max(r.peak_force, std::abs(reaction.force.z()));
+    const GlobalState& g = domain.global();
+    if (g.external_work > 1.0) {
+      const double ratio = (g.kinetic + g.internal) / g.external_work;
+      if (std::fabs(ratio - 1.0) > std::fabs(r.worst_energy_ratio - 1.0)) r.worst_energy_ratio = ratio;
+    }
+  }
+  r.added_mass = domain.added_mass(), r.budget_reached = domain.particle_mass_budget_reached();
+  r.broken_bonds = domain.particles().broken_bonds();
+  return r;
+}
+
+}  // namespace
+
+// Torn particles set the step: those left with a one-sided neighbourhood have steep gradients
+// and a stiffness bound many times the intact lattice's (the sheet's step falls to 0.18 of the
+// first without help). Held at half the first step
+// (hold_particle_step, a budget of 5 % of the plate's mass), the torn plate's step never falls
+// below it; the energy balance holds within 1 % (the added mass's kinetic energy counted as
+// work), and the tear is the same: peak force within 2 %, broken bonds within 5 %. With a budget
+// a tenth of what that took, the budget stops the scaling, and no more than it is added.
+// Measured: 0.63 % of the mass added, the same peak and bonds, energy ratio 1.0065 in both runs.
+TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
+  const TearResult free = tear(0.0, 0.0), held = tear(0.5, 0.05);
+  std::printf("[ held step ] without: smallest step %.3g of the first, %zu bonds broken, peak %.1f N, energy ratio %.4f; held at 0.5: "
+              "smallest %.3g, added mass %.3g %% of the plate's, %zu bonds broken, peak %.1f N, energy ratio %.4f\n",
+              free.smallest_step / free.first_step, free.broken_bonds, free.peak_force, free.worst_energy_ratio,
+              held.smallest_step / held.first_step, 100.0 * held.added_mass / held.mass, held.broken_bonds, held.peak_force,
+              held.worst_energy_ratio);
+  EXPECT_LT(free.smallest_step, 0.5 * free.first_step);  // what there is to hold
+  EXPECT_GE(held.smallest_step, 0.5 * held.first_step * (1.0 - 1e-9));
+  EXPECT_GT(held.added_mass, 0.0);
+  EXPECT_LE(held.added_mass, 0.05 * held.mass);
+  EXPECT_FALSE(held.budget_reached);
+  EXPECT_NEAR(free.worst_energy_ratio, 1.0, 0.01);
+  EXPECT_NEAR(held.worst_energy_ratio, 1.0, 0.01);
+  EXPECT_NEAR(held.peak_force, free.peak_force, 0.02 * free.peak_force);
+  EXPECT_NEAR(static_cast<double>(held.broken_bonds), static_cast<double>(free.broken_bonds), 0.05 * static_cast<double>(free.broken_bonds));
+  const double small = 0.1 * held.added_mass / held.mass;
+  const TearResult capped = tear(0.5, small);
+  EXPECT_TRUE(capped.budget_reached);
+  EXPECT_LE(capped.added_mass, small * capped.mass * (1.0 + 1e-12));
+  EXPECT_LT(capped.smallest_step, 0.5 * capped.first_step);
+}
+
+// *CONTROL_TWOSCALE MSFAC and MSMAX read into the model; out-of-range values are named at their
+// fields.
+TEST(SpgRun, TheStepFloorAndItsBudgetAreReadAndCheckedAtTheirFields) {
+  const std::string mesh = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + Block{1, 1, 1, 1.0}.mesh([](int, int, int) { return 1; }) + part(1, 1, 1) +
+                           spg_section(1, 1.5, 0, 15, 0.05) + steel(1, 200.0, 2000.0);
+  auto control = [](double msfac, double msmax) {
+    return "*CONTROL_TWOSCALE\n" + field(0.0) + ifield(1000) + ifield(0) + ifield(0) + field(msfac) + field(msmax) + "\n";
+  };
+  const Model model = build(mesh + control(0.5, 0.02) + "*END\n");
+  EXPECT_DOUBLE_EQ(model.two_scale.particle_step_floor, 0.5);
+  EXPECT_DOUBLE_EQ(model.two_scale.particle_mass_budget, 0.02);
+  for (const auto& [msfac, msmax, named] : {std::tuple{1.0, 0.01, "msfac"}, std::tuple{-0.1, 0.01, "msfac"}, std::tuple{0.5, -0.01, "msmax"}}) {
+    bool found = false;
+    for (const auto& d : test_support::build_errors(mesh + control(msfac, msmax) + "*END\n")) found |= d.field == named;
+    EXPECT_TRUE(found) << "MSFAC " << msfac << ", MSMAX " << msmax << ": no error at " << named;
+  }
 }

@@ -121,6 +121,13 @@ class Domain {
   [[nodiscard]] const std::vector<Vec3>& driven_impulses() const { return driven_impulse_; }
   /// After prepare(): per driven node, the net force of this domain's elements on it now.
   [[nodiscard]] const std::vector<Vec3>& driven_forces() const { return driven_force_; }
+  /// Meso side, at set-up: from the first stable step on, particles whose step falls below
+  /// `floor` times the particles' step at the start get the mass that holds them there, until
+  /// the added mass reaches `budget` times the domain's mass (added_mass(); the kinetic energy
+  /// the added mass takes at the particle's speed counts as external work). `floor` 0: off.
+  /// Precondition: 0 <= floor < 1, budget >= 0; called before the first stable_time_step().
+  void hold_particle_step(double floor, double budget);
+  [[nodiscard]] bool particle_mass_budget_reached() const { return particle_budget_reached_; }
   /// Macro side, at set-up: mass and rotary inertia moved here from coupling points.
   void add_nodal_mass(int node, double mass, double inertia);
   /// Before a step: an impulse and a moment impulse for the next velocity update at `node` (the
@@ -152,7 +159,12 @@ class Domain {
   double stable_step_ = 0.0;  // the last stable_time_step(), for the contact penalty
   double element_seconds_ = 0.0, contact_seconds_ = 0.0;
   bool mass_scaling_started_ = false;
+  double particle_step_floor_ = 0.0, particle_mass_budget_ = 0.0;  // hold_particle_step(): fraction, then mass
+  double particle_target_step_ = 0.0;                               // set by the first stable_time_step()
+  bool particle_budget_reached_ = false;
+  std::vector<std::pair<int, double>> particle_mass_added_;         // scratch of stable_time_step()
   void add_element_mass(std::size_t element, double mass);
+  void hold_particle_step_now();
   // The group (deformable body, by its lowest part index) of the first non-rigid element at a node (-1: none).
   [[nodiscard]] int deformable_part_at(std::size_t node) const;
   std::vector<int> part_group_;  // per part: the lowest part index of the deformable parts sharing nodes with it

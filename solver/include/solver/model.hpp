@@ -118,6 +118,10 @@ struct TwoScaleControl {
   int most_substeps = 1000;           ///< NSMAX: the macro step is at most this many meso steps
   int fixed_substeps = 0;             ///< NSFIX > 0: exactly this many substeps per macro step
   int distribution = 0;               ///< DIST: 0 by cost, 1 round robin over the ranks
+  /// MSFAC > 0: a meso domain's particles get mass where their step would fall below MSFAC
+  /// times the particles' step at the start (torn particles), within MSMAX of the domain's mass.
+  double particle_step_floor = 0.0;
+  double particle_mass_budget = 0.05;  ///< MSMAX, a fraction of each meso domain's mass
 };
 
 struct OutputRequests {

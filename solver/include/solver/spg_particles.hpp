@@ -98,6 +98,13 @@ class SpgParticles {
   /// (infinite where there are none): their squared frequency adds to the particle's. The
   /// particle setting it.
   double stable_time_step(std::span<const double> step_elsewhere = {}, int* controlling = nullptr) const;
+  /// Selective mass scaling: adds mass to each particle whose step (as stable_time_step() takes
+  /// it) is below `target`, just enough to bring it there, in particle order until the added
+  /// mass would pass `budget` (mass). The mass goes to the particle and to its node in
+  /// `node_mass` (the domain's); `added` lists the particles and their added mass. Returns
+  /// whether the budget stopped it (the particles after the one it stopped at got nothing).
+  bool hold_step(double target, double budget, std::span<const double> step_elsewhere, std::span<double> node_mass,
+                   std::vector<std::pair<int, double>>& added);
 
   /// The unsmoothed velocity at t^{n+1/2} and at t^{n-1/2} (the kinetic energy's velocity).
   [[nodiscard]] const Vec3& momentum_velocity(std::size_t p) const { return v_hat_[p]; }
@@ -119,6 +126,8 @@ class SpgParticles {
 
  private:
   void build_kernel(std::span<const Vec3> x);
+  /// The bound on particle i's stiffness (force per length): (lambda + 2 mu) k_i, grown with the volumes.
+  [[nodiscard]] double stiffness(std::size_t i) const;
   [[nodiscard]] NeighbourLists neighbours_within_parts(std::span<const Vec3> x) const;
   bool break_bonds(std::span<const Vec3> x);
 

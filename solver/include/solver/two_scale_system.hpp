@@ -43,6 +43,8 @@ struct MesoDomainStatistics {
   int last_ratio = 0;            ///< substeps in the last window
   double seconds = 0.0;          ///< wall time in the domain's steps and stable steps
   double last_step = 0.0;        ///< its last substep
+  double added_mass = 0.0;       ///< mass added to its particles to hold their step (MSFAC)
+  bool mass_budget_reached = false;  ///< MSMAX stopped it: the step fell below the floor after
 };
 
 /// What a meso domain tells the macro side at a synchronisation point (its state at t^n).
@@ -54,6 +56,7 @@ struct MesoReport {
   GlobalState global;
   std::size_t broken_bonds = 0;
   double added_mass = 0.0;
+  bool mass_budget_reached = false;
   Vec3 fastener_force = Vec3::Zero(), fastener_moment = Vec3::Zero();  ///< jntforc.csv: the first sheet's load on the rigid bodies and, by their contact, on the other sheets; without a rigid body (a weld), its first coupling's load on the domain
   bool finite = true;
   std::vector<Reaction> reactions;
@@ -132,6 +135,8 @@ class TwoScaleSystem {
   [[nodiscard]] std::size_t broken_bonds() const;
   [[nodiscard]] double added_mass() const;  ///< by mass scaling, all domains
   [[nodiscard]] double total_mass() const;  ///< at the start, all domains
+  /// Meso domain d's mass at the start, without its coupling points' (moved to the shells).
+  [[nodiscard]] double meso_mass(std::size_t d) const { return meso_mass_[d]; }
   [[nodiscard]] bool all_finite() const;
   /// True when this process holds the node of the whole model (macro, or a local meso domain).
   [[nodiscard]] bool holds(int whole_node) const;

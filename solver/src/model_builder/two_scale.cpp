@@ -17,10 +17,15 @@ void Builder::control_two_scale(const KeywordBlock& b) {
   t.most_substeps = static_cast<int>(c.integer("nsmax"));
   t.fixed_substeps = static_cast<int>(c.integer("nsfix"));
   t.distribution = static_cast<int>(c.integer("dist"));
+  t.particle_step_floor = c.real("msfac");
+  t.particle_mass_budget = c.real("msmax");
   if (t.meso_time_step_scale < 0.0 || t.meso_time_step_scale > 1.0) error(b, c, "tssfm", "the meso time-step scale factor must lie in [0, 1]");
   if (t.most_substeps < 1) error(b, c, "nsmax", "the largest subcycle ratio must be at least 1");
   if (t.fixed_substeps < 0) error(b, c, "nsfix", "a fixed subcycle ratio must be 0 (automatic) or positive");
   if (t.distribution != 0 && t.distribution != 1) error(b, c, "dist", "DIST must be 0 (by cost) or 1 (round robin)");
+  if (t.particle_step_floor < 0.0 || t.particle_step_floor >= 1.0)
+    error(b, c, "msfac", "the particles' step floor must lie in [0, 1) (a fraction of their step at the start; 0: off)");
+  if (t.particle_mass_budget < 0.0) error(b, c, "msmax", "the mass budget must not be negative (a fraction of the meso domain's mass)");
 }
 
 // The part indices of the part set in field `field`; a missing set or part is an error there.
