@@ -19,7 +19,8 @@ force curves) and DIR/<coupon>_torn.png (where each joint tore: its particles at
 the bonds they lost).
 
 Usage: run_coupons.py [--jointgen BIN] [--twoscale BIN] [--resolution R] [--jobs N] [--only CASE ...] [--check] -o DIR
-  CASE: family_coupon, e.g. weld_cross_tension (default: all nine)
+  CASE: family_coupon, e.g. weld_cross_tension (default: all ten: three families in three
+        coupons, and the 3 mm weld in lap shear as weld-3_lap_shear)
   --jobs N  cases run at once, each on its share of the cores (default 1)
   --no-run  only read the results there are (a run stopped early is read up to where it got)
   --check  exits 1 unless every case ends normally with energy within 1 % and fails in its
@@ -46,16 +47,21 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import make_coupons  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-FAMILIES = {"bolt": ("add-bolt", "M6"), "screw": ("add-screw", "M6"), "weld": ("add-weld", "5")}
+FAMILIES = {"bolt": ("add-bolt", "M6"), "screw": ("add-screw", "M6"), "weld": ("add-weld", "5"), "weld-3": ("add-weld", "3")}
 COUPONS = ("lap_shear", "cross_tension", "coach_peel")
+# A family run in some coupons only: the 3 mm weld, below the critical diameter, where the lap
+# shear's failure mode turns (interfacial instead of pull-out).
+ONLY_IN = {"weld-3": ("lap_shear",)}
 # The textbook failure mode of each case (a 5 mm weld in 1 mm sheet is above the critical nugget
-# diameter of about 4 sqrt(t) = 4 mm, so it pulls out in every coupon; a bolt bears and shears
-# out in lap shear and pulls through the sheets in the normal and peel loads; a screw tears the
-# sheet under its head, its thread's sheet holding).
+# diameter of about 4 sqrt(t) = 4 mm, so it pulls out in every coupon, and a 3 mm one below it
+# shears through its nugget at the faying surface in lap shear; a bolt bears and shears out in
+# lap shear and pulls through the sheets in the normal and peel loads; a screw tears the sheet
+# under its head, its thread's sheet holding).
 EXPECTED = {
     ("bolt", "lap_shear"): "shear-out", ("bolt", "cross_tension"): "pull-through", ("bolt", "coach_peel"): "pull-through",
     ("screw", "lap_shear"): "shear-out", ("screw", "cross_tension"): "pull-through", ("screw", "coach_peel"): "pull-through",
     ("weld", "lap_shear"): "pull-out", ("weld", "cross_tension"): "pull-out", ("weld", "coach_peel"): "pull-out",
+    ("weld-3", "lap_shear"): "interfacial",
 }
 
 
@@ -63,7 +69,7 @@ EXPECTED = {
 # particle step falls to a fifth or less (the meso-speed issue), so the rest of the deck's time
 # would cost more than the whole failure. Measured: the weld's lap shear has failed (its force
 # below a tenth of its peak) by 0.08 ms, the screw's cross tension by 0.44 ms.
-END_TIME = {("weld", "lap_shear"): 0.1, ("screw", "cross_tension"): 0.47}
+END_TIME = {("weld", "lap_shear"): 0.1, ("weld-3", "lap_shear"): 0.1, ("screw", "cross_tension"): 0.47}
 
 
 def separation(t):
@@ -158,7 +164,7 @@ def failure_mode(family, by_role, ahead):
     total = sum(by_role.values())
     if total == 0:
         return "none"
-    if family == "weld":
+    if family.startswith("weld"):
         nugget = by_role.get("nugget", 0)
         haz = {s: by_role.get(f"haz {s}", 0) for s in "12"}
         if nugget >= max(haz.values()) and nugget > 0.3 * total:
@@ -201,7 +207,8 @@ def plot_forces(cases, coupon, path):
         ax.plot(disp, force / 1000.0, label=f"{c['family']}: {c['mode']}, peak {c['peak'] / 1000:.2f} kN")
     ax.set_xlabel("grip separation [mm]")
     ax.set_ylabel("joint force along the pull [kN]")
-    ax.set_title(f"{coupon.replace('_', ' ')}: bolt M6, screw M6, spot weld 5 mm (1 mm steel sheets)")
+    welds = " and ".join(FAMILIES[c["family"]][1] for c in cases if c["family"].startswith("weld"))
+    ax.set_title(f"{coupon.replace('_', ' ')}: bolt M6, screw M6, spot weld {welds} mm (1 mm steel sheets)")
     ax.grid(alpha=0.3)
     ax.legend()
     figure.savefig(path, dpi=110)
@@ -263,7 +270,8 @@ def main():
     parser.add_argument("-o", "--output", required=True)
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
-    wanted = [(f, c) for c in COUPONS for f in FAMILIES if not args.only or f"{f}_{c}" in args.only]
+    wanted = [(f, c) for c in COUPONS for f in FAMILIES
+              if c in ONLY_IN.get(f, COUPONS) and (not args.only or f"{f}_{c}" in args.only)]
     folder = {case: os.path.join(args.output, f"{case[0]}_{case[1]}") for case in wanted}
     threads = max(1, (os.cpu_count() or 1) // max(1, args.jobs))
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:

@@ -46,6 +46,13 @@ Projection project(const std::array<Vec3, 4>& x, const Vec3& p) {
 
 Vec3 shell_normal(const std::array<Vec3, 4>& x) { return (x[2] - x[0]).cross(x[3] - x[1]).normalized(); }
 
+// The normal of the host element with nodes `nodes` at positions `x` (the macro model's).
+Vec3 host_normal(const std::vector<Vec3>& x, const std::array<int, 4>& nodes) {
+  std::array<Vec3, 4> corners;
+  for (std::size_t a = 0; a < 4; ++a) corners[a] = x[static_cast<std::size_t>(nodes[a])];
+  return shell_normal(corners);
+}
+
 // A uniform grid over the hosts' boxes (inflated by their reach): the candidates for a point are
 // the hosts listed in its cell.
 class HostGrid {
@@ -287,11 +294,15 @@ void ShellCoupling::drive(const Domain& macro, double window, std::span<const Ve
       // as large as the bending strain when the shells are as long as the sheet is thick). Each
       // node's rotation carried to the point, u_a = w_a x (foot - x_a), blended with N_a and
       // halved, is that bow to second order (exact for a quadratic mid-surface, zero for a rigid
-      // or twisted one); the bow turns with the point's spin.
+      // or twisted one); the bow turns with the point's spin. Only the nodes' bending rotations
+      // bow the surface: their drilling part (about the normal) has no stiffness in the shells
+      // and is left out, here and in the transpose.
+      const Vec3 normal = host_normal(x, host_nodes_[k]);
       Vec3 bowing = Vec3::Zero();
       for (std::size_t a = 0; a < 4; ++a) {
         const auto n = static_cast<std::size_t>(host_nodes_[k][a]);
-        bowing += 0.5 * p.weight[a] * w[n].cross(foot - x[n]);
+        const Vec3 bending = w[n] - w[n].dot(normal) * normal;
+        bowing += 0.5 * p.weight[a] * bending.cross(foot - x[n]);
       }
       bow_[k] += window * (bowing + spin.cross(bow_[k]));
       foot += bow_[k];
@@ -330,14 +341,17 @@ void ShellCoupling::gather(std::span<const Vec3> point_impulse, Domain& macro) c
       for (std::size_t a = 0; a < 4; ++a) macro.add_impulse(host_nodes_[k][a], points_[k].weight[a] * J, Vec3::Zero());
       continue;
     }
-    // The transpose of drive(): v_p = sum_a N_a (v_a + w_a x (bow + d_p) + w_a x (chord - x_a) / 2).
+    // The transpose of drive(): v_p = sum_a N_a (v_a + w_a x (bow + d_p) + P w_a x (chord - x_a) / 2),
+    // P the projection onto the host's plane.
     Vec3 chord = Vec3::Zero();
     for (std::size_t a = 0; a < 4; ++a) chord += points_[k].weight[a] * x[static_cast<std::size_t>(host_nodes_[k][a])];
+    const Vec3 normal = host_normal(x, host_nodes_[k]);
     const Vec3 moment = (bow_[k] + offset_[k]).cross(J);
     for (std::size_t a = 0; a < 4; ++a) {
       const double N = points_[k].weight[a];
-      const Vec3 lever = 0.5 * (chord - x[static_cast<std::size_t>(host_nodes_[k][a])]);
-      macro.add_impulse(host_nodes_[k][a], N * J, N * (moment + lever.cross(J)));
+      Vec3 bending = 0.5 * (chord - x[static_cast<std::size_t>(host_nodes_[k][a])]).cross(J);
+      bending -= bending.dot(normal) * normal;
+      macro.add_impulse(host_nodes_[k][a], N * J, N * (moment + bending));
     }
   }
 }

@@ -408,6 +408,9 @@ bool SpgParticles::hold_step(double target, double budget, std::span<const doubl
   added.clear();
   double used = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
+    // A particle held or prescribed in all three directions, or one a rigid body carries, is
+    // moved by its constraint: mass there would not slow it (and a body's mass is its own).
+    if (constrained_[i] == 7u) continue;
     const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
     // The squared frequency the particle may have beside the other elements at its node; where
     // those alone are too fast for the target, mass here would not help.

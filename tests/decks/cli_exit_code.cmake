@@ -1,6 +1,6 @@
 # Runs COMMAND (arguments separated by '|') and requires exit code EXPECT; with ABSENT, also requires that the file
 # ABSENT does not exist afterwards (nothing written half-way); with OUTPUT_HAS, that stdout or
-# stderr contains that text.
+# stderr contains that text; with OUTPUT_MATCHES, that they match that regular expression.
 if(ABSENT)
   file(REMOVE "${ABSENT}")
 endif()
@@ -11,6 +11,9 @@ if(NOT rc EQUAL EXPECT)
 endif()
 if(ABSENT AND EXISTS "${ABSENT}")
   message(FATAL_ERROR "${ABSENT} was written although the command failed")
+endif()
+if(OUTPUT_MATCHES AND NOT "${out}${err}" MATCHES "${OUTPUT_MATCHES}")
+  message(FATAL_ERROR "output does not match '${OUTPUT_MATCHES}'\nstdout:\n${out}\nstderr:\n${err}")
 endif()
 if(OUTPUT_HAS)
   string(FIND "${out}${err}" "${OUTPUT_HAS}" at)

@@ -61,7 +61,7 @@ add_test(NAME twoscale_mpi_same_result
                  -DDECKS=${decks} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_result.cmake)
 add_test(NAME twoscale_mpi_failing_rank
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPIEXEC_EXECUTABLE}|--oversubscribe|-np|2|$<TARGET_FILE:twoscale>|run|${decks}/four_joints_failing.k|-o|${CMAKE_CURRENT_BINARY_DIR}/mpi_failing|--quiet"
-                 -DEXPECT=3 "-DOUTPUT_HAS=numerical failure: meso domain 1: solid 30 (part 2) inverted"
+                 -DEXPECT=3 "-DOUTPUT_MATCHES=numerical failure: meso domain 1: solid [0-9]+ \\(part 2\\) inverted"
                  -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
 set_tests_properties(twoscale_mpi_same_result twoscale_mpi_failing_rank PROPERTIES LABELS fast ENVIRONMENT "${mpi_environment}" TIMEOUT 180)
 

@@ -348,6 +348,7 @@ struct SweepRun {
   std::vector<double> time, reaction;
   double worst_ratio = 0.0;  // largest |energy_ratio - 1| after the first microsecond
   double macro_step = 0.0;  // the largest
+  double drilling = 0.0;    // the largest |w . z| of a plate node (rad/ms): the pull is in the plane
 };
 
 SweepRun pulled_plate(int substeps) {
@@ -376,6 +377,7 @@ SweepRun pulled_plate(int substeps) {
     r.time.push_back(g.time);
     r.reaction.push_back(system.macro().reactions().back().force.x());
     r.macro_step = std::max(r.macro_step, g.dt);
+    for (const Vec3& w : system.macro().angular_velocities()) r.drilling = std::max(r.drilling, std::fabs(w.z()));
   });
   return r;
 }
@@ -392,9 +394,13 @@ TEST(ShellCoupling, SubcycleRatiosConvergeToTheSingleStepAnswer) {
     const double s = (t - run.time[k - 1]) / (run.time[k] - run.time[k - 1]);
     return run.reaction[k - 1] + s * (run.reaction[k] - run.reaction[k - 1]);
   };
-  std::printf("[ sweep ] ratio 1: macro step %.3g, energy ratio within %.2e of 1, peak reaction %.1f N\n", reference.macro_step,
-              reference.worst_ratio, peak);
+  std::printf("[ sweep ] ratio 1: macro step %.3g, energy ratio within %.2e of 1, peak reaction %.1f N, drilling %.2e rad/ms\n",
+              reference.macro_step, reference.worst_ratio, peak, reference.drilling);
   EXPECT_LT(reference.worst_ratio, 0.01);
+  // The shells have no drilling stiffness: the coupling must not turn them about their normal
+  // (its moments come from the offsets and the bending rotations only). The plate strains at
+  // about 1 / 24 per ms; a drilling rate a millionth of that is round-off.
+  EXPECT_LT(reference.drilling, 1e-6 / 24.0);
   double previous = 0.0;
   for (int substeps : {2, 5, 10}) {
     const SweepRun run = pulled_plate(substeps);

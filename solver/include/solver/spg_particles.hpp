@@ -98,8 +98,8 @@ class SpgParticles {
   /// (infinite where there are none): their squared frequency adds to the particle's. The
   /// particle setting it.
   double stable_time_step(std::span<const double> step_elsewhere = {}, int* controlling = nullptr) const;
-  /// Selective mass scaling: adds mass to each particle whose step (as stable_time_step() takes
-  /// it) is below `target`, just enough to bring it there, in particle order until the added
+  /// Selective mass scaling: adds mass to each particle free in some direction (not held in all
+  /// three, nor carried by a rigid body) whose step (as stable_time_step() takes it) is below `target`, just enough to bring it there, in particle order until the added
   /// mass would pass `budget` (mass). The mass goes to the particle and to its node in
   /// `node_mass` (the domain's); `added` lists the particles and their added mass. Returns
   /// whether the budget stopped it (the particles after the one it stopped at got nothing).

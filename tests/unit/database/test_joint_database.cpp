@@ -29,7 +29,7 @@ TEST(JointDatabase, ShippedFilesHoldEveryPromisedJoint) {
   EXPECT_TRUE(problems.empty()) << all(problems);
   for (const char* size : {"M5", "M6", "M8", "M10"}) EXPECT_NE(db.find(JointFamily::bolt, size), nullptr) << size;
   for (const char* size : {"M5", "M6"}) EXPECT_NE(db.find(JointFamily::screw, size), nullptr) << size;
-  for (const char* size : {"4", "5", "6", "7"}) {
+  for (const char* size : {"3", "4", "5", "6", "7"}) {
     const JointEntry* weld = db.find(JointFamily::weld, size);
     ASSERT_NE(weld, nullptr) << size;
     ASSERT_TRUE(weld->weld && weld->material);  // a nugget and its material
