@@ -8,7 +8,7 @@
     bolt and, through the sheets' contact, on the upper sheet) is the momentum of the sheet (its
     shells and its meso patch) moving off at the edge's 10 mm/ms once the joint has failed;
     averaged over the last 0.05 ms, where the free sheet's ringing (the edge's reaction still
-    swings by several kN) averages out, within 5 % (1.3 % measured at the example's coarse
+    swings by several kN) averages out, within 5 % (3.2 % measured at the example's coarse
     joint; before the sheets' contact 0.4 % at medium, and the fine joint's 7 % not explained:
     its torn fragments carried 1 N ms of it, and the histories' 0.005 ms rows sample its
     chattering contact force coarsely);
