@@ -28,7 +28,7 @@ expect_match("${output}" "bolt.xml:23: error: bolt M6 2: no size given: M6 used;
 run_jointgen(1 import ${plates} ${XMCF}/valid/spotweld.xml --resolution coarse -o ${OUT}/welds.k)
 file(READ ${OUT}/welds.connections.csv report)
 expect_match("${report}" "1,weld,6,[^\n]*,realized," "spotweld.xml report")
-expect_match("${report}" "2,weld,5.6,[^\n]*,failed,\"no weld of size 5.6 in the joint database \\(it has 4, 5, 6, 7\\)\"" "spotweld.xml report")
+expect_match("${report}" "2,weld,5.6,[^\n]*,failed,\"no weld of size 5.6 in the joint database \\(it has 3, 4, 5, 6, 7\\)\"" "spotweld.xml report")
 run_jointgen(1 import ${plates} ${XMCF}/valid/rivet.xml -o ${OUT}/rivets.k)
 file(READ ${OUT}/rivets.connections.csv report)
 expect_match("${report}" "0,rivet,,12.1058,37.1065,0.881963,,unsupported," "rivet.xml report")
