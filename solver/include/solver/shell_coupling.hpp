@@ -1,14 +1,18 @@
 #pragma once
 // The immersed coupling of a meso domain to macro shells (paper Section 3.1, Eqs. 29-33): every
 // coupling point p of the meso model is slaved to a point of its host shell element,
-//   x_p = sum_a N_a(xi_p, eta_p) x_a + d_p,
-// with d_p its offset from the host's mid-surface. IROT = 1 (Eqs. 31-32): d_p turns with the
+//   x_p = sum_a N_a(xi_p, eta_p) x_a + b_p + d_p,
+// with d_p its offset from the host's mid-surface and, with IROT = 1, b_p the mid-surface's bow
+// off the flat facet between the host's nodes (b_p' = sum_a N_a P w_a x (chord - x_a) / 2 +
+// w x b_p, P w_a the nodes' bending rotation rates: exact for a quadratic mid-surface; the
+// facet alone puts a transverse shear as large as the bending strain at the rim). IROT = 1
+// (Eqs. 31-32): d_p turns with the
 // interpolated angular velocity of the host's nodes, and with ITHK = 1 its length follows the
 // host's thickness strain at the point's height (Eq. 31's update along the normal: a plane-stress
 // shell thins, and in bending thins on one side and thickens on the other, as the meso solid
 // does). IROT = 0 (Eqs. 29-30):
 // d_p stays as it was. The transpose carries the meso model's impulses back (Eq. 33):
-//   J_a += N_a J_p,   H_a += N_a d_p x J_p   (H only with IROT = 1),
+//   J_a += N_a J_p,   H_a += N_a [(b_p + d_p) x J_p + P (chord - x_a) x J_p / 2]   (H only with IROT = 1),
 // so that linear momentum is kept exactly and the exchange does no work of its own:
 // sum_a (J_a . v_a + H_a . w_a) = sum_p J_p . v_p for v_p = sum_a N_a (v_a + w_a x d_p).
 // The points' mass, and the rotary inertia of their offsets, move to the host nodes (a slaved
