@@ -65,10 +65,11 @@ EXPECTED = {
 }
 
 
-# Where a joint fails well before its coupon deck's end, its run stops sooner: a torn joint's
-# particle step falls to a fifth or less (the meso-speed issue), so the rest of the deck's time
-# would cost more than the whole failure. Measured: the weld's lap shear has failed (its force
-# below a tenth of its peak) by 0.08 ms, the screw's cross tension by 0.44 ms.
+# Where a joint fails well before its coupon deck's end, its run stops sooner: a torn joint runs
+# at a shorter step (its torn particles held at half the first by the decks' MSFAC, or less where
+# elements beside them set it), so the rest of the deck's time would cost more than the whole
+# failure. Measured: the welds' lap shear has failed (force below a tenth of its peak) by 0.08 ms,
+# the screw's cross tension by 0.44 ms.
 END_TIME = {("weld", "lap_shear"): 0.1, ("weld-3", "lap_shear"): 0.1, ("screw", "cross_tension"): 0.47}
 
 

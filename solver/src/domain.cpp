@@ -354,11 +354,7 @@ void Domain::hold_particle_step(double floor, double budget) {
 // intact lattice's (a crack tip in the screw's coach peel: a particle with 19 of its 31 bonds
 // bounds its step at a third, with 17 at an eighth); mass on those few holds the whole domain's
 // step, as DT2MS does for shells.
-void Domain::hold_particle_step_now() {
-  if (particle_target_step_ == 0.0) {
-    particle_target_step_ = particle_step_floor_ * particles_->stable_time_step(particle_step_elsewhere_);
-    particle_mass_budget_ *= total_mass();
-  }
+void Domain::add_particle_mass() {
   const double left = particle_mass_budget_ - added_mass_;
   particle_budget_reached_ =
       particles_->hold_step(particle_target_step_, left, particle_step_elsewhere_, mass_, particle_mass_added_);
@@ -442,9 +438,18 @@ double Domain::stable_time_step(int* controlling_element) {
                                                             : solid_time_step_[(corners_[c] - shell_count * 4) / 8]);
       particle_step_elsewhere_[p] = step;
     }
-    if (particle_step_floor_ > 0.0 && !particle_budget_reached_) hold_particle_step_now();
     int particle = -1;
-    const double step = particles_->stable_time_step(particle_step_elsewhere_, &particle);
+    double step = particles_->stable_time_step(particle_step_elsewhere_, &particle);
+    if (particle_step_floor_ > 0.0 && !particle_budget_reached_) {
+      if (particle_target_step_ == 0.0) {  // the first step sets the floor and the budget
+        particle_target_step_ = particle_step_floor_ * step;
+        particle_mass_budget_ *= total_mass();
+      }
+      if (step < particle_target_step_) {
+        add_particle_mass();
+        step = particles_->stable_time_step(particle_step_elsewhere_, &particle);
+      }
+    }
     if (step < overall.dt) overall = {step, static_cast<int>(shell_count + model_.n_solids()) + particle};
   }
   if (controlling_element) *controlling_element = overall.element;

@@ -31,14 +31,15 @@ std::vector<double> pack(const MesoReport& r) {
   const GlobalState& g = r.global;
   out.insert(out.end(), {g.time, g.dt, g.kinetic, g.external_work, g.internal, g.hourglass, g.contact, g.momentum.x(), g.momentum.y(),
                          g.momentum.z(), g.angular_momentum.x(), g.angular_momentum.y(), g.angular_momentum.z()});
-  out.insert(out.end(), {static_cast<double>(r.broken_bonds), r.added_mass, r.mass_budget_reached ? 1.0 : 0.0, r.finite ? 1.0 : 0.0});
+  out.insert(out.end(), {static_cast<double>(r.broken_bonds), r.finite ? 1.0 : 0.0});
   for (const Vec3* v : {&r.fastener_force, &r.fastener_moment}) out.insert(out.end(), {v->x(), v->y(), v->z()});
   out.push_back(static_cast<double>(r.reactions.size()));
   for (const Reaction& reaction : r.reactions)
     out.insert(out.end(), {reaction.force.x(), reaction.force.y(), reaction.force.z(), reaction.moment.x(), reaction.moment.y(), reaction.moment.z()});
   const MesoDomainStatistics& s = r.statistics;
   out.insert(out.end(), {static_cast<double>(s.substeps), static_cast<double>(s.largest_ratio), static_cast<double>(s.smallest_ratio),
-                         static_cast<double>(s.last_ratio), s.seconds, s.last_step, static_cast<double>(r.failure.size())});
+                         static_cast<double>(s.last_ratio), s.seconds, s.last_step, s.added_mass, s.mass_budget_reached ? 1.0 : 0.0,
+                         static_cast<double>(r.failure.size())});
   for (char c : r.failure) out.push_back(static_cast<double>(static_cast<unsigned char>(c)));
   return out;
 }
@@ -61,8 +62,6 @@ MesoReport unpack(const std::vector<double>& in, const MesoReport& shape) {
   g.time = next(), g.dt = next(), g.kinetic = next(), g.external_work = next(), g.internal = next(), g.hourglass = next();
   g.contact = next(), g.momentum = vec(), g.angular_momentum = vec();
   r.broken_bonds = static_cast<std::size_t>(next());
-  r.added_mass = next();
-  r.mass_budget_reached = next() != 0.0;
   r.finite = next() != 0.0;
   r.fastener_force = vec(), r.fastener_moment = vec();
   r.reactions.resize(static_cast<std::size_t>(next()));
@@ -70,6 +69,7 @@ MesoReport unpack(const std::vector<double>& in, const MesoReport& shape) {
   MesoDomainStatistics& s = r.statistics;
   s.substeps = static_cast<std::int64_t>(next()), s.largest_ratio = static_cast<int>(next()), s.smallest_ratio = static_cast<int>(next());
   s.last_ratio = static_cast<int>(next()), s.seconds = next(), s.last_step = next();
+  s.added_mass = next(), s.mass_budget_reached = next() != 0.0;
   r.failure.resize(static_cast<std::size_t>(next()));
   for (char& c : r.failure) c = static_cast<char>(static_cast<unsigned char>(next()));
   return r;
@@ -210,8 +210,8 @@ MesoReport TwoScaleSystem::report(std::size_t d, const MesoReport* previous_wind
     for (const CouplingPoint& p : couplings_[c].points()) r.position.push_back(meso.positions()[static_cast<std::size_t>(p.node)]);
   r.global = meso.global();
   r.broken_bonds = meso.particles().broken_bonds();
-  r.added_mass = meso.added_mass();
-  r.mass_budget_reached = meso.particle_mass_budget_reached();
+  r.statistics.added_mass = meso.added_mass();
+  r.statistics.mass_budget_reached = meso.particle_mass_budget_reached();
   r.finite = meso.all_finite();
   // The joint force: what the first sheet (the deformable body, its parts sharing nodes, of lowest
   // part index: a sheet's SPG and hexahedron rings) puts on the fastener, by ties and contact,
@@ -416,10 +416,7 @@ std::vector<TwoScaleSystem::FastenerLoad> TwoScaleSystem::fastener_loads() const
 
 std::vector<MesoDomainStatistics> TwoScaleSystem::statistics() const {
   std::vector<MesoDomainStatistics> out;
-  for (const MesoReport& r : reports_) {
-    out.push_back(r.statistics);
-    out.back().added_mass = r.added_mass, out.back().mass_budget_reached = r.mass_budget_reached;
-  }
+  for (const MesoReport& r : reports_) out.push_back(r.statistics);
   return out;
 }
 
@@ -446,7 +443,7 @@ std::size_t TwoScaleSystem::broken_bonds() const {
 
 double TwoScaleSystem::added_mass() const {
   double sum = macro_->added_mass();
-  for (const MesoReport& r : reports_) sum += r.added_mass;
+  for (const MesoReport& r : reports_) sum += r.statistics.added_mass;
   return sum;
 }
 

@@ -164,7 +164,7 @@ class Domain {
   bool particle_budget_reached_ = false;
   std::vector<std::pair<int, double>> particle_mass_added_;         // scratch of stable_time_step()
   void add_element_mass(std::size_t element, double mass);
-  void hold_particle_step_now();
+  void add_particle_mass();  // hold_particle_step()'s mass, where a particle's step is below the floor
   // The group (deformable body, by its lowest part index) of the first non-rigid element at a node (-1: none).
   [[nodiscard]] int deformable_part_at(std::size_t node) const;
   std::vector<int> part_group_;  // per part: the lowest part index of the deformable parts sharing nodes with it

@@ -55,8 +55,6 @@ struct MesoReport {
   std::vector<Vec3> position;  ///< per point: where it is
   GlobalState global;
   std::size_t broken_bonds = 0;
-  double added_mass = 0.0;
-  bool mass_budget_reached = false;
   Vec3 fastener_force = Vec3::Zero(), fastener_moment = Vec3::Zero();  ///< jntforc.csv: the first sheet's load on the rigid bodies and, by their contact, on the other sheets; without a rigid body (a weld), its first coupling's load on the domain
   bool finite = true;
   std::vector<Reaction> reactions;
