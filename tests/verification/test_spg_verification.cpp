@@ -2,6 +2,7 @@
 // with its expected number:
 //  - a free-flying block with random velocities keeps its linear momentum to round-off and its
 //    angular momentum to the bound the method gives, through kernel updates and broken bonds;
+//    between kernel updates its angular momentum about the unsmoothed path to round-off;
 //  - a uniaxial-strain column of particles carries the compression wave at the dilatational speed
 //    with sigma = rho c v behind it (3 %);
 //  - a block squeezed far past FS breaks no bond; pulled the same way, it breaks apart, and the
@@ -16,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <tuple>
@@ -38,6 +41,7 @@ using namespace solver;
 namespace {
 
 using test_support::build;
+using test_support::efield;
 using test_support::field;
 using test_support::ifield;
 
@@ -99,18 +103,94 @@ TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) 
   // Linear momentum: the internal forces sum to zero and the increment adds exactly their sum
   // (SpgKernel), so only round-off of the sums is left.
   EXPECT_LT((end.momentum - start.momentum).norm(), 1e-12 * start.scale);
-  // Angular momentum is not exact: the internal forces have no moment, before and after the
-  // scatter (SpgKernel), but the particles move with the smoothed velocities, so the moment of
-  // the momentum changes by sum m v^ x (v - v^) dt. That vanishes for any linear velocity field
-  // and is of the order of the particle-scale velocity differences otherwise: 2.8e-5 of
-  // sum |x| m |v| here with random velocities, held to 1e-4 (the seed fixes the velocities, and
-  // the sums are the same for any thread count, so the margin is only for other compilers).
+  // Angular momentum about the positions is not exact: the internal forces have no moment, before
+  // and after the scatter (SpgKernel), but the particles move with the smoothed velocities, so
+  // the moment of the momentum changes by sum m v^ x (v - v^) dt. Between kernel updates that is
+  // the exact conservation about the unsmoothed path (the next test); each update drops the
+  // moment of the particle-scale motion the smoothing took out: 2.8e-5 of sum |x| m |v| here
+  // with random velocities, held to 1e-4 (the seed fixes the velocities, and the sums are the
+  // same for any thread count, so the margin is only for other compilers).
   EXPECT_LT((end.angular - start.angular).norm(), 1e-4 * start.angular_scale);
   // Energy: kinetic plus internal (plastic work included) within 1 % of the start (0.4 % measured).
   const double energy = domain.global().kinetic + domain.global().internal;
   EXPECT_NEAR(energy / initial_energy, 1.0, 0.01);
   EXPECT_GT(domain.particles().broken_bonds(), 100u);  // 249 break
   EXPECT_GT(domain.particles().kernel_updates(), 100);
+}
+
+// The angular momentum the fully discrete MC-SPG cycle conserves exactly. Between kernel updates
+// the operators are fixed, and the particles' positions are the smoothing of an unsmoothed path:
+// x = S x^ with x^ += dt v^ (at an update x^ starts at x, the new reference, where S X = X). The
+// forces on the unsmoothed velocities are S^T f with f moment-free about x (SpgKernel), so
+// sum x^ x S^T f = sum (S x^) x f = sum x x f = 0, and x^ moves with v^ itself: the moment of the
+// momentum about the unsmoothed path, sum m x^ x v^, is constant to round-off between updates.
+// An update drops the moment of the path's lead over the positions, sum m (x^ - x) x v^, the
+// particle-scale part of the motion that the smoothing takes out of the positions: with a kernel
+// that is never updated nothing is dropped, and the angular momentum is kept through the whole
+// run to round-off; with random velocities, kernel updates and broken bonds, what the updates
+// drop is what the other free-flight test bounds.
+TEST(SpgRun, AngularMomentumIsExactAlongTheUnsmoothedPathBetweenKernelUpdates) {
+  struct Case {
+    int smstep, steps;
+    double fs, noise;  // the random part of the initial velocities, mm/ms per component
+  };
+  // The first never updates its kernel: its motion stays below the deformation that would.
+  for (const Case c : {Case{1000000, 600, 1e10, 2.0}, Case{15, 1500, 0.005, 10.0}}) {
+    SCOPED_TRACE(c.smstep);
+    const Block block{6, 6, 6, 1.0};
+    std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
+    d += part(1, 1, 1) + spg_section(1, 1.5, 0, c.smstep, c.fs) + steel(1, 200.0, 2000.0);
+    test_support::FixedRandom random(7u);
+    d += "*INITIAL_VELOCITY_NODE\n";
+    for (int k = 0; k <= 6; ++k)
+      for (int j = 0; j <= 6; ++j)
+        for (int i = 0; i <= 6; ++i) {
+          const Vec3 x(i, j, k), spin = Vec3(0.5, -1.0, 2.0).cross(x - Vec3(3.0, 3.0, 3.0));
+          const Vec3 v = Vec3(5.0, 0.0, 0.0) + spin + c.noise * Vec3(random.symmetric(), random.symmetric(), random.symmetric());
+          d += ifield(block.node(i, j, k)) + efield(v.x()) + efield(v.y()) + efield(v.z()) + "\n";  // ten columns whatever the size
+        }
+    d += "*END\n";
+    const Model model = build(d);
+    Domain domain(model);
+    const SpgParticles& particles = domain.particles();
+    const std::size_t n = particles.size();
+    auto node = [&](std::size_t p) { return static_cast<std::size_t>(particles.nodes()[p]); };
+    auto moment = [&](const std::vector<Vec3>& path) {
+      Vec3 sum = Vec3::Zero();
+      for (std::size_t p = 0; p < n; ++p) sum += path[p].cross(domain.masses()[node(p)] * particles.momentum_velocity(p));
+      return sum;
+    };
+    // The path starts at the first kernel's reference, the initial positions.
+    std::vector<Vec3> path(n);
+    for (std::size_t p = 0; p < n; ++p) path[p] = domain.positions()[node(p)];
+    const Totals start = totals(domain);
+    Vec3 interval_start = moment(path);
+    std::int64_t updates = particles.kernel_updates();
+    double worst_within = 0.0;
+    for (int step = 0; step < c.steps; ++step) {
+      const double dt = domain.stable_time_step();
+      const auto failure = domain.step(dt);
+      ASSERT_FALSE(failure.has_value()) << failure->message;
+      for (std::size_t p = 0; p < n; ++p) path[p] += dt * particles.momentum_velocity(p);
+      worst_within = std::max(worst_within, (moment(path) - interval_start).norm());
+      if (particles.kernel_updates() != updates) {  // a new reference: the path restarts there
+        updates = particles.kernel_updates();
+        for (std::size_t p = 0; p < n; ++p) path[p] = domain.positions()[node(p)];
+        interval_start = moment(path);
+      }
+    }
+    // Round-off of sums of a few hundred terms, relative to sum |x| m |v|.
+    EXPECT_LT(worst_within, 1e-12 * start.angular_scale);
+    const double drift = (moment(path) - start.angular).norm() / start.angular_scale;
+    if (c.smstep > c.steps) {
+      EXPECT_EQ(particles.kernel_updates(), 1);  // the first kernel's build only
+      EXPECT_LT(drift, 1e-12);
+    } else {
+      EXPECT_GT(particles.kernel_updates(), 100);
+      EXPECT_GT(particles.broken_bonds(), 100u);
+      EXPECT_LT(drift, 1e-4);
+    }
+  }
 }
 
 // The uniaxial-strain column of the hexahedron test (tests/verification/test_shell_verification.cpp)

@@ -13,6 +13,11 @@
 // sum_J v_J . f_J); it sums to zero (partition of unity) and has no moment for symmetric
 // stresses (gradient reproduction). The scatter keeps both: sum_K F_K = sum_J f_J and
 // sum_K x_K x F_K = sum_J x_J x f_J (linear reproduction), and sum_K v^_K . F_K = sum_J v_J . f_J.
+// Angular momentum in the fully discrete cycle: while the operators stay as built, the positions
+// are the smoothing of the unsmoothed path, x = S x^ with x^ += dt v^ from the reference (where
+// S X = X), and sum x^ x S^T f = sum (S x^) x f = 0: sum m x^ x v^ is constant to round-off. A
+// rebuild (a kernel update, a broken bond) restarts the path at the positions and drops the
+// moment of the particle-scale motion the smoothing took out, sum m (x^ - x) x v^.
 //
 // The paper writes the smoothing with mass weights, psi_I(X_J) = m_J phi_I(X_J) / sum_K m_K
 // phi_I(X_K); read with the RK functions for phi, that reproduces constants only, and a squeezed
