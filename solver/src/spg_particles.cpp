@@ -18,13 +18,13 @@ namespace {
 // updated anyway: beyond it the reference shape functions stop describing the neighbourhood well.
 constexpr double largest_deformation_between_updates = 0.2;
 
-// Eq. (17)'s "in tension", e_IJ > 1, read with two guards: the bond must be longer than at the
-// start by more than this, and the pair's mean stress must not be compressive. The layers of a
-// block squeezed in uniaxial strain turn wavy by about 1 % of the spacing near its held ends, and
-// bonds within a layer lengthen by 1e-4 while everything is in compression; e_IJ > 1 alone
-// would break them.
-constexpr double stretched = 1e-4;
-constexpr double kTornFraction = 0.4;  // see break_bonds
+// Eq. (17)'s "in tension", e_IJ > 1, is read with the pair's stress as well: in uniaxial
+// compression the bonds across the load lengthen (the lateral expansion; the layers of a block
+// squeezed between platens also turn wavy by about 1 % of the spacing near its ends), and the
+// stretch alone would break them once the plastic strain passes FS, although nothing in the
+// material is in tension. The pair breaks only while its mean stress is not compressive
+// (SpgSection::tension_needs_mean_stress; without it the squeezed block of the verification
+// tests loses 2,000 bonds).
 
 std::uint64_t pair_key(std::size_t i, std::size_t j) {
   const auto a = static_cast<std::uint64_t>(std::min(i, j)), b = static_cast<std::uint64_t>(std::max(i, j));
@@ -220,18 +220,19 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
       const double initial = (initial_[j] - initial_[i]).norm();
       const double stretch = initial > 0.0 ? (x[j] - x[i]).norm() / initial : 1.0;
       const double strain = 0.5 * (state_[i].plastic_strain + state_[j].plastic_strain);
-      // Tension: the bond longer than at the start and the pair's mean stress not compressive.
+      // Tension: the bond longer than at the start and, unless turned off, the pair's mean
+      // stress not compressive.
       const double mean_stress = state_[i].stress[0] + state_[i].stress[1] + state_[i].stress[2] + state_[j].stress[0] +
                                  state_[j].stress[1] + state_[j].stress[2];
-      const bool tension = stretch > 1.0 + stretched && mean_stress >= 0.0;
+      const bool by_stress = section_[i]->tension_needs_mean_stress || section_[j]->tension_needs_mean_stress;
+      const bool tension = stretch > 1.0 && (!by_stress || mean_stress >= 0.0);
       if ((strain >= failure_strain && tension) || stretch > stretch_limit) found.push_back(pair_key(i, j));
     }
   }
   if (found.empty()) return false;
-  // A particle left with fewer than kTornFraction of the bonds it started with is torn off: its
-  // other bonds break too, which may tear off its neighbours in turn. The RK gradient of what is
-  // left (a few neighbours on one side) is regular but steep, and such particles were measured to
-  // blow up a torn joint (the single joint example, energy x150 in 0.002 ms after 5,000 broken bonds).
+  // A particle left with fewer than its section's torn_fraction of the bonds it started with is
+  // torn off: its other bonds break too, which may tear off its neighbours in turn (the header
+  // says why, and docs/verification.md what the single joint does without it).
   // Rows need not hold each other (supports differ): a pair counts against a particle only when
   // its row holds it, and a torn particle's pairs are found in its row and in its column.
   const std::size_t n = size();
@@ -247,7 +248,7 @@ bool SpgParticles::break_bonds(std::span<const Vec3> x) {
     if (in_row(j, i)) intact[j] -= 1.0;
   };
   for (std::uint64_t key : breaking) lose(static_cast<std::size_t>(key >> 32), static_cast<std::size_t>(key & 0xffffffffu));
-  auto tearing = [&](std::size_t i) { return intact[i] > 0.0 && intact[i] < kTornFraction * initial_bonds_[i]; };
+  auto tearing = [&](std::size_t i) { return intact[i] > 0.0 && intact[i] < section_[i]->torn_fraction * initial_bonds_[i]; };
   std::vector<std::size_t> torn;
   for (std::size_t i = 0; i < n; ++i)
     if (tearing(i)) torn.push_back(i);

@@ -259,7 +259,8 @@ struct SqueezeResult {
 // platens), so that squeezing is a uniform uniaxial compression. With `upper_fs` > 0 the element
 // layers from `upper_from` up (z > upper_from) are a second SPG part of that FS, sharing the
 // nodes of the plane between with the first.
-SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double upper_fs = 0.0, double end = 0.25, int upper_from = 4) {
+SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double upper_fs = 0.0, double end = 0.25, int upper_from = 4,
+                      bool tension_needs_mean_stress = true) {
   const Block block{4, 4, 8, 1.0};
   std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" +
                   block.mesh([&](int, int, int k) { return upper_fs > 0.0 && k >= upper_from ? 2 : 1; });
@@ -279,7 +280,8 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double 
   // work in the energy balance.
   d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
        field(10.0, 20) + field(1.0, 20) + "\n*END\n";
-  const Model model = build(d);
+  Model model = build(d);
+  for (SpgSection& section : model.spg_sections) section.tension_needs_mean_stress = tension_needs_mean_stress;
   Domain domain(model);
   SqueezeResult r;
   const SpgParticles& at_start = domain.particles();
@@ -317,11 +319,15 @@ SqueezeResult squeeze(double sign, double fs = 0.01, double speed = 2.0, double 
 // Eq. (17): bonds break only in tension. Squeezed to a plastic strain ten times FS, the block
 // keeps every bond; pulled the same way it breaks apart at FS, and the torn block carries no
 // tension: at the end the pulled end's force is below 1 % of its peak (measured 2e-15 N against
-// 3.2 kN: the pieces fly apart).
+// 3.2 kN: the pieces fly apart). What the pair's mean stress is for: with the bond's stretch
+// alone as "in tension" the squeezed block loses 2,000 bonds, those across the load that its
+// lateral expansion lengthens.
 TEST(SpgRun, CompressionPastFsBreaksNoBondAndTensionBreaksThemWithTheEnergyKept) {
   const SqueezeResult compression = squeeze(-1.0), tension = squeeze(1.0);
   EXPECT_GT(compression.largest_plastic_strain, 10 * 0.01);
   EXPECT_EQ(compression.broken_bonds, 0u);
+  const SqueezeResult by_stretch_alone = squeeze(-1.0, 0.01, 2.0, 0.0, 0.25, 4, false);
+  EXPECT_GT(by_stretch_alone.broken_bonds, 1000u);
   EXPECT_GT(tension.broken_bonds, 100u);  // 338 break, and the block is in two by 0.03 ms
   EXPECT_LT(tension.final_force, 0.01 * tension.peak_force) << "peak " << tension.peak_force;
   // External work against kinetic and internal energy, through the whole run: within

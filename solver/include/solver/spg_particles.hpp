@@ -26,11 +26,15 @@
 // since the last update exceeds |f - I| = 0.2 at a particle.
 //
 // Bonds (Eqs. 15-17): the pair (I, J) breaks for good when (ep_I + ep_J) / 2 >= FS while it is
-// in tension (longer than at the start, by 1e-4, with a mean stress that is not compressive; see
-// the source for why both), or when its stretch passes STRETCH; no kernel update makes it again.
-// A particle left with less than 40 % of the bonds it started with is torn off: its other bonds
-// break with them (a few one-sided neighbours give a regular but steep gradient that blew up the
-// torn single joint).
+// in tension (longer than at the start, with a mean stress that is not compressive: see the
+// source for why the stress), or when its stretch passes STRETCH; no kernel update makes it again.
+// A particle left with less than SpgSection::torn_fraction (40 %) of the bonds it started with
+// is torn off: its other bonds break with them. Such a particle has been cut off on more than one
+// side (a fragment's corner, a sliver between cracks), and its gradient from a few one-sided
+// neighbours no longer describes the material: the rule releases it as debris, as element
+// erosion does a failed element. Without it the single joint runs until a sliver is crushed to
+// a non-positive density; at 20 % the slivers keep bearing and the joint's force does not
+// converge with the spacing (docs/verification.md has the numbers).
 // SPG parts that share nodes are one body (a weld's heat-affected ring and the ring around it):
 // their particles bond across the parts, a node's particle has the volume of every SPG element at
 // it, and a pair across two parts breaks at the smaller FS (and STRETCH) of the two. Particles of

@@ -21,6 +21,10 @@ struct SpgSection {
   int update_interval = 15;        ///< SMSTEP: steps between kernel updates (default 15; 30 for KERNEL 2)
   double failure_strain = 1e10;    ///< FS with IDAM = 1: mean effective plastic strain that breaks a bond
   double stretch = 1e10;           ///< STRETCH: bond stretch ratio that breaks a bond in tension
+  // Two bond rules beyond Eqs. 15-17, not on the LS-DYNA card (spg_particles.hpp says why each
+  // is there; the verification tests turn each off to show what it is for):
+  bool tension_needs_mean_stress = true;  ///< "in tension" also asks the pair's mean stress to be >= 0
+  double torn_fraction = 0.4;  ///< a particle left with fewer of the bonds it started with loses them all
 };
 
 }  // namespace solver
