@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "solver/coulomb_friction.hpp"
 #include "solver/parallel.hpp"
 
 namespace solver {
@@ -33,6 +34,7 @@ FastenerContact::FastenerContact(const FastenerContactDefinition& definition, st
     : definition_(definition), start_centre_(body.centre) {
   definition_.axis.normalize();
   force_.assign(definition_.nodes.size(), Vec3::Zero());
+  tangential_.assign(definition_.nodes.size(), Vec3::Zero());
   initial_depth_.assign(definition_.nodes.size(), 0.0);
   previous_force_ = force_;
   previous_x_.assign(definition_.nodes.size(), Vec3::Zero());
@@ -94,7 +96,7 @@ void FastenerContact::add_forces(double time, std::span<const Vec3> x, std::span
     const double depth = found - initial_depth_[k];
     if (depth <= 0.0) {
       initial_depth_[k] = std::max(0.0, std::min(initial_depth_[k], found));
-      force_[k].setZero();
+      force_[k].setZero(), tangential_[k].setZero();
       continue;
     }
     const Vec3 normal = body.rotation * start_normal;
@@ -103,9 +105,8 @@ void FastenerContact::add_forces(double time, std::span<const Vec3> x, std::span
     Vec3 f = normal_force * normal;
     const Vec3 relative = v[node] - (body.velocity + w.cross(arm));
     const Vec3 tangential = relative - relative.dot(normal) * normal;
-    const double slip = tangential.norm();
-    if (slip > 0.0 && definition_.friction > 0.0) f -= (std::min(definition_.friction * normal_force, stiffness * slip * dt) / slip) * tangential;
-    force_[k] = f;
+    tangential_[k] = coulomb_friction(tangential_[k], normal, tangential, stiffness * dt, definition_.friction * normal_force);
+    force_[k] = f + tangential_[k];
   }
   // Summed in node order: the same loads for any number of threads.
   body_force_.setZero(), body_moment_.setZero();

@@ -1,5 +1,6 @@
 #include "solver/surface_contact.hpp"
 
+#include "solver/coulomb_friction.hpp"
 #include "solver/parallel.hpp"
 
 #include <algorithm>
@@ -337,6 +338,9 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
     pair_overlap_[nearest] = overlap - allowance;
   }
   face_in_contact_.swap(touching);
+  node_friction_.resize(nodes_.size(), Vec3::Zero());
+  for (std::size_t c = 0; c < nodes_.size(); ++c)
+    if (!face_in_contact_[c]) node_friction_[c].setZero();  // out of contact: its spring unloaded
   // Forces: every shell pair in reach, and each node's face pair.
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n_pairs))
   for (std::ptrdiff_t i = 0; i < n_pairs; ++i) {
@@ -378,15 +382,23 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
     const double k = stiffness_factor * m_pair;  // soft constraint: stable for any masses
     const double normal_force = k * overlap;
     Vec3 f = normal_force * normal;
-    // Coulomb friction, regularised: never more than what would stop the sliding within a step.
+    // Coulomb friction (FS, FD, DC: mu from the sliding speed). A node touches one solid face at
+    // a time, and its friction is a tangential spring kept from step to step (coulomb_friction.hpp),
+    // carried on as it slides from face to face. Against shells, where a node may be in reach of
+    // several segments, it is regularised instead: never more than k v dt, which creeps.
     const Vec3 relative = v[node] - segment_velocity;
     const Vec3 tangential = relative - relative.dot(normal) * normal;
     const double slip = tangential.norm();
-    if (slip > 0.0 && (definition_.static_friction > 0.0 || definition_.dynamic_friction > 0.0)) {
+    if (definition_.static_friction > 0.0 || definition_.dynamic_friction > 0.0) {
       const double mu = definition_.dynamic_friction +
                         (definition_.static_friction - definition_.dynamic_friction) * std::exp(-definition_.decay * slip);
-      const double friction = std::min(mu * normal_force, k * slip * dt);
-      f -= (friction / slip) * tangential;
+      if (is_face(static_cast<std::size_t>(s))) {
+        Vec3& spring = node_friction_[static_cast<std::size_t>(c)];
+        spring = coulomb_friction(spring, normal, tangential, k * dt, mu * normal_force);
+        f += spring;
+      } else if (slip > 0.0) {
+        f -= (std::min(mu * normal_force, k * slip * dt) / slip) * tangential;
+      }
     }
     pair_force_[k_pair] = f;
     pair_active_[k_pair] = 1;

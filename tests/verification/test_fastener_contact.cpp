@@ -8,12 +8,17 @@
 //    fraction of the block's element size;
 //  - a block sliding on the head's bearing face while it hits it: the tangential impulse is the
 //    friction coefficient times the normal impulse (Coulomb, sliding throughout);
+//  - a preloaded lap slides at the friction of its two sliding surfaces, 2 mu N (a spring that
+//    sticks, not a friction capped by the sliding speed);
 //  - bad cards named at their fields, and nodes outside the fastener's meso domain.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "keyword/reader.hpp"
 #include "solver/domain.hpp"
@@ -278,6 +283,110 @@ TEST(FastenerContact, APreloadClampsTheSheetWithItsForce) {
   EXPECT_NEAR((g.kinetic + g.internal + g.contact) / g.external_work, 1.0, 0.01);
   const double strain_energy = preload * preload * 0.5 / (2.0 * E * 1.0);
   EXPECT_NEAR(g.internal, strain_energy, 0.05 * strain_energy);
+}
+
+namespace {
+
+// A 1 x 1 x 0.25 mm plate of 4 x 4 x 1 elastic hexahedra from `corner` (section and material 1),
+// nodes numbered from `first_node` and elements from `first_element`, in part `part`.
+std::string plate(const Vec3& corner, int first_node, int first_element, int part) {
+  std::string d = "*NODE\n";
+  auto id = [&](int i, int j, int k) { return first_node + (k * 5 + j) * 5 + i; };
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i) {
+        const Vec3 x = corner + Vec3(0.25 * i, 0.25 * j, 0.25 * k);
+        d += ifield(id(i, j, k), 8) + field(x.x(), 16) + field(x.y(), 16) + field(x.z(), 16) + "\n";
+      }
+  d += "*ELEMENT_SOLID\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      d += ifield(first_element + j * 4 + i, 8) + ifield(part, 8);
+      for (int k = 0; k < 2; ++k) d += ifield(id(i, j, k), 8) + ifield(id(i + 1, j, k), 8) + ifield(id(i + 1, j + 1, k), 8) + ifield(id(i, j + 1, k), 8);
+      d += "\n";
+    }
+  return d + "*PART\nplate " + std::to_string(part) + "\n" + ifield(part) + ifield(1) + ifield(1) + "\n";
+}
+
+std::string node_list(int set, const std::vector<int>& ids) {
+  std::string d = "*SET_NODE_LIST\n" + ifield(set) + "\n";
+  for (std::size_t k = 0; k < ids.size(); ++k) d += ifield(ids[k]) + (k % 8 == 7 ? "\n" : "");
+  return d + (ids.size() % 8 == 0 ? "" : "\n");
+}
+
+struct Slip {
+  double mean_force = 0.0;  // |y reaction| on the pulled plate, mean over the sliding, N
+  double mean_clamp = 0.0;  // force under the nut, mean over the sliding, N
+  double smallest_clamp = 1e300, largest_clamp = 0.0;  // and its extremes
+  double energy_ratio = 0.0;    // (kinetic + internal + contact) / external work at the end
+  double fastener_speed = 0.0;  // its y velocity at the end, mm/ms
+};
+
+// Two plates stacked beside the shank, between the head's face and the nut's, the fastener free:
+// the lower plate (part 1, nodes 1-50) held in y, the upper (part 3, nodes 101-150) pulled along
+// y at 1 mm/ms from 0.05 ms (ramped up over 0.02 ms), once the preload's 0.05 ms are over; the
+// plates in contact with each other and with the head and the nut, friction `mu` on all three.
+Slip pull_preloaded_lap(double preload, double mu) {
+  std::vector<int> lower, upper;
+  for (int k = 0; k < 50; ++k) lower.push_back(1 + k), upper.push_back(101 + k);
+  std::vector<int> both = lower;
+  both.insert(both.end(), upper.begin(), upper.end());
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n";
+  d += plate(Vec3(1.2, -0.5, -0.25), 1, 1, 1) + plate(Vec3(1.2, -0.5, 0.0), 101, 101, 3);
+  d += "*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n*MAT_ELASTIC\n" + ifield(1) + field(rho) + field(E) + field(nu) + "\n";
+  d += node_list(1, both) + node_list(2, lower) + node_list(3, upper);
+  d += "*BOUNDARY_SPC_SET\n" + ifield(2) + ifield(0) + ifield(0) + ifield(1) + ifield(0) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(3) + ifield(2) + ifield(0) + ifield(1) + field(1.0) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.05, 20) + field(0.0, 20) + "\n" +
+       field(0.07, 20) + field(1.0, 20) + "\n" + field(10.0, 20) + field(1.0, 20) + "\n";
+  d += "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE\n" + ifield(1) + ifield(3) + ifield(3) + ifield(3) + "\n" + field(mu) + field(mu) + "\n" +
+       field(1.0) + field(1.0) + "\n";
+  d += rigid_fastener(mu, -0.25, 0.25, preload, preload > 0.0 ? 0.05 : 0.0) + "*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  const FastenerContact& contact = domain.fastener_contacts().front();
+  Slip r;
+  double force_sum = 0.0, clamp_sum = 0.0, time_sum = 0.0;
+  while (domain.time() < 0.3) {
+    const double dt = domain.stable_time_step();
+    const auto failure = domain.step(dt);
+    EXPECT_FALSE(failure.has_value()) << failure->message;
+    if (failure) return r;
+    if (domain.time() < 0.1) continue;  // the preload, the ramp and the start of the sliding
+    for (const Reaction& reaction : domain.reactions())
+      if (reaction.kind == "prescribed" && reaction.set == 3) force_sum += std::abs(reaction.force.y()) * dt;
+    clamp_sum += contact.nut_force() * dt, time_sum += dt;
+    r.smallest_clamp = std::min(r.smallest_clamp, contact.nut_force());
+    r.largest_clamp = std::max(r.largest_clamp, contact.nut_force());
+  }
+  const GlobalState& g = domain.global();
+  r.mean_force = force_sum / time_sum, r.mean_clamp = clamp_sum / time_sum;
+  r.energy_ratio = (g.kinetic + g.internal + g.contact) / g.external_work;
+  r.fastener_speed = domain.velocities()[100].y();  // node 1001, the fastener's first
+  return r;
+}
+
+}  // namespace
+
+// What a preload is for: a clamped lap carries its shear by friction. The two plates pressed
+// together by 100 N slide over each other (friction 0.2) and the fastener slides on one of them,
+// so the pulled plate drags against the clamp force N twice: mu N on the faying surface and mu N
+// through the fastener (its head held by the lower plate, its nut on the upper), 2 mu N in all,
+// within 3 % over the steady sliding at 1 mm/ms (44.1 N against 2 mu N = 43.5 N measured). The
+// clamp holds: N within 15 % of the preload throughout (the nut locked after TPRE, it grows to
+// 1.13 F_p while the plates slide, 1.09 F_p on average), and the energy balance within 1 % (the
+// friction's work is in the contact energy; 5e-4 measured). Without the preload the plates only
+// touch, and the same pull takes under 1 % of the force. With friction capped by the sliding
+// speed (k v dt) instead of a spring that sticks, the clamped lap slid at 3.3 N.
+TEST(FastenerContact, APreloadedLapSlipsAtTheFrictionOfItsTwoSurfaces) {
+  constexpr double preload = 100.0, mu = 0.2;
+  const Slip clamped = pull_preloaded_lap(preload, mu);
+  EXPECT_NEAR(clamped.mean_force, 2.0 * mu * clamped.mean_clamp, 0.03 * 2.0 * mu * clamped.mean_clamp);
+  EXPECT_NEAR(clamped.smallest_clamp, preload, 0.15 * preload);
+  EXPECT_NEAR(clamped.largest_clamp, preload, 0.15 * preload);
+  EXPECT_NEAR(clamped.energy_ratio, 1.0, 0.01);
+  const Slip loose = pull_preloaded_lap(0.0, mu);
+  EXPECT_LT(loose.mean_force, 0.01 * 2.0 * mu * preload);
 }
 
 // A preload without its time, a negative one, and one without a nut: errors at their fields.

@@ -8,8 +8,9 @@
 // in (a node that starts inside is resisted only beyond its starting depth, which shrinks as it
 // comes out: LS-DYNA's IGNORE = 1; a stored penalty energy at the start would be energy made), with LS-DYNA's soft-constraint penalty k = 0.1 SFS m / dt^2 (m the node's mass; stable for
 // any material, as *CONTACT_AUTOMATIC_SINGLE_SURFACE's), plus Coulomb friction on the sliding
-// velocity relative to the fastener's surface, regularised so that it never does more than
-// stop the sliding within a step. The body takes the opposite force at the node's place.
+// relative to the fastener's surface (coulomb_friction.hpp: a tangential spring of the same
+// stiffness that sticks until it carries mu times the normal force, then slips). The body takes
+// the opposite force at the node's place.
 //
 // The contact energy (what the contact forces took out of the motion of the nodes and the body:
 // the penalty's stored energy plus the friction's dissipation) is kept by the trapezoid rule on
@@ -72,6 +73,7 @@ class FastenerContact {
   std::vector<int> node_entry_;             // per node: its entry in by_part_ (-1: no deformable part)
   Vec3 start_centre_;                      // the body's centre at the start
   std::vector<Vec3> force_, previous_force_, previous_x_;  // per node
+  std::vector<Vec3> tangential_;                           // per node: the friction's force
   std::vector<double> initial_depth_;                      // per node: the depth it started at, less what it has come out since
   Vec3 body_force_ = Vec3::Zero(), body_moment_ = Vec3::Zero();
   Vec3 previous_body_force_ = Vec3::Zero(), previous_body_moment_ = Vec3::Zero();

@@ -8,8 +8,9 @@
 // keeps a joint's two sheets from passing through each other in a meso domain.
 //
 // Penalty forces with a stiffness from the masses and the time step (LS-DYNA's soft constraint
-// form, stable for any pair of materials), Coulomb friction regularised by the tangential
-// stiffness. Candidate pairs come from a bucket grid, rebuilt when nodes have moved far enough to
+// form, stable for any pair of materials), Coulomb friction: against solid faces a tangential
+// spring per node that sticks until it carries mu N, then slips (coulomb_friction.hpp); against
+// shells regularised by the tangential stiffness (never more than k v dt). Candidate pairs come from a bucket grid, rebuilt when nodes have moved far enough to
 // matter.
 //
 // Units: the model's. Ownership: borrows the model, owns its search state.
@@ -78,6 +79,7 @@ class SurfaceContact {
   std::vector<double> pair_distance_;  // a solid face's pair: the node's distance to the face
   std::vector<double> pair_overlap_;   // a solid face's pair: how far the node is in beyond its allowance
   std::vector<Vec3> pair_normal_;      // a solid face's pair: the face's unit normal
+  std::vector<Vec3> node_friction_;    // per contact node: the friction force of its face contact
   // Per contact node, against solid faces: in contact at the last call, and the overlap it had
   // when it came into contact (shrinking as it comes out); a buffer for the next call's flags.
   std::vector<std::uint8_t> face_in_contact_, face_touching_;
