@@ -354,10 +354,21 @@ void SpgParticles::update_kernel(std::span<const Vec3> x) {
 // velocities through the scatter (the transpose of the smoothing): momentum, angular momentum and
 // the power of the forces on the smoothed velocities are kept. The scattered force replaces the
 // node's, so that constraints and rigid bodies act on what the particle actually receives.
+// A component held by a constraint is not smoothed (smooth() leaves it at the constraint's
+// velocity): its row of the smoothing is the identity for that component, and so is its share of
+// the transpose. The force on it stays on it rather than being spread over its neighbours;
+// spread, it would do work on velocities the particle does not have (a sheet pulled over a
+// quarter of its edge gained 1.7 % of the work put in).
 void SpgParticles::kick(std::span<Vec3> node_force, double dt, std::span<Vec3> v) {
   const std::size_t n = size();
   for (std::size_t p = 0; p < n; ++p) scratch_force_[p] = node_force[static_cast<std::size_t>(node_[p])];
+  for (std::size_t p = 0; p < n; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (constrained_[p] & (1u << c)) scratch_force_[p][c] = 0.0;
   kernel_.scatter(scratch_force_, scratch_v_);
+  for (std::size_t p = 0; p < n; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (constrained_[p] & (1u << c)) scratch_v_[p][c] += node_force[static_cast<std::size_t>(node_[p])][c];
   v_hat_old_ = v_hat_;
   for (std::size_t p = 0; p < n; ++p) {
     const auto node = static_cast<std::size_t>(node_[p]);

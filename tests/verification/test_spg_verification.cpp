@@ -557,11 +557,11 @@ struct TearResult {
 };
 
 // An 8 x 1 x 8 mm sheet of particles (0.5 mm spacing, three through the thickness as in a
-// joint's ring; FS 0.05), its bottom edge held and its top edge pulled up at 2 mm/ms over
-// x <= 6 mm: the sheet tears from under the pulled part towards the free corner, a crack front of
-// one-sided neighbourhoods moving through it for 0.3 ms. hold_particle_step(floor, budget) with
-// floor > 0.
-TearResult tear(double floor, double budget) {
+// joint's ring; FS 0.05), its bottom edge held and its top edge pulled up at `speed` over
+// x <= 6 mm (`pulled_columns` columns of particles from x = 0: 12): the sheet tears from under the
+// pulled part towards the free corner, a crack front of one-sided neighbourhoods moving through
+// it for 0.3 ms. hold_particle_step(floor, budget) with floor > 0.
+TearResult tear(double floor, double budget, int pulled_columns = 12, double speed = 2.0) {
   const Block block{16, 2, 16, 0.5};
   std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
   d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 0.05) + steel(1, 200.0, 2000.0);
@@ -570,11 +570,11 @@ TearResult tear(double floor, double budget) {
   for (int j = 0; j <= 2; ++j)
     for (int i = 0; i <= 16; ++i) {
       bottom += ifield(block.node(i, j, 0)) + (++held % 8 == 0 ? "\n" : "");
-      if (i <= 12) top += ifield(block.node(i, j, 16)) + (++pulled % 8 == 0 ? "\n" : "");
+      if (i <= pulled_columns) top += ifield(block.node(i, j, 16)) + (++pulled % 8 == 0 ? "\n" : "");
     }
   d += "*SET_NODE_LIST\n" + ifield(1) + "\n" + bottom + "\n*SET_NODE_LIST\n" + ifield(2) + "\n" + top + "\n";
   d += "*BOUNDARY_SPC_SET\n" + ifield(1) + ifield(0) + ifield(1) + ifield(1) + ifield(1) + "\n";
-  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(2.0) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(speed) + "\n";
   d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
        field(10.0, 20) + field(1.0, 20) + "\n*END\n";
   const Model model = build(d);
@@ -606,15 +606,16 @@ TearResult tear(double floor, double budget) {
 }  // namespace
 
 // Torn particles set the step: those left with a one-sided neighbourhood have steep gradients
-// and a stiffness bound many times the intact lattice's (the sheet's step falls to 0.18 of the
-// first without help). Held at half the first step
-// (hold_particle_step, a budget of 5 % of the plate's mass), the torn plate's step never falls
-// below it; the energy balance holds within 1 % (the added mass's kinetic energy counted as
-// work), and the tear is the same: peak force within 2 %, broken bonds within 5 %. With a budget
-// a tenth of what that took, the budget stops the scaling, and no more than it is added.
-// Measured: 0.63 % of the mass added, the same peak and bonds, energy ratio 1.0065 in both runs.
+// and a stiffness bound many times the intact lattice's (the sheet pulled at 10 mm/ms: its step
+// falls to 0.20 of the first without help; at 2 mm/ms it stays above 0.78). Held at half the
+// first step (hold_particle_step, a budget of 5 % of the plate's mass), the torn plate's step
+// never falls below it; the energy balance holds within 1 % (the added mass's kinetic energy
+// counted as work), and the tear is the same: peak force within 2 %, broken bonds within 5 %.
+// With a budget a tenth of what that took, the budget stops the scaling, and no more than it is
+// added. Measured: 0.52 % of the mass added, the same peak (1,463 N) and bonds (383), energy
+// ratio 1.0091 without, 1.0015 held.
 TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
-  const TearResult free = tear(0.0, 0.0), held = tear(0.5, 0.05);
+  const TearResult free = tear(0.0, 0.0, 12, 10.0), held = tear(0.5, 0.05, 12, 10.0);
   std::printf("[ held step ] without: smallest step %.3g of the first, %zu bonds broken, peak %.1f N, energy ratio %.4f; held at 0.5: "
               "smallest %.3g, added mass %.3g %% of the plate's, %zu bonds broken, peak %.1f N, energy ratio %.4f\n",
               free.smallest_step / free.first_step, free.broken_bonds, free.peak_force, free.worst_energy_ratio,
@@ -630,10 +631,22 @@ TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
   EXPECT_NEAR(held.peak_force, free.peak_force, 0.02 * free.peak_force);
   EXPECT_NEAR(static_cast<double>(held.broken_bonds), static_cast<double>(free.broken_bonds), 0.05 * static_cast<double>(free.broken_bonds));
   const double small = 0.1 * held.added_mass / held.mass;
-  const TearResult capped = tear(0.5, small);
+  const TearResult capped = tear(0.5, small, 12, 10.0);
   EXPECT_TRUE(capped.budget_reached);
   EXPECT_LE(capped.added_mass, small * capped.mass * (1.0 + 1e-12));
   EXPECT_LT(capped.smallest_step, 0.5 * capped.first_step);
+}
+
+// The held components of a particle are not smoothed, in the smoothing nor in its transpose:
+// the sheet above pulled over its first 2 mm only (4 of its 16 columns), a corner torn off it
+// (over 100 bonds), keeps its energy balance within 1 % all the way (0.06 % measured). With the
+// constrained particles' forces spread by the scatter like the others', the internal forces did
+// work on velocities the pulled particles did not have, and the sheet gained 1.7 % of the work
+// before a bond broke.
+TEST(SpgRun, APartlyPulledEdgeKeepsTheEnergyBalance) {
+  const TearResult r = tear(0.0, 0.0, 4);
+  EXPECT_GT(r.broken_bonds, 100u);
+  EXPECT_NEAR(r.worst_energy_ratio, 1.0, 0.01);
 }
 
 // *CONTROL_TWOSCALE MSFAC and MSMAX read into the model; out-of-range values are named at their

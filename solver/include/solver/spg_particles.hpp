@@ -45,8 +45,10 @@
 // stress, carries no stress force) and is flagged failed in the output.
 //
 // Constraints, component by component: a particle's component held by an SPC, a prescribed
-// motion or a rigid body takes the velocity the constraint sets (the reaction is what that took,
-// from the scattered force), and its free components are smoothed as usual.
+// motion or a rigid body takes the velocity the constraint sets, unsmoothed, and the force on it
+// stays on it (its row of the smoothing and of the scatter is the identity for that component:
+// the pair stays each other's transpose, and the power of the forces is kept); the reaction is
+// what that force took. Its free components are smoothed as usual.
 //
 // Units: the model's. Ownership: owns the particle state; points into the Model's SPG sections
 // (the Model must outlive it).
