@@ -184,8 +184,7 @@ TEST(FastenerContact, ABlockBouncesOffTheShankWithMomentumAndEnergyKept) {
 // The block thrown at the head's bearing face (from 0.05 mm above it, beside the shank) at 1 mm/ms
 // while it slides along the face at 5 mm/ms, friction 0.2: with the sliding never stopping, the
 // friction impulse is 0.2 times the normal impulse (each the block's change of momentum; 0.2000
-// measured, held to 2 %: the regularisation caps the friction only where the sliding would stop
-// within a step).
+// measured, held to 2 %: the friction's spring is at mu N throughout a sliding that never stops).
 TEST(FastenerContact, SlidingOnTheHeadTheFrictionImpulseIsMuTimesTheNormalOne) {
   constexpr double mu = 0.2;
   const Impact r = throw_block(Vec3(1.2, -0.5, -0.95), Vec3(0.0, 5.0, -1.0), mu, 0.1);
@@ -318,8 +317,7 @@ struct Slip {
   double mean_force = 0.0;  // |y reaction| on the pulled plate, mean over the sliding, N
   double mean_clamp = 0.0;  // force under the nut, mean over the sliding, N
   double smallest_clamp = 1e300, largest_clamp = 0.0;  // and its extremes
-  double energy_ratio = 0.0;    // (kinetic + internal + contact) / external work at the end
-  double fastener_speed = 0.0;  // its y velocity at the end, mm/ms
+  double energy_ratio = 0.0;  // (kinetic + internal + contact) / external work at the end
 };
 
 // Two plates stacked beside the shank, between the head's face and the nut's, the fastener free:
@@ -362,7 +360,6 @@ Slip pull_preloaded_lap(double preload, double mu) {
   const GlobalState& g = domain.global();
   r.mean_force = force_sum / time_sum, r.mean_clamp = clamp_sum / time_sum;
   r.energy_ratio = (g.kinetic + g.internal + g.contact) / g.external_work;
-  r.fastener_speed = domain.velocities()[100].y();  // node 1001, the fastener's first
   return r;
 }
 

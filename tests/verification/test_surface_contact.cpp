@@ -153,8 +153,8 @@ TEST(SurfaceContact, ABlockDroppedOnParticlesBouncesWithMomentumAndEnergyKept) {
 
 // Sliding at 5 mm/ms along the lower block while it hits it at 1 mm/ms, friction 0.2: with the
 // sliding never stopping, the friction impulse is 0.2 times the normal impulse (each the upper
-// block's change of momentum; 0.1998 measured), held to 2 %: the regularisation caps the friction
-// only where the sliding would stop within a step.
+// block's change of momentum; 0.1999 measured), held to 2 %: the friction's spring is at mu N
+// throughout a sliding that never stops.
 TEST(SurfaceContact, SlidingTheFrictionImpulseIsMuTimesTheNormalOne) {
   constexpr double mu = 0.2;
   const Drop r = drop(Vec3(5.0, 0.0, -1.0), 0.01, mu, true, false, 0.06);

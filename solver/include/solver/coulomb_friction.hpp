@@ -5,7 +5,7 @@
 // sticks while its spring holds (at any sliding speed) and slips at mu N. A friction capped by
 // the sliding velocity instead (never more than k v dt, k the penalty stiffness) creeps, and in
 // steady sliding gives k v dt per node: for the two plates of a clamped lap sliding at 1 mm/ms,
-// a twelfth of mu N (tests/verification/test_fastener_contact.cpp).
+// under a tenth of mu N (tests/verification/test_fastener_contact.cpp).
 //
 // Units: the model's (force, velocity, time). Stateless: the caller keeps each contact's force.
 

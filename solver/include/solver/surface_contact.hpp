@@ -10,8 +10,8 @@
 // Penalty forces with a stiffness from the masses and the time step (LS-DYNA's soft constraint
 // form, stable for any pair of materials), Coulomb friction: against solid faces a tangential
 // spring per node that sticks until it carries mu N, then slips (coulomb_friction.hpp); against
-// shells regularised by the tangential stiffness (never more than k v dt). Candidate pairs come from a bucket grid, rebuilt when nodes have moved far enough to
-// matter.
+// shells regularised by the tangential stiffness (never more than k v dt). Candidate pairs come
+// from a bucket grid, rebuilt when nodes have moved far enough to matter.
 //
 // Units: the model's. Ownership: borrows the model, owns its search state.
 
