@@ -34,7 +34,7 @@ FastenerContact::FastenerContact(const FastenerContactDefinition& definition, st
     : definition_(definition), start_centre_(body.centre) {
   definition_.axis.normalize();
   force_.assign(definition_.nodes.size(), Vec3::Zero());
-  tangential_.assign(definition_.nodes.size(), Vec3::Zero());
+  friction_.assign(definition_.nodes.size(), Vec3::Zero());
   initial_depth_.assign(definition_.nodes.size(), 0.0);
   previous_force_ = force_;
   previous_x_.assign(definition_.nodes.size(), Vec3::Zero());
@@ -96,7 +96,7 @@ void FastenerContact::add_forces(double time, std::span<const Vec3> x, std::span
     const double depth = found - initial_depth_[k];
     if (depth <= 0.0) {
       initial_depth_[k] = std::max(0.0, std::min(initial_depth_[k], found));
-      force_[k].setZero(), tangential_[k].setZero();
+      force_[k].setZero(), friction_[k].setZero();
       continue;
     }
     const Vec3 normal = body.rotation * start_normal;
@@ -105,8 +105,8 @@ void FastenerContact::add_forces(double time, std::span<const Vec3> x, std::span
     Vec3 f = normal_force * normal;
     const Vec3 relative = v[node] - (body.velocity + w.cross(arm));
     const Vec3 tangential = relative - relative.dot(normal) * normal;
-    tangential_[k] = coulomb_friction(tangential_[k], normal, tangential, stiffness * dt, definition_.friction * normal_force);
-    force_[k] = f + tangential_[k];
+    friction_[k] = coulomb_friction(friction_[k], normal, tangential, stiffness * dt, definition_.friction * normal_force);
+    force_[k] = f + friction_[k];
   }
   // Summed in node order: the same loads for any number of threads.
   body_force_.setZero(), body_moment_.setZero();

@@ -16,7 +16,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -25,6 +24,7 @@
 #include "solver/fastener_contact.hpp"
 #include "solver/model_builder.hpp"
 #include "../support/deck_text.hpp"
+#include "../support/hex_block.hpp"
 
 using namespace solver;
 using test_support::build;
@@ -289,22 +289,9 @@ namespace {
 // A 1 x 1 x 0.25 mm plate of 4 x 4 x 1 elastic hexahedra from `corner` (section and material 1),
 // nodes numbered from `first_node` and elements from `first_element`, in part `part`.
 std::string plate(const Vec3& corner, int first_node, int first_element, int part) {
-  std::string d = "*NODE\n";
-  auto id = [&](int i, int j, int k) { return first_node + (k * 5 + j) * 5 + i; };
-  for (int k = 0; k <= 1; ++k)
-    for (int j = 0; j <= 4; ++j)
-      for (int i = 0; i <= 4; ++i) {
-        const Vec3 x = corner + Vec3(0.25 * i, 0.25 * j, 0.25 * k);
-        d += ifield(id(i, j, k), 8) + field(x.x(), 16) + field(x.y(), 16) + field(x.z(), 16) + "\n";
-      }
-  d += "*ELEMENT_SOLID\n";
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) {
-      d += ifield(first_element + j * 4 + i, 8) + ifield(part, 8);
-      for (int k = 0; k < 2; ++k) d += ifield(id(i, j, k), 8) + ifield(id(i + 1, j, k), 8) + ifield(id(i + 1, j + 1, k), 8) + ifield(id(i, j + 1, k), 8);
-      d += "\n";
-    }
-  return d + "*PART\nplate " + std::to_string(part) + "\n" + ifield(part) + ifield(1) + ifield(1) + "\n";
+  const test_support::Block block{4, 4, 1, 0.25, corner.x(), corner.y(), corner.z(), first_node, first_element};
+  return block.mesh([&](int, int, int) { return part; }) + "*PART\nplate " + std::to_string(part) + "\n" + ifield(part) + ifield(1) +
+         ifield(1) + "\n";
 }
 
 std::string node_list(int set, const std::vector<int>& ids) {

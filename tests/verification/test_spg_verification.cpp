@@ -72,24 +72,31 @@ Totals totals(const Domain& domain) {
   return t;
 }
 
-}  // namespace
-
-TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) {
+// A 6 x 6 x 6 mm block of particles (1 mm spacing, steel with a 200 MPa yield; SMSTEP `smstep`,
+// FS `fs`) flying free: a drift of 5 mm/ms along x, the spin `spin` (rad/ms) about its centre,
+// and random velocities of up to `noise` mm/ms per component (the seed fixes them).
+std::string free_flying_block(int smstep, double fs, const Vec3& spin, double noise, std::uint32_t seed) {
   const Block block{6, 6, 6, 1.0};
   std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
-  d += part(1, 1, 1) + spg_section(1, 1.5, 0, 15, 0.005) + steel(1, 200.0, 2000.0);
-  // Random velocities of up to 10 mm/ms per component, plus a drift and a spin about the centre.
-  test_support::FixedRandom random(2024u);
+  d += part(1, 1, 1) + spg_section(1, 1.5, 0, smstep, fs) + steel(1, 200.0, 2000.0);
+  test_support::FixedRandom random(seed);
   d += "*INITIAL_VELOCITY_NODE\n";
   for (int k = 0; k <= 6; ++k)
     for (int j = 0; j <= 6; ++j)
       for (int i = 0; i <= 6; ++i) {
-        const Vec3 x(i, j, k), spin = Vec3(0.0, 0.0, 2.0).cross(x - Vec3(3.0, 3.0, 3.0));
-        const Vec3 v = Vec3(5.0, 0.0, 0.0) + spin + 10.0 * Vec3(random.symmetric(), random.symmetric(), random.symmetric());
-        d += ifield(block.node(i, j, k)) + field(v.x()) + field(v.y()) + field(v.z()) + "\n";
+        const Vec3 x(i, j, k);
+        const Vec3 v = Vec3(5.0, 0.0, 0.0) + spin.cross(x - Vec3(3.0, 3.0, 3.0)) +
+                       noise * Vec3(random.symmetric(), random.symmetric(), random.symmetric());
+        d += ifield(block.node(i, j, k)) + efield(v.x()) + efield(v.y()) + efield(v.z()) + "\n";  // ten columns whatever the size
       }
-  d += "*END\n";
-  const Model model = build(d);
+  return d + "*END\n";
+}
+
+}  // namespace
+
+TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) {
+  // Random velocities of up to 10 mm/ms per component, plus a drift and a spin about the centre.
+  const Model model = build(free_flying_block(15, 0.005, Vec3(0.0, 0.0, 2.0), 10.0, 2024u));
   Domain domain(model);
   ASSERT_EQ(domain.particles().size(), 343u);
   ASSERT_FALSE(domain.step(domain.stable_time_step()).has_value());
@@ -107,14 +114,14 @@ TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) 
   // and after the scatter (SpgKernel), but the particles move with the smoothed velocities, so
   // the moment of the momentum changes by sum m v^ x (v - v^) dt. Between kernel updates that is
   // the exact conservation about the unsmoothed path (the next test); each update drops the
-  // moment of the particle-scale motion the smoothing took out: 2.8e-5 of sum |x| m |v| here
+  // moment of the particle-scale motion the smoothing took out: 3.0e-5 of sum |x| m |v| here
   // with random velocities, held to 1e-4 (the seed fixes the velocities, and the sums are the
   // same for any thread count, so the margin is only for other compilers).
   EXPECT_LT((end.angular - start.angular).norm(), 1e-4 * start.angular_scale);
-  // Energy: kinetic plus internal (plastic work included) within 1 % of the start (0.4 % measured).
+  // Energy: kinetic plus internal (plastic work included) within 1 % of the start (0.04 % measured).
   const double energy = domain.global().kinetic + domain.global().internal;
   EXPECT_NEAR(energy / initial_energy, 1.0, 0.01);
-  EXPECT_GT(domain.particles().broken_bonds(), 100u);  // 249 break
+  EXPECT_GT(domain.particles().broken_bonds(), 100u);  // 277 break
   EXPECT_GT(domain.particles().kernel_updates(), 100);
 }
 
@@ -137,20 +144,7 @@ TEST(SpgRun, AngularMomentumIsExactAlongTheUnsmoothedPathBetweenKernelUpdates) {
   // The first never updates its kernel: its motion stays below the deformation that would.
   for (const Case c : {Case{1000000, 600, 1e10, 2.0}, Case{15, 1500, 0.005, 10.0}}) {
     SCOPED_TRACE(c.smstep);
-    const Block block{6, 6, 6, 1.0};
-    std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; });
-    d += part(1, 1, 1) + spg_section(1, 1.5, 0, c.smstep, c.fs) + steel(1, 200.0, 2000.0);
-    test_support::FixedRandom random(7u);
-    d += "*INITIAL_VELOCITY_NODE\n";
-    for (int k = 0; k <= 6; ++k)
-      for (int j = 0; j <= 6; ++j)
-        for (int i = 0; i <= 6; ++i) {
-          const Vec3 x(i, j, k), spin = Vec3(0.5, -1.0, 2.0).cross(x - Vec3(3.0, 3.0, 3.0));
-          const Vec3 v = Vec3(5.0, 0.0, 0.0) + spin + c.noise * Vec3(random.symmetric(), random.symmetric(), random.symmetric());
-          d += ifield(block.node(i, j, k)) + efield(v.x()) + efield(v.y()) + efield(v.z()) + "\n";  // ten columns whatever the size
-        }
-    d += "*END\n";
-    const Model model = build(d);
+    const Model model = build(free_flying_block(c.smstep, c.fs, Vec3(0.5, -1.0, 2.0), c.noise, 7u));
     Domain domain(model);
     const SpgParticles& particles = domain.particles();
     const std::size_t n = particles.size();

@@ -73,7 +73,7 @@ class FastenerContact {
   std::vector<int> node_entry_;             // per node: its entry in by_part_ (-1: no deformable part)
   Vec3 start_centre_;                      // the body's centre at the start
   std::vector<Vec3> force_, previous_force_, previous_x_;  // per node
-  std::vector<Vec3> tangential_;                           // per node: the friction's force
+  std::vector<Vec3> friction_;                           // per node: the friction's force
   std::vector<double> initial_depth_;                      // per node: the depth it started at, less what it has come out since
   Vec3 body_force_ = Vec3::Zero(), body_moment_ = Vec3::Zero();
   Vec3 previous_body_force_ = Vec3::Zero(), previous_body_moment_ = Vec3::Zero();
