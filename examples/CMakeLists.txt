@@ -76,6 +76,22 @@ endforeach()
 set_tests_properties(example_single_joint_start PROPERTIES LABELS fast)
 set_tests_properties(example_single_joint_run PROPERTIES LABELS slow)
 
+# The single joint against its single-scale reference (examples/single_joint/make_single_scale.py:
+# both sheets hexahedra and MC-SPG, no shells): the first 0.01 ms of both on every push; the
+# whole 0.2 ms and the comparison, peak and failure displacement within 5 % (about 3 minutes, slow).
+foreach(kind start run)
+  set(end_time 0.01)
+  if(kind STREQUAL "run")
+    set(end_time "")
+  endif()
+  add_test(NAME example_single_joint_single_scale_${kind}
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/single_joint -DOUT=${CMAKE_CURRENT_BINARY_DIR}/single_joint_single_scale_${kind}
+                   -DEND_TIME=${end_time} -P ${CMAKE_CURRENT_SOURCE_DIR}/single_joint/run_single_scale.cmake)
+endforeach()
+set_tests_properties(example_single_joint_single_scale_start PROPERTIES LABELS fast)
+set_tests_properties(example_single_joint_single_scale_run PROPERTIES LABELS slow)
+
 # The crash tube (examples/crash_tube): its mesh is what make_tube.py writes, jointgen realises
 # all ten joints, and the joined deck starts (0.002 ms).
 add_test(NAME example_crash_tube_start

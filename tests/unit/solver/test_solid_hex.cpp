@@ -3,7 +3,7 @@
 // integration, the mean gradient reproducing linear fields, hourglass vectors orthogonal to them,
 // the patch test (a linear velocity field gives the exact stress and no hourglass force), the
 // Jaumann rate turning a stress with a rigid rotation, the hourglass modes under the viscous and
-// stiffness forms, energy conservation in free motion, and the time step of a cube.
+// stiffness forms, energy conservation in free motion, the time step of a cube, and a strip of layers in bending.
 
 #include <gtest/gtest.h>
 
@@ -264,4 +264,36 @@ TEST(SolidHex, TimeStepOfACubeIsItsSideOverTheWaveSpeed) {
   // With bulk viscosity at rest: l / (Q + sqrt(Q^2 + c^2)), Q = 0.06 c, 5.8 % shorter.
   const double c = law.dilatational_wave_speed;
   EXPECT_NEAR(hex_time_step(cube(3.0), 27.0, law, SolidSection{}, 0.0), 3.0 / (0.06 * c + std::sqrt(0.0036 * c * c + c * c)), 1e-15);
+}
+
+TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeam) {
+  // A strip L x W x t in n layers of one element each, bent to a curvature kappa (u_x = -kappa
+  // x z, u_z = kappa x^2 / 2; nu = 0, so no anticlastic strain): each layer's one point sees the
+  // strain at its centre height, -kappa z_c, and no shear, so the stack stores sum_layers
+  // E (kappa z_c)^2 V_layer / 2 = (1 - 1/n^2) of the beam's E I kappa^2 L / 2; with the viscous
+  // hourglass form the layers' own bending (an hourglass mode) stores nothing. Thin sheets in
+  // two or three layers of these elements (the joint database's coarse and medium rings) are
+  // therefore 25 % and 11 % softer in bending than a shell. Exact up to the second-order terms
+  // of the one step (1e-9 measured): 1e-6.
+  const double L = 2.0, W = 1.5, t = 1.0, kappa = 1e-4;
+  const MaterialLaw law = material_law(ElasticMaterial{rho, E, 0.0});
+  const double beam = 0.5 * E * (W * t * t * t / 12.0) * kappa * kappa * L;
+  for (int layers : {1, 2, 3, 4}) {
+    const double layer = t / layers, dt = 1e-6;
+    double energy = 0.0;
+    for (int k = 0; k < layers; ++k) {
+      HexNodes n;
+      n.x = cube(1.0);
+      for (std::size_t i = 0; i < 8; ++i) {
+        n.x[i] = Vec3(L * n.x[i].x(), W * n.x[i].y(), -0.5 * t + layer * (k + n.x[i].z()));
+        const Vec3 u(-kappa * n.x[i].x() * n.x[i].z(), 0.0, 0.5 * kappa * n.x[i].x() * n.x[i].x());
+        n.v[i] = u / dt;  // the whole bending in one step: the stress work is the stored energy
+      }
+      HexState state;
+      HexForces f;
+      hex_forces(n, dt, law, no_bulk_viscosity(HourglassForm::viscous), state, f);
+      energy += (f.internal_power - f.hourglass_power);  // the viscous part is the rate's, not stored
+    }
+    EXPECT_NEAR(energy / beam, 1.0 - 1.0 / (layers * layers), 1e-6) << layers << " layers";
+  }
 }
