@@ -290,6 +290,9 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
   pair_distance_.assign(n, std::numeric_limits<double>::infinity());
   pair_overlap_.assign(n, 0.0);
   pair_normal_.resize(n);
+  pair_normal_force_.assign(n, 0.0);
+  pair_stiffness_dt_.resize(n);
+  pair_segment_velocity_.resize(n);
   const auto n_pairs = static_cast<std::ptrdiff_t>(n);
   // Solid faces first: each pair's closest point, distance and how far the node lies behind the
   // face (kept for the forces below).
@@ -382,27 +385,26 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
     const double k = stiffness_factor * m_pair;  // soft constraint: stable for any masses
     const double normal_force = k * overlap;
     Vec3 f = normal_force * normal;
-    // Coulomb friction (FS, FD, DC: mu from the sliding speed). A node touches one solid face at
-    // a time, and its friction is a tangential spring kept from step to step (coulomb_friction.hpp),
-    // carried on as it slides from face to face. Against shells, where a node may be in reach of
-    // several segments, it is regularised instead: never more than k v dt, which creeps.
-    const Vec3 relative = v[node] - segment_velocity;
-    const Vec3 tangential = relative - relative.dot(normal) * normal;
-    const double slip = tangential.norm();
-    if (definition_.static_friction > 0.0 || definition_.dynamic_friction > 0.0) {
-      const double mu = definition_.dynamic_friction +
-                        (definition_.static_friction - definition_.dynamic_friction) * std::exp(-definition_.decay * slip);
-      if (is_face(static_cast<std::size_t>(s))) {
+    // Coulomb friction (FS, FD, DC: mu from the sliding speed), a tangential spring kept from
+    // step to step (coulomb_friction.hpp). A node touches one solid face at a time, and its
+    // spring is carried on as it slides from face to face. Against shells a node may be in reach
+    // of several segments at once: their friction is one spring per node, below.
+    if (is_face(static_cast<std::size_t>(s))) {
+      if (has_friction()) {
+        const Vec3 relative = v[node] - segment_velocity;
+        const Vec3 tangential = relative - relative.dot(normal) * normal;
         Vec3& spring = node_friction_[static_cast<std::size_t>(c)];
-        spring = coulomb_friction(spring, normal, tangential, k * dt, mu * normal_force);
+        spring = coulomb_friction(spring, normal, tangential, k * dt, friction_coefficient(tangential.norm()) * normal_force);
         f += spring;
-      } else if (slip > 0.0) {
-        f -= (std::min(mu * normal_force, k * slip * dt) / slip) * tangential;
       }
+    } else {
+      pair_normal_[k_pair] = normal, pair_normal_force_[k_pair] = normal_force;
+      pair_stiffness_dt_[k_pair] = k * dt, pair_segment_velocity_[k_pair] = segment_velocity;
     }
     pair_force_[k_pair] = f;
     pair_active_[k_pair] = 1;
   }
+  if (has_friction()) add_shell_friction(v);
   for (std::size_t i = 0; i < n; ++i) {
     if (!pair_active_[i]) continue;
     ++n_active_;
@@ -410,6 +412,45 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
     force[static_cast<std::size_t>(nodes_[static_cast<std::size_t>(candidates_[i].first)])] += f;
     for (std::size_t j = 0; j < 3; ++j) force[static_cast<std::size_t>(pair_corner_[i][j])] -= pair_weight_[i][j] * f;
   }
+}
+
+// One spring per node for all the shell segments it touches: it slides against their mean
+// motion (weighted by their normal forces), in the tangent plane of their mean normal (the
+// strongest pair's where the node is squeezed between segments facing each other), is capped at
+// mu times their total normal force, and is shared among them in proportion to their normal
+// forces, so that the friction is what one surface would give however the segments are cut.
+void SurfaceContact::add_shell_friction(const std::vector<Vec3>& v) {
+  shell_friction_.resize(nodes_.size(), Vec3::Zero());
+  const std::size_t n = candidates_.size();
+  for (std::size_t first = 0, last = 0; first < n; first = last) {
+    last = first + 1;
+    while (last < n && candidates_[last].first == candidates_[first].first) ++last;
+    const auto c = static_cast<std::size_t>(candidates_[first].first);
+    double normal_force = 0.0, stiffness_dt = 0.0, strongest = 0.0;
+    Vec3 normal = Vec3::Zero(), segment_velocity = Vec3::Zero(), strongest_normal = Vec3::Zero();
+    for (std::size_t i = first; i < last; ++i) {
+      const double f = pair_normal_force_[i];
+      if (!(f > 0.0)) continue;
+      normal_force += f, stiffness_dt += pair_stiffness_dt_[i];
+      normal += f * pair_normal_[i], segment_velocity += f * pair_segment_velocity_[i];
+      if (f > strongest) strongest = f, strongest_normal = pair_normal_[i];
+    }
+    if (!(normal_force > 0.0)) {
+      shell_friction_[c].setZero();  // out of contact with shells: its spring unloaded
+      continue;
+    }
+    normal = normal.norm() > 0.5 * normal_force ? Vec3(normal.normalized()) : strongest_normal;
+    const Vec3 relative = v[static_cast<std::size_t>(nodes_[c])] - segment_velocity / normal_force;
+    const Vec3 tangential = relative - relative.dot(normal) * normal;
+    Vec3& spring = shell_friction_[c];
+    spring = coulomb_friction(spring, normal, tangential, stiffness_dt, friction_coefficient(tangential.norm()) * normal_force);
+    for (std::size_t i = first; i < last; ++i)
+      if (pair_normal_force_[i] > 0.0) pair_force_[i] += (pair_normal_force_[i] / normal_force) * spring;
+  }
+}
+
+double SurfaceContact::friction_coefficient(double slip) const {
+  return definition_.dynamic_friction + (definition_.static_friction - definition_.dynamic_friction) * std::exp(-definition_.decay * slip);
 }
 
 }  // namespace solver

@@ -6,6 +6,7 @@
 //    penetration a small fraction of the element size; without the contact card it goes in;
 //  - the same onto a block of MC-SPG particles (the sheets' rings at a hole are particles);
 //  - sliding while it hits: the friction impulse is the coefficient times the normal impulse;
+//  - shells dragged over each other under a steady normal force slide at mu times it;
 //  - blocks placed into each other are not thrown apart;
 //  - a contact across the scales, and bad cards, named at their fields.
 
@@ -161,6 +162,65 @@ TEST(SurfaceContact, SlidingTheFrictionImpulseIsMuTimesTheNormalOne) {
   ASSERT_GT(r.upper_momentum_change.z(), 0.0) << "no normal impulse";
   EXPECT_NEAR(-r.upper_momentum_change.x() / r.upper_momentum_change.z(), mu, 0.02 * mu);
   EXPECT_LT(r.momentum_error, 1e-10);
+}
+
+// Shells (*CONTACT_AUTOMATIC_SINGLE_SURFACE, the crash tube's folds): a 4 x 4 mm plate held
+// 0.01 mm into the reach of a fixed 8 x 8 mm plate (their mid-surfaces 0.99 mm apart, 1 mm
+// shells), so that the contact presses them with a steady normal force N (the held plate's z
+// reaction), is dragged along it at 0.1 mm/ms, friction 0.2. Its x reaction is the friction:
+// mu N within 2 % over the steady sliding (0.2000 measured, N = 1,127 N), whatever segments each
+// node is over (the plates' nodes half an element apart). Friction capped by the sliding speed
+// (k v dt, the form before the spring) gave 0.0033 N per N here, about v dt / 0.01 mm.
+TEST(SurfaceContact, ShellsDraggedOverEachOtherSlideAtMuTimesTheNormalForce) {
+  constexpr double mu = 0.2;
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(0.1) + "\n*NODE\n";
+  std::string lower_set = "*SET_NODE_LIST\n" + ifield(1) + "\n", upper_set = "*SET_NODE_LIST\n" + ifield(2) + "\n";
+  std::string elements = "*ELEMENT_SHELL\n";
+  auto plate = [&](int part, int first, int n, const Vec3& corner, std::string& set) {
+    auto id = [&](int i, int j) { return first + j * (n + 1) + i; };
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const Vec3 x = corner + Vec3(2.0 * i, 2.0 * j, 0.0);  // 2 mm shells: the contact keeps its 1 mm
+        d += ifield(id(i, j), 8) + field(x.x(), 16) + field(x.y(), 16) + field(x.z(), 16) + "\n";
+        set += ifield(id(i, j)) + ((i + j * (n + 1)) % 8 == 7 ? "\n" : "");
+      }
+    set += "\n";
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        elements += ifield(first + j * n + i, 8) + ifield(part, 8) + ifield(id(i, j), 8) + ifield(id(i + 1, j), 8) +
+                    ifield(id(i + 1, j + 1), 8) + ifield(id(i, j + 1), 8) + "\n";
+  };
+  plate(1, 1, 4, Vec3::Zero(), lower_set);
+  plate(2, 101, 2, Vec3(1.0, 1.0, 0.99), upper_set);
+  d += elements + lower_set + upper_set + test_support::part(1, 1, 1) + test_support::part(2, 1, 1);
+  d += "*SECTION_SHELL\n" + ifield(1) + ifield(2) + field(1.0) + ifield(2) + "\n" + field(1.0) + field(1.0) + field(1.0) + field(1.0) + "\n";
+  d += "*MAT_ELASTIC\n" + ifield(1) + field(test_support::steel_density) + field(test_support::steel_modulus) +
+       field(test_support::steel_poisson) + "\n";
+  // The lower plate fixed; the upper one held in z (its reaction: N), in y and in its rotations,
+  // and dragged in x (its reaction: the friction).
+  d += "*BOUNDARY_SPC_SET\n" + ifield(1) + ifield(0) + ifield(1) + ifield(1) + ifield(1) + ifield(1) + ifield(1) + ifield(1) + "\n";
+  d += "*BOUNDARY_SPC_SET\n" + ifield(2) + ifield(0) + ifield(0) + ifield(1) + ifield(0) + ifield(1) + ifield(1) + ifield(1) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(1) + ifield(0) + ifield(1) + field(0.1) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(0.0) + "\n";
+  d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(1.0, 20) + "\n" + field(10.0, 20) + field(1.0, 20) + "\n";
+  d += "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n" + ifield(0) + ifield(0) + ifield(2) + "\n" + field(mu) + field(mu) + "\n" + field(1.0) +
+       field(1.0) + "\n*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  double friction = 0.0, normal = 0.0, time = 0.0;
+  while (domain.time() < 0.1) {
+    const double dt = domain.stable_time_step();
+    const auto failure = domain.step(dt);
+    ASSERT_FALSE(failure.has_value()) << failure->message;
+    if (domain.time() < 0.05) continue;  // the spring loads over mu 0.01 mm of sliding
+    for (const Reaction& reaction : domain.reactions()) {
+      if (reaction.kind != "prescribed" || reaction.set != 2) continue;
+      friction += std::abs(reaction.force.x()) * dt, normal += std::abs(reaction.force.z()) * dt;
+    }
+    time += dt;
+  }
+  ASSERT_GT(normal / time, 1.0) << "no normal force";
+  EXPECT_NEAR(friction / normal, mu, 0.02 * mu) << "N = " << normal / time << " N";
 }
 
 // Blocks that start 0.1 mm into each other (a mesh placed so) are not thrown apart: a node's force

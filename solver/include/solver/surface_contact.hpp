@@ -8,10 +8,10 @@
 // keeps a joint's two sheets from passing through each other in a meso domain.
 //
 // Penalty forces with a stiffness from the masses and the time step (LS-DYNA's soft constraint
-// form, stable for any pair of materials), Coulomb friction: against solid faces a tangential
-// spring per node that sticks until it carries mu N, then slips (coulomb_friction.hpp); against
-// shells regularised by the tangential stiffness (never more than k v dt). Candidate pairs come
-// from a bucket grid, rebuilt when nodes have moved far enough to matter.
+// form, stable for any pair of materials), Coulomb friction: a tangential spring per node that
+// sticks until it carries mu N, then slips (coulomb_friction.hpp), one for its solid face and one
+// for all the shell segments it touches (shared among them by their normal forces). Candidate
+// pairs come from a bucket grid, rebuilt when nodes have moved far enough to matter.
 //
 // Units: the model's. Ownership: borrows the model, owns its search state.
 
@@ -51,6 +51,11 @@ class SurfaceContact {
   void search(const std::vector<Vec3>& x);
   /// A solid's face (one-sided, reached behind it) rather than a shell (two-sided, offset).
   [[nodiscard]] bool is_face(std::size_t segment) const { return segment_depth_[segment] > 0.0; }
+  [[nodiscard]] bool has_friction() const { return definition_.static_friction > 0.0 || definition_.dynamic_friction > 0.0; }
+  /// mu at a sliding speed (FS, FD, DC).
+  [[nodiscard]] double friction_coefficient(double slip) const;
+  /// The shell pairs' friction (one spring per node), added to their pair forces.
+  void add_shell_friction(const std::vector<Vec3>& v);
 
   const Model& model_;
   ContactDefinition definition_;
@@ -78,8 +83,12 @@ class SurfaceContact {
   std::vector<std::uint8_t> pair_active_;
   std::vector<double> pair_distance_;  // a solid face's pair: the node's distance to the face
   std::vector<double> pair_overlap_;   // a solid face's pair: how far the node is in beyond its allowance
-  std::vector<Vec3> pair_normal_;      // a solid face's pair: the face's unit normal
+  std::vector<Vec3> pair_normal_;      // the pair's unit normal (a solid face's, or towards a shell's node)
   std::vector<Vec3> node_friction_;    // per contact node: the friction force of its face contact
+  // A shell pair's normal force (0: none), tangential stiffness times dt and segment velocity,
+  // and per contact node the friction force of its shell contacts.
+  std::vector<double> pair_normal_force_, pair_stiffness_dt_;
+  std::vector<Vec3> pair_segment_velocity_, shell_friction_;
   // Per contact node, against solid faces: in contact at the last call, and the overlap it had
   // when it came into contact (shrinking as it comes out); a buffer for the next call's flags.
   std::vector<std::uint8_t> face_in_contact_, face_touching_;
