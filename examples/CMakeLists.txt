@@ -61,36 +61,29 @@ add_test(NAME example_tension_coupon_compare
                  --two ${CMAKE_CURRENT_BINARY_DIR}/coupon_two -o ${CMAKE_CURRENT_BINARY_DIR}/coupon_force.png)
 set_tests_properties(example_tension_coupon_compare PROPERTIES LABELS slow)
 
-# The paper's single joint (examples/single_joint): the bolt made by jointgen and the first
-# 0.01 ms on every push; the whole 0.2 ms to pull-out, checked and drawn (about 2 minutes, slow).
-foreach(kind start run)
-  set(end_time 0.01)
-  if(kind STREQUAL "run")
-    set(end_time "")
-  endif()
-  add_test(NAME example_single_joint_${kind}
-           COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
-                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/single_joint -DOUT=${CMAKE_CURRENT_BINARY_DIR}/single_joint_${kind}
-                   -DEND_TIME=${end_time} -P ${CMAKE_CURRENT_SOURCE_DIR}/single_joint/run_single_joint.cmake)
-endforeach()
-set_tests_properties(example_single_joint_start PROPERTIES LABELS fast)
-set_tests_properties(example_single_joint_run PROPERTIES LABELS slow)
-
-# The single joint against its single-scale reference (examples/single_joint/make_single_scale.py:
-# both sheets hexahedra and MC-SPG, no shells): the first 0.01 ms of both on every push; the
-# whole 0.2 ms and the comparison, peak and failure displacement within 5 % (about 3 minutes, slow).
-foreach(kind start run)
-  set(end_time 0.01)
-  if(kind STREQUAL "run")
-    set(end_time "")
-  endif()
-  add_test(NAME example_single_joint_single_scale_${kind}
-           COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
-                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/single_joint -DOUT=${CMAKE_CURRENT_BINARY_DIR}/single_joint_single_scale_${kind}
-                   -DEND_TIME=${end_time} -P ${CMAKE_CURRENT_SOURCE_DIR}/single_joint/run_single_scale.cmake)
-endforeach()
-set_tests_properties(example_single_joint_single_scale_start PROPERTIES LABELS fast)
-set_tests_properties(example_single_joint_single_scale_run PROPERTIES LABELS slow)
+# The paper's single joint (examples/single_joint), a pair of tests per script of that folder:
+# NAME_start (fast) runs the first 0.01 ms on every push, NAME_run (slow) the whole 0.2 ms and
+# its checks. The outputs go to the build folder under NAME without "example_".
+function(add_single_joint_tests name script)
+  string(REPLACE "example_" "" folder ${name})
+  foreach(kind start run)
+    set(end_time 0.01)
+    if(kind STREQUAL "run")
+      set(end_time "")
+    endif()
+    add_test(NAME ${name}_${kind}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
+                     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/single_joint -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${folder}_${kind}
+                     -DEND_TIME=${end_time} -P ${CMAKE_CURRENT_SOURCE_DIR}/single_joint/${script})
+  endforeach()
+  set_tests_properties(${name}_start PROPERTIES LABELS fast)
+  set_tests_properties(${name}_run PROPERTIES LABELS slow)
+endfunction()
+# The bolt made by jointgen; the run to pull-out checked and drawn (about 2 minutes).
+add_single_joint_tests(example_single_joint run_single_joint.cmake)
+# Against its single-scale reference (make_single_scale.py: both sheets hexahedra and MC-SPG,
+# no shells): both models; the run compares peak and failure displacement, within 5 % (about 4 minutes).
+add_single_joint_tests(example_single_joint_single_scale run_single_scale.cmake)
 
 # The crash tube (examples/crash_tube): its mesh is what make_tube.py writes, jointgen realises
 # all ten joints, and the joined deck starts (0.002 ms).

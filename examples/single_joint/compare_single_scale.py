@@ -4,7 +4,7 @@ the joint force of jntforc.csv (fx, the lower sheet's load on the bolt and, by t
 the upper sheet) against the sheets' relative displacement (twice the edges' 10 mm/ms times t).
 
 Prints, for each run, the peak force, the displacement at the peak and the failure displacement
-(where the force falls below a tenth of its peak for good), and their differences; with
+(where the force first falls below a tenth of its peak after it), and their differences; with
 --tolerance T exits 1 when the peak or the failure displacement differ by more than T (the
 joint-fidelity issue asks 0.05). With -o writes single_scale.png, the two force curves.
 
@@ -24,12 +24,12 @@ def joint_curve(results):
 
 
 def measures(displacement, force):
-    """Peak force (kN), its displacement and the failure displacement (mm; None if it never fails)."""
+    """Peak force (kN), its displacement and the failure displacement (mm; None if it never fails):
+    the first row after the peak below a tenth of it, as the README's table reads it (a torn
+    fragment the bolt pushes along may carry more again later)."""
     peak = max(range(len(force)), key=lambda k: force[k])
-    above = [k for k in range(len(force)) if force[k] >= 0.1 * force[peak]]
-    last = above[-1]
-    failed = last + 1 < len(force)
-    return force[peak], displacement[peak], displacement[last + 1] if failed else None
+    below = next((k for k in range(peak, len(force)) if force[k] < 0.1 * force[peak]), None)
+    return force[peak], displacement[peak], None if below is None else displacement[below]
 
 
 def main():

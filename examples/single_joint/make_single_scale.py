@@ -8,9 +8,13 @@ Each sheet's hexahedra continue its hexahedron ring: an O-grid from the ring's o
 width), whose sides get the circle's nodes in equal steps (the circle's nodes nearest to 45,
 135, 225 and 315 degrees go to the corners), then a regular block from the square's far side to the
 sheet's driven edge. The through-thickness layers are the ring's, so the mesh is conforming.
-The new elements belong to the ring's part (the same material, section and contacts); the two
-driven edges get the shell deck's motion (x driven along its curve, y and z held at every node
-of the edge: the grip's clamp of the rotations).
+The new elements are a part of their own per sheet, with the ring's section and material and in
+every part set the ring is in (its contacts, the meso domain), and a stiffness hourglass
+(IHQ 4) whose QM gives the block's elements the beam's stiffness in their own bending: with the
+default viscous form a sheet in n layers of one-point hexahedra bends with only 1 - 1/n^2 of it
+(25 % soft in the coarse joint's two layers), where the shells it replaces bend as the beam. The
+two driven edges get the shell deck's motion (x driven along its curve, y and z held at every
+node of the edge: the grip's clamp of the rotations).
 
 Usage: make_single_scale.py SHELL_DECK JOINT_FILE > single_scale.k
   (JOINT_FILE: the joint_1.k that `jointgen add-bolt ... --at 45,15,0.5` wrote beside its deck)
@@ -72,8 +76,9 @@ def hexa(ids, coords):
     return [a, d, c, b, top[0], top[3], top[2], top[1]]
 
 
-def sheet_mesh(part, joint, first_node, first_element):
-    """Nodes and hexahedra of one sheet outside its ring, and the node ids of its driven edge."""
+def sheet_mesh(part, new_part, joint, first_node, first_element):
+    """Nodes and hexahedra (of part `new_part`) of one sheet outside its ring, the node ids of its
+    driven edge, and the block's element size (along the pull, across it, through the sheet)."""
     radius, nodes, layers = ring_outer_layers(joint, part)
     count = len(layers[0])
     # Radial steps from the circle's spacing at the circle to about twice it at the square's sides.
@@ -119,8 +124,35 @@ def sheet_mesh(part, joint, first_node, first_element):
                 elements.append([grid[level, "b", a, b] for a, b in q] + [grid[level + 1, "b", a, b] for a, b in q])
     new_nodes = {n: xyz for n, xyz in coords.items() if n >= first_node}
     edge = sorted(grid[level, "b", block_columns, j] for level in range(len(layers)) for j in range(per_side + 1))
-    cards = [f"{first_element + i:8d}{part:8d}" + "".join(f"{n:8d}" for n in hexa(e, coords)) for i, e in enumerate(elements)]
-    return new_nodes, cards, edge, radius
+    cards = [f"{first_element + i:8d}{new_part:8d}" + "".join(f"{n:8d}" for n in hexa(e, coords)) for i, e in enumerate(elements)]
+    shape = (abs(edge_x - far) / block_columns, 2 * HALF / per_side, abs(nodes[layers[1][0]][2] - nodes[layers[0][0]][2]))
+    return new_nodes, cards, edge, shape
+
+
+def bending_qm(shape, modulus, poisson):
+    """The stiffness hourglass coefficient (IHQ 4) at which a hexahedron of this shape stores the
+    beam's energy in its own bending along its first side: the Flanagan-Belytschko stiffness
+    QM (lambda + 2 mu) sum b.b / (8 V) set to the mode's E V / (192 a^2), a the half side
+    (test: SolidHex.LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeamOrAllOfItAtTheBendingQm)."""
+    lx, ly, lz = shape
+    volume, bb = lx * ly * lz, 0.5 * ((ly * lz) ** 2 + (lx * lz) ** 2 + (lx * ly) ** 2)
+    dilatational = modulus * (1 - poisson) / ((1 + poisson) * (1 - 2 * poisson))
+    return modulus * volume ** 2 / (6 * lx * lx * dilatational * bb)
+
+
+def add_to_part_sets(lines, new_parts):
+    """Each *SET_PART_LIST that holds a ring part gets its sheet's new part too."""
+    out, keyword, card = [], None, 0
+    for line in lines:
+        if line.startswith("*"):
+            keyword, card = line, 0
+        elif keyword == "*SET_PART_LIST":
+            card += 1
+            if card == 2:
+                ids = [int(line[k:k + 10]) for k in range(0, len(line), 10) if line[k:k + 10].strip()]
+                line += "".join(f"{new_parts[p]:10d}" for p in ids if p in new_parts)
+        out.append(line)
+    return out
 
 
 def main():
@@ -143,16 +175,26 @@ def main():
     taken = {int(d[0][:10]) for kw, d in joint if kw.startswith("*SET_NODE")}
     if taken & {1, 2}:
         sys.exit("make_single_scale.py: the joint file uses node set 1 or 2, which the driven edges take")
-    node_cards, element_cards, boundary = [], [], []
+    parts = {int(d[1][:10]): d for kw, d in joint if kw == "*PART"}
+    modulus, poisson = next((float(d[0][20:30]), float(d[0][30:40])) for kw, d in shell if kw.startswith("*MAT_"))
+    node_cards, element_cards, boundary, new_parts = [], [], [], {}
     # The edges are node sets 1 (lower sheet) and 2 (upper sheet), as in the shell deck.
     for set_id, (part, (edge_x, direction)) in enumerate(SHEETS.items(), start=1):
-        nodes, cards, edge, radius = sheet_mesh(part, joint, first_node, first_element)
+        new_part = max(parts) + set_id
+        nodes, cards, edge, shape = sheet_mesh(part, new_part, joint, first_node, first_element)
         node_cards += [f"{n:8d}{x:16.9g}{y:16.9g}{z:16.9g}" for n, (x, y, z) in sorted(nodes.items())]
         element_cards += cards
         first_node, first_element = max(nodes) + 1, first_element + len(cards)
         out += ["*SET_NODE_LIST", f"{set_id:10d}"] + ["".join(f"{n:10d}" for n in edge[i:i + 8]) for i in range(0, len(edge), 8)]
         boundary += ["*BOUNDARY_SPC_SET", f"{set_id:10d}{0:10d}{0:10d}{1:10d}{1:10d}{0:10d}{0:10d}{0:10d}",
                      "*BOUNDARY_PRESCRIBED_MOTION_SET", f"{set_id:10d}{1:10d}{0:10d}{1:10d}{direction * 10.0:10.4g}"]
+        # The sheet beyond the ring: the ring's section and material, in the sets the ring is in
+        # (contacts, meso domain), and an hourglass stiffness that bends it as the shells did.
+        section, material = parts[part][1][10:20], parts[part][1][20:30]
+        out += ["*HOURGLASS", f"{new_part:10d}{4:10d}{bending_qm(shape, modulus, poisson):10.5f}",
+                "*PART", f"sheet of part {part} beyond the ring (make_single_scale.py)", f"{new_part:10d}{section}{material}{0:10d}{new_part:10d}"]
+        new_parts[part] = new_part
+    out = add_to_part_sets(out, new_parts)
     out += ["*NODE"] + node_cards + ["*ELEMENT_SOLID"] + element_cards + boundary + ["*END"]
     print("\n".join(out))
 

@@ -266,7 +266,7 @@ TEST(SolidHex, TimeStepOfACubeIsItsSideOverTheWaveSpeed) {
   EXPECT_NEAR(hex_time_step(cube(3.0), 27.0, law, SolidSection{}, 0.0), 3.0 / (0.06 * c + std::sqrt(0.0036 * c * c + c * c)), 1e-15);
 }
 
-TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeam) {
+TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeamOrAllOfItAtTheBendingQm) {
   // A strip L x W x t in n layers of one element each, bent to a curvature kappa (u_x = -kappa
   // x z, u_z = kappa x^2 / 2; nu = 0, so no anticlastic strain): each layer's one point sees the
   // strain at its centre height, -kappa z_c, and no shear, so the stack stores sum_layers
@@ -280,7 +280,7 @@ TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeam) {
   const double beam = 0.5 * E * (W * t * t * t / 12.0) * kappa * kappa * L;
   for (int layers : {1, 2, 3, 4}) {
     const double layer = t / layers, dt = 1e-6;
-    double energy = 0.0;
+    double energy = 0.0, corrected = 0.0;
     for (int k = 0; k < layers; ++k) {
       HexNodes n;
       n.x = cube(1.0);
@@ -293,7 +293,19 @@ TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeam) {
       HexForces f;
       hex_forces(n, dt, law, no_bulk_viscosity(HourglassForm::viscous), state, f);
       energy += (f.internal_power - f.hourglass_power);  // the viscous part is the rate's, not stored
+      // The stiffness form at the QM that gives the layer's own bending its beam stiffness,
+      // QM = E V^2 / (6 L^2 (lambda + 2 mu) sum b.b) (L the length along the bending; the
+      // single-scale reference's hexahedra use it, examples/single_joint/make_single_scale.py):
+      // its mode xi zeta stores E V (kappa t_layer)^2 / 24, the missing 1/n^2, and the stack the beam's.
+      double bb = 0.0;
+      for (const Vec3& b : hex_volume_gradient(n.x)) bb += b.squaredNorm();
+      const double volume = L * W * layer;
+      const double qm = E * volume * volume / (6.0 * L * L * (law.lambda + 2.0 * law.shear_modulus) * bb);
+      HexState stiff;
+      hex_forces(n, dt, law, SolidSection{Hourglass{HourglassForm::stiffness, qm}, 0.0, 0.0}, stiff, f);
+      corrected += f.internal_power;
     }
     EXPECT_NEAR(energy / beam, 1.0 - 1.0 / (layers * layers), 1e-6) << layers << " layers";
+    EXPECT_NEAR(corrected / beam, 1.0, 1e-6) << layers << " layers, stiffness form";
   }
 }
