@@ -421,6 +421,7 @@ void SurfaceContact::add_forces(double time, const std::vector<Vec3>& x, const s
 // forces, so that the friction is what one surface would give however the segments are cut.
 void SurfaceContact::add_shell_friction(const std::vector<Vec3>& v) {
   shell_friction_.resize(nodes_.size(), Vec3::Zero());
+  shell_touching_.assign(nodes_.size(), 0);
   const std::size_t n = candidates_.size();
   for (std::size_t first = 0, last = 0; first < n; first = last) {
     last = first + 1;
@@ -435,10 +436,8 @@ void SurfaceContact::add_shell_friction(const std::vector<Vec3>& v) {
       normal += f * pair_normal_[i], segment_velocity += f * pair_segment_velocity_[i];
       if (f > strongest) strongest = f, strongest_normal = pair_normal_[i];
     }
-    if (!(normal_force > 0.0)) {
-      shell_friction_[c].setZero();  // out of contact with shells: its spring unloaded
-      continue;
-    }
+    if (!(normal_force > 0.0)) continue;
+    shell_touching_[c] = 1;
     normal = normal.norm() > 0.5 * normal_force ? Vec3(normal.normalized()) : strongest_normal;
     const Vec3 relative = v[static_cast<std::size_t>(nodes_[c])] - segment_velocity / normal_force;
     const Vec3 tangential = relative - relative.dot(normal) * normal;
@@ -447,6 +446,8 @@ void SurfaceContact::add_shell_friction(const std::vector<Vec3>& v) {
     for (std::size_t i = first; i < last; ++i)
       if (pair_normal_force_[i] > 0.0) pair_force_[i] += (pair_normal_force_[i] / normal_force) * spring;
   }
+  for (std::size_t c = 0; c < nodes_.size(); ++c)
+    if (!shell_touching_[c]) shell_friction_[c].setZero();  // out of contact with shells: its spring unloaded
 }
 
 double SurfaceContact::friction_coefficient(double slip) const {

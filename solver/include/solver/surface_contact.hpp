@@ -85,10 +85,12 @@ class SurfaceContact {
   std::vector<double> pair_overlap_;   // a solid face's pair: how far the node is in beyond its allowance
   std::vector<Vec3> pair_normal_;      // the pair's unit normal (a solid face's, or towards a shell's node)
   std::vector<Vec3> node_friction_;    // per contact node: the friction force of its face contact
-  // A shell pair's normal force (0: none), tangential stiffness times dt and segment velocity,
-  // and per contact node the friction force of its shell contacts.
+  // A shell pair's normal force (0: none), tangential stiffness times dt and segment velocity;
+  // per contact node the friction force of its shell contacts, and whether it touched a shell
+  // at this call (a buffer).
   std::vector<double> pair_normal_force_, pair_stiffness_dt_;
   std::vector<Vec3> pair_segment_velocity_, shell_friction_;
+  std::vector<std::uint8_t> shell_touching_;
   // Per contact node, against solid faces: in contact at the last call, and the overlap it had
   // when it came into contact (shrinking as it comes out); a buffer for the next call's flags.
   std::vector<std::uint8_t> face_in_contact_, face_touching_;
