@@ -103,9 +103,9 @@ set_tests_properties(example_crash_tube_study PROPERTIES LABELS slow TIMEOUT 360
 
 # The coupon tests connection engineers run (examples/joint_coupons): lap shear, cross tension
 # and coach peel decks current, each family's joint made on each, one joint per coupon started;
-# the eight that run to failure within the hour (all but the screw's and the weld's peel, the
-# longest runs: README) checked for their textbook failure modes, the 3 mm weld's lap shear
-# (interfacial) among them (slow: about an hour on two cores).
+# the nine that run to failure within about 80 minutes on two cores (all but the weld's peel,
+# the longest run: README) checked for their textbook failure modes, the 3 mm weld's lap shear
+# (interfacial) among them (slow).
 add_test(NAME example_joint_coupons_start
          COMMAND ${CMAKE_COMMAND} -DPYTHON=${DEBIAN_PYTHON3} -DJOINTGEN=$<TARGET_FILE:jointgen> -DTWOSCALE=$<TARGET_FILE:twoscale>
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/joint_coupons -DOUT=${CMAKE_CURRENT_BINARY_DIR}/joint_coupons_start
@@ -115,5 +115,5 @@ add_test(NAME example_joint_coupons_run
          COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/joint_coupons/run_coupons.py --jointgen $<TARGET_FILE:jointgen>
                  --twoscale $<TARGET_FILE:twoscale> --jobs 2 --check -o ${CMAKE_CURRENT_BINARY_DIR}/joint_coupons
                  --only bolt_lap_shear screw_lap_shear weld_lap_shear weld-3_lap_shear bolt_cross_tension screw_cross_tension
-                        weld_cross_tension bolt_coach_peel)
-set_tests_properties(example_joint_coupons_run PROPERTIES LABELS slow TIMEOUT 5400)
+                        weld_cross_tension bolt_coach_peel screw_coach_peel)
+set_tests_properties(example_joint_coupons_run PROPERTIES LABELS slow TIMEOUT 7200)

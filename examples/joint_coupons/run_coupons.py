@@ -284,7 +284,8 @@ def main():
             continue
         cases.append(analyse(family, coupon, folder[family, coupon], results[family, coupon]))
         c = cases[-1]
-        print(f"{family} {coupon}: peak {c['peak']:.0f} N at {c['at_peak']:.2f} mm, failed at {c['failure']:.2f} mm, "
+        failed = "not failed" if math.isnan(c["failure"]) else f"failed at {c['failure']:.2f} mm"
+        print(f"{family} {coupon}: peak {c['peak']:.0f} N at {c['at_peak']:.2f} mm, {failed}, "
               f"{c['mode']} ({c['torn']}), bonds lost {c['by_role']}, energy within {c['energy']:.2g}", flush=True)
     for coupon in COUPONS:
         mine = [c for c in cases if c["coupon"] == coupon]
