@@ -6,8 +6,8 @@ hexahedra instead of shells, so that no coupling is left and the model is one me
 Each sheet's hexahedra continue its hexahedron ring: an O-grid from the ring's outer circle
 (radius R around the bolt) out to the square of half-width 15 mm around the bolt (the sheet's
 width), whose sides get the circle's nodes in equal steps (the circle's nodes nearest to 45,
-135, 225 and 315 degrees go to the corners), then a regular block from the square's far side to the
-sheet's driven edge. The through-thickness layers are the ring's, so the mesh is conforming.
+135, 225 and 315 degrees go to the corners), then a regular block from the square's far side to
+the sheet's driven edge. The through-thickness layers are the ring's, so the mesh is conforming.
 The new elements are a part of their own per sheet, with the ring's section and material and in
 every part set the ring is in (its contacts, the meso domain), and a stiffness hourglass
 (IHQ 4) whose QM gives the block's elements the beam's stiffness in their own bending: with the

@@ -3,7 +3,8 @@
 // integration, the mean gradient reproducing linear fields, hourglass vectors orthogonal to them,
 // the patch test (a linear velocity field gives the exact stress and no hourglass force), the
 // Jaumann rate turning a stress with a rigid rotation, the hourglass modes under the viscous and
-// stiffness forms, energy conservation in free motion, the time step of a cube, and a strip of layers in bending.
+// stiffness forms, energy conservation in free motion, the time step of a cube, and a strip of
+// layers in bending.
 
 #include <gtest/gtest.h>
 
@@ -296,7 +297,8 @@ TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeamOrAllOfI
       // The stiffness form at the QM that gives the layer's own bending its beam stiffness,
       // QM = E V^2 / (6 L^2 (lambda + 2 mu) sum b.b) (L the length along the bending; the
       // single-scale reference's hexahedra use it, examples/single_joint/make_single_scale.py):
-      // its mode xi zeta stores E V (kappa t_layer)^2 / 24, the missing 1/n^2, and the stack the beam's.
+      // its mode xi zeta stores E V (kappa t_layer)^2 / 24, the missing 1/n^2, and the stack the
+      // beam's.
       double bb = 0.0;
       for (const Vec3& b : hex_volume_gradient(n.x)) bb += b.squaredNorm();
       const double volume = L * W * layer;
