@@ -68,8 +68,10 @@ def main():
     if args.tolerance is not None:
         if abs(peak_difference) > args.tolerance:
             sys.exit(f"compare_single_scale.py: peak forces differ by {peak_difference:+.1%} (tolerance {args.tolerance:.0%})")
-        if failure_difference is None or abs(failure_difference) > args.tolerance:
-            sys.exit(f"compare_single_scale.py: failure displacements differ by {failure_difference} (tolerance {args.tolerance:.0%})")
+        if failure_difference is None:
+            sys.exit("compare_single_scale.py: a run did not fail (its force never fell below a tenth of its peak)")
+        if abs(failure_difference) > args.tolerance:
+            sys.exit(f"compare_single_scale.py: failure displacements differ by {failure_difference:+.1%} (tolerance {args.tolerance:.0%})")
 
 
 if __name__ == "__main__":

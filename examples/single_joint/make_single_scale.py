@@ -39,7 +39,8 @@ def blocks(text):
 
 
 def ring_outer_layers(joint, part):
-    """The part's nodes on its outer circle, per z level (sorted), each by angle from 0 degrees."""
+    """The joint's nodes, and the part's nodes on its outer circle per z level (sorted), each by
+    angle from 0 degrees."""
     nodes = {int(l[:8]): tuple(float(l[k:k + 16]) for k in (8, 24, 40)) for kw, d in joint if kw == "*NODE" for l in d}
     used = {int(l[k:k + 8]) for kw, d in joint if kw == "*ELEMENT_SOLID" for l in d if int(l[8:16]) == part
             for k in range(16, 80, 8)}
@@ -51,7 +52,7 @@ def ring_outer_layers(joint, part):
             layers.setdefault(round(nodes[n][2], 6), []).append(n)
     # From angle 0 (a node of the circle sits there; the shift keeps it first despite round-off).
     angle = lambda n: (math.atan2(nodes[n][1] - BOLT[1], nodes[n][0] - BOLT[0]) + 1e-6) % (2 * math.pi)
-    return outer, nodes, [sorted(layers[z], key=angle) for z in sorted(layers)]
+    return nodes, [sorted(layers[z], key=angle) for z in sorted(layers)]
 
 
 def square_point(k, count):
@@ -79,7 +80,7 @@ def hexa(ids, coords):
 def sheet_mesh(part, new_part, joint, first_node, first_element):
     """Nodes and hexahedra (of part `new_part`) of one sheet outside its ring, the node ids of its
     driven edge, and the block's element size (along the pull, across it, through the sheet)."""
-    radius, nodes, layers = ring_outer_layers(joint, part)
+    nodes, layers = ring_outer_layers(joint, part)
     count = len(layers[0])
     # Radial steps from the circle's spacing at the circle to about twice it at the square's sides.
     radial_layers = round(0.1 * count)
@@ -90,26 +91,26 @@ def sheet_mesh(part, new_part, joint, first_node, first_element):
     per_side = count // 4
     far = BOLT[0] + direction * HALF  # the square's side towards the driven edge
     block_columns = max(1, round(abs(edge_x - far) / (2 * HALF / per_side)))
+    square = [square_point(k, count) for k in range(count)]
+    # The block's column 0 is the square's far side (y rising for -x, falling for +x, as the
+    # circle's parameter runs there), so its nodes are the O-grid's outer ones.
+    far_side = sorted((k for k in range(count) if abs(square[k][0] - far) < 1e-9), key=lambda k: square[k][1])
     for level, ring in enumerate(layers):
         z = nodes[ring[0]][2]
         for k, n in enumerate(ring):
             grid[level, "o", k, 0] = n
             coords[n] = nodes[n]
-            sx, sy = square_point(k, count)
+            sx, sy = square[k]
             for r in range(1, radial_layers + 1):
                 f = r / radial_layers
                 coords[next_id] = (nodes[n][0] + f * (sx - nodes[n][0]), nodes[n][1] + f * (sy - nodes[n][1]), z)
                 grid[level, "o", k, r] = next_id
                 next_id += 1
-        # The block: its column 0 is the square's far side (y rising for -x, falling for +x, as
-        # the circle's parameter runs there), so its nodes are the O-grid's outer ones.
-        far_side = [k for k in range(count) if abs(square_point(k, count)[0] - far) < 1e-9]
-        far_side.sort(key=lambda k: square_point(k, count)[1])
         for j, k in enumerate(far_side):
             grid[level, "b", 0, j] = grid[level, "o", k, radial_layers]
             for c in range(1, block_columns + 1):
                 x = far + (edge_x - far) * c / block_columns
-                coords[next_id] = (x, square_point(k, count)[1], z)
+                coords[next_id] = (x, square[k][1], z)
                 grid[level, "b", c, j] = next_id
                 next_id += 1
     elements = []

@@ -301,7 +301,7 @@ TEST(SolidHex, LayeredStripBendsWithOneLessOneOverLayersSquaredOfTheBeamOrAllOfI
       // beam's.
       double bb = 0.0;
       for (const Vec3& b : hex_volume_gradient(n.x)) bb += b.squaredNorm();
-      const double volume = L * W * layer;
+      const double volume = hex_volume(n.x);
       const double qm = E * volume * volume / (6.0 * L * L * (law.lambda + 2.0 * law.shear_modulus) * bb);
       HexState stiff;
       hex_forces(n, dt, law, SolidSection{Hourglass{HourglassForm::stiffness, qm}, 0.0, 0.0}, stiff, f);
