@@ -26,6 +26,7 @@ add_library(solver
   src/simulation.cpp
   src/solid_hex.cpp
   src/spg_kernel.cpp
+  src/spg_mode_control.cpp
   src/spg_particles.cpp
 )
 target_include_directories(solver PUBLIC include)

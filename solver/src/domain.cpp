@@ -552,6 +552,7 @@ void Domain::compute_forces(double dt_previous, std::optional<NumericalFailure>&
     return;
   }
   global_.internal += update.internal_energy;
+  global_.hourglass += update.mode_energy;
 }
 
 void Domain::apply_constraints(double t_half, double t_next, double dt_average, double dt) {

@@ -160,8 +160,7 @@ void SpgKernel::internal_forces(std::span<const Mat3> weighted_stress, std::span
 void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double> bound) const {
   const auto n = static_cast<std::ptrdiff_t>(size());
   stiffness_row_.resize(size());
-  // b_J = sum_I V_I |G_IJ| sum_K |G_IK| >= sum_K |K_JK|, then through the smoothing:
-  // row J of |S^T K S| <= sum_I |S_IJ| b_I r_max(I).
+  // b_J = sum_I V_I |G_IJ| sum_K |G_IK| >= sum_K |K_JK|, then through the smoothing.
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto j = static_cast<std::size_t>(p);
@@ -170,14 +169,22 @@ void SpgKernel::stiffness_bound(std::span<const double> volume, std::span<double
       const auto i = static_cast<std::size_t>(column_row_[c]);
       sum += volume[i] * gradient_sum_[i] * norm_column_[c];
     }
-    stiffness_row_[j] = sum * smoothing_gain_[j];
+    stiffness_row_[j] = sum;
   }
+  smoothed_bound(stiffness_row_, bound);
+}
+
+void SpgKernel::smoothed_bound(std::span<const double> rows, std::span<double> bound) const {
+  const auto n = static_cast<std::ptrdiff_t>(size());
+  // Row J of |S^T K S| <= sum_I |S_IJ| rows_I r_max(I).
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(n))
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto j = static_cast<std::size_t>(p);
     double sum = 0.0;
-    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c)
-      sum += std::abs(s_column_[c]) * stiffness_row_[static_cast<std::size_t>(column_row_[c])];
+    for (std::size_t c = column_offset_[j]; c < column_offset_[j + 1]; ++c) {
+      const auto i = static_cast<std::size_t>(column_row_[c]);
+      sum += std::abs(s_column_[c]) * (rows[i] * smoothing_gain_[i]);
+    }
     bound[j] = sum;
   }
 }

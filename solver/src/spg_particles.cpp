@@ -78,7 +78,7 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
   // Volume and spacing from the part's elements: an eighth of each element's volume, the
   // longest edge of the elements at the particle.
   volume_.assign(n, 0.0);
-  std::vector<double> spacing(n, 0.0);
+  std::vector<double> spacing(n, 0.0), elements_at(n, 0.0);
   static constexpr int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   for (std::size_t e = 0; e < model.n_solids(); ++e) {
     if (model.parts[static_cast<std::size_t>(model.solid_part[e])].spg_section < 0) continue;
@@ -91,6 +91,7 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
       const auto p = static_cast<std::size_t>(particle_of_node_[static_cast<std::size_t>(node)]);
       volume_[p] += share;  // from every SPG element at the node, whichever part it is in
       spacing[p] = std::max(spacing[p], longest);
+      elements_at[p] += 1.0;
     }
   }
   initial_.resize(n), support_.resize(n), mass_.resize(n), own_mass_.resize(n), density_.resize(n);
@@ -145,6 +146,17 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
     if (at == member_body_.end()) member_body_.push_back(b), members_.emplace_back(), at = member_body_.end() - 1;
     members_[static_cast<std::size_t>(at - member_body_.begin())].push_back(static_cast<int>(p));
   }
+  // The mode control's scale: QM (lambda + 2 mu) h, h the cube root of the mean volume of the
+  // particle's elements (its spacing, on a surface as inside).
+  mode_scale_.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Part& part = model.parts[static_cast<std::size_t>(part_[p])];
+    const double qm = model.solid_sections[static_cast<std::size_t>(part.solid_section)].hourglass.qm;
+    const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[p])];
+    const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;
+    mode_scale_[p] = qm * modulus * std::cbrt(8.0 * volume_[p] / elements_at[p]);
+  }
+  total_at_update_.assign(n, Mat3::Identity()), total_ = total_at_update_, mode_force_.assign(n, Vec3::Zero());
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
   initial_bonds_.resize(n);
@@ -180,6 +192,12 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
 
 void SpgParticles::build_kernel(std::span<const Vec3> x) {
   const std::size_t n = size();
+  // The total deformation gradient carried through the update: the old kernel's increment to x.
+  if (kernel_.size() == n) {
+    for (std::size_t p = 0; p < n; ++p) scratch_u_[p] = x[p] - reference_[p];
+    kernel_.deformation_gradient(scratch_u_, f_);
+    for (std::size_t p = 0; p < n; ++p) total_at_update_[p] = f_[p] * total_at_update_[p];
+  }
   // The Lagrangian kernel: the neighbours of the start, weights phi(d / a_J) V_J of their
   // initial distance d; zero for a broken pair, which drops it.
   const NeighbourLists& candidates = bonds_;
@@ -196,6 +214,11 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
     scale[i] = sum / static_cast<double>(std::max<std::size_t>(candidates.count(i), 1));
   }
   kernel_.build(x, candidates, weight, scale, shared_);
+  std::vector<unsigned char> regular(n);
+  for (std::size_t p = 0; p < n; ++p) regular[p] = kernel_.regular(p) ? 1 : 0;
+  mode_control_.rebuild(kernel_.neighbours(), regular, mode_scale_);
+  mode_bound_.resize(n);
+  kernel_.smoothed_bound(mode_control_.row_bounds(), mode_bound_);
   // The stiffness bound is linear in the volumes and otherwise a property of the kernel: taken
   // here, and scaled by the largest volume growth since (stable_time_step()).
   bound_.resize(n);
@@ -334,7 +357,12 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   largest_plastic_strain_ = sums.strain;
   kernel_due_ = steps_since_update_ >= update_interval_ || inverted.deformation > largest_deformation_between_updates;
   for (std::size_t p = 0; p < n; ++p) weighted_stress_[p] = volume_[p] * symmetric_tensor(state_[p].stress) * f_inverse_[p].transpose();
+  // The mode control's central forces, and its pseudo-stress through the same DNI operator.
+  for (std::size_t p = 0; p < n; ++p) total_[p] = f_[p] * total_at_update_[p], mode_force_[p].setZero();
+  result.mode_energy = mode_control_.add_forces(scratch_x_, initial_, total_, total_at_update_, mode_force_, weighted_stress_);
+  result.internal_energy += result.mode_energy;
   kernel_.internal_forces(weighted_stress_, scratch_force_);
+  for (std::size_t p = 0; p < n; ++p) scratch_force_[p] += mode_force_[p];
   for (std::size_t p = 0; p < n; ++p) node_force[static_cast<std::size_t>(node_[p])] += scratch_force_[p];
   return result;
 }
@@ -412,7 +440,7 @@ double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, in
 double SpgParticles::stiffness(std::size_t i) const {
   const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
   const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
-  return modulus * std::max(volume_growth_, 1.0) * bound_[i];
+  return modulus * std::max(volume_growth_, 1.0) * bound_[i] + mode_bound_[i];
 }
 
 bool SpgParticles::hold_step(double target, double budget, std::span<const double> step_elsewhere, std::span<double> node_mass,

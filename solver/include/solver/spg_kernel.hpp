@@ -82,6 +82,10 @@ class SpgKernel {
   /// highest frequency a particle can take part in. RK functions are not positive: through a
   /// one-sided neighbourhood the smoothing raises the stiffness rather than lowering it.
   void stiffness_bound(std::span<const double> volume, std::span<double> bound) const;
+  /// The same bound through the smoothing for any other stiffness K' whose rows are bounded by
+  /// `rows` (force per length, per particle): row J of S^T K' S is at most
+  /// sum_I |S_IJ| rows_I r_I. Precondition: spans of size().
+  void smoothed_bound(std::span<const double> rows, std::span<double> bound) const;
 
  private:
   [[nodiscard]] Mat3 row_gradient(std::span<const Vec3> field, std::size_t i) const;

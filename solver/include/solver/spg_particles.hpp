@@ -41,6 +41,12 @@
 // two parts bond only when those two parts share nodes themselves: a weld's nugget joins both
 // sheets' heat-affected rings into one body, yet the sheets' rings, which meet only at the faying
 // surface, do not bond across it.
+// Low-energy modes (the odd-even patterns nodal integration does not see) are held by springs
+// along the bonds that load only the motion the particles' deformation gradients do not
+// describe (spg_mode_control.hpp), of the part's *HOURGLASS QM (0.1 by default; QM = 0 turns
+// them off); the deformation gradient they compare with is the total one since the start, the
+// incremental ones of the kernel updates composed, and their energy is a potential whose exact
+// gradient they are.
 // A particle left without a regular moment matrix moves as a free mass point (it keeps its
 // stress, carries no stress force) and is flagged failed in the output.
 //
@@ -61,6 +67,7 @@
 
 #include "solver/model.hpp"
 #include "solver/spg_kernel.hpp"
+#include "solver/spg_mode_control.hpp"
 
 namespace solver {
 
@@ -77,7 +84,8 @@ class SpgParticles {
   [[nodiscard]] int particle_of(std::size_t node) const { return particle_of_node_[node]; }
 
   struct Update {
-    double internal_energy = 0.0;  ///< work of the stresses over the step
+    double internal_energy = 0.0;  ///< work of the stresses and of the mode control over the step
+    double mode_energy = 0.0;      ///< the mode control's share of it (hourglass energy)
     int failed = -1;               ///< the first particle that inverted or lost finite values
     std::string reason;
   };
@@ -169,6 +177,13 @@ class SpgParticles {
   // V / V_bound since (the bound is linear in the volumes).
   std::vector<double> bound_, bound_volume_;
   double volume_growth_ = 1.0;
+  // The low-energy modes' springs: QM (lambda + 2 mu) h per particle, the bound on their rows
+  // through the smoothing (for the step), and the total deformation gradient at the last kernel
+  // update and at the last update().
+  SpgModeControl mode_control_;
+  std::vector<double> mode_scale_, mode_bound_;
+  std::vector<Mat3> total_at_update_, total_;
+  std::vector<Vec3> mode_force_;
 };
 
 }  // namespace solver

@@ -1,0 +1,66 @@
+#include "solver/spg_mode_control.hpp"
+
+#include <algorithm>
+
+namespace solver {
+namespace {
+
+// The modulus of a simple cubic lattice of equal springs k to all 26 neighbours at spacing h:
+// C_11 = (k / 2 h^3) sum_b L_b^2 n_x^4 = (2 + 4 + 8/3) k / (2 h) = 4.33 k / h.
+constexpr double lattice_modulus_per_spring = 13.0 / 3.0;
+
+}  // namespace
+
+void SpgModeControl::rebuild(const NeighbourLists& bonds, std::span<const unsigned char> regular,
+                             std::span<const double> stiffness_scale) {
+  const std::size_t n = regular.size();
+  std::vector<std::uint64_t> key;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!regular[i] || !(stiffness_scale[i] > 0.0)) continue;
+    for (std::size_t k = bonds.offset[i]; k < bonds.offset[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(bonds.index[k]);
+      if (j == i || !regular[j] || !(stiffness_scale[j] > 0.0)) continue;
+      key.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 | static_cast<std::uint64_t>(std::max(i, j)));
+    }
+  }
+  std::sort(key.begin(), key.end());
+  key.erase(std::unique(key.begin(), key.end()), key.end());
+  std::vector<double> last(key.size(), 0.0);
+  for (std::size_t k = 0; k < key.size(); ++k)  // the pairs kept carry their last energy over
+    if (auto at = std::lower_bound(key_.begin(), key_.end(), key[k]); at != key_.end() && *at == key[k])
+      last[k] = last_energy_[static_cast<std::size_t>(at - key_.begin())];
+  stiffness_.resize(key.size());
+  row_bound_.assign(n, 0.0);
+  for (std::size_t k = 0; k < key.size(); ++k) {
+    const auto i = static_cast<std::size_t>(key[k] >> 32), j = static_cast<std::size_t>(key[k] & 0xffffffffu);
+    stiffness_[k] = 0.5 * (stiffness_scale[i] + stiffness_scale[j]) / lattice_modulus_per_spring;
+    row_bound_[i] += 2.0 * stiffness_[k], row_bound_[j] += 2.0 * stiffness_[k];
+  }
+  key_.swap(key), last_energy_.swap(last);
+}
+
+double SpgModeControl::add_forces(std::span<const Vec3> x, std::span<const Vec3> initial, std::span<const Mat3> total,
+                                  std::span<const Mat3> at_update, std::span<Vec3> force, std::span<Mat3> pseudo_stress) {
+  double change = 0.0;
+  // In pair order, serially: the same sums for any number of threads (a pair writes two rows).
+  for (std::size_t k = 0; k < key_.size(); ++k) {
+    const auto i = static_cast<std::size_t>(key_[k] >> 32), j = static_cast<std::size_t>(key_[k] & 0xffffffffu);
+    const Vec3 bond = x[j] - x[i], start = initial[j] - initial[i];
+    const Vec3 described = 0.5 * (total[i] + total[j]) * start;
+    const double length = bond.norm(), described_length = described.norm();
+    if (!(length > 0.0) || !(described_length > 0.0)) continue;
+    const double q = length - described_length, tension = stiffness_[k] * q;
+    const Vec3 on_j = (tension / length) * bond;  // internal convention: a long bond pulls j back
+    force[j] += on_j, force[i] -= on_j;
+    // d(described_length) / dx through F_I = f_I F_I^r: (n (x) F_I^r start) G_IK at each K of I's row.
+    const Vec3 n = described / described_length;
+    pseudo_stress[i] -= (0.5 * tension) * n * (at_update[i] * start).transpose();
+    pseudo_stress[j] -= (0.5 * tension) * n * (at_update[j] * start).transpose();
+    const double energy = 0.5 * tension * q;
+    change += energy - last_energy_[k];
+    last_energy_[k] = energy;
+  }
+  return change;
+}
+
+}  // namespace solver
