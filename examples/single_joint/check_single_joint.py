@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks a full single-joint run (examples/single_joint, 0.2 ms) against what the physics says:
+"""Checks a full single-joint run (examples/single_joint, 0.4 ms) against what the physics says:
 
   - normal termination, every number finite, energy_ratio within 1 % at every glstat row (the
     stability criterion; measured within 6e-4 at coarse);

@@ -10,7 +10,7 @@ Units mm, ms, g, N, MPa.
 Usage: make_shells.py > single_joint_shells.k
 """
 H, T, W = 2.0, 1.0, 30.0
-END, SPEED = 0.2, 10.0
+END, SPEED = 0.4, 10.0
 
 
 def cards(ids):

@@ -1,5 +1,5 @@
 # The single-joint example as the README runs it (cmake -P; PYTHON, JOINTGEN, TWOSCALE, SOURCE
-# (this folder), OUT, END_TIME (empty: the deck's 0.2 ms)): the committed shell deck is what
+# (this folder), OUT, END_TIME (empty: the deck's 0.4 ms)): the committed shell deck is what
 # make_shells.py writes, jointgen add-bolt realises the bolt, twoscale runs it; run to the end,
 # check_single_joint.py checks the physics and render_joint.py draws the pictures.
 include(${SOURCE}/../../cmake/GeneratedIsCurrent.cmake)
@@ -22,7 +22,7 @@ endif()
 if(END_TIME)
   return()
 endif()
-foreach(script check_single_joint.py "render_joint.py;--frame;6;-o;${OUT}")
+foreach(script check_single_joint.py "render_joint.py;--frame;12;-o;${OUT}")
   list(GET script 0 name)
   list(REMOVE_AT script 0)
   execute_process(COMMAND ${PYTHON} ${SOURCE}/${name} ${OUT}/results ${script} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -1,5 +1,5 @@
 # The single joint against its single-scale reference (cmake -P; PYTHON, JOINTGEN, TWOSCALE,
-# SOURCE (this folder), OUT, END_TIME (empty: the deck's 0.2 ms, then the comparison)):
+# SOURCE (this folder), OUT, END_TIME (empty: the deck's 0.4 ms, then the comparison)):
 # jointgen add-bolt realises the coarse bolt, make_single_scale.py turns its deck into one meso
 # model (both sheets hexahedra and MC-SPG), twoscale runs both, compare_single_scale.py compares
 # the joint forces: peak and failure displacement within 5 %, as the joint-fidelity issue asks.

@@ -2,7 +2,7 @@
 *TITLE
 single joint: two 1 mm sheets for one rigid bolt (paper Section 4.2)
 *CONTROL_TERMINATION
-       0.2
+       0.4
 *CONTROL_SHELL
         20         0        -1         1
 *CONTROL_TWOSCALE
