@@ -28,7 +28,7 @@
 // particles' lambda + 2 mu (the part's *HOURGLASS QM, 0.1 by default):
 // k_IJ = QM (lambda + 2 mu) h / 4.33, h the particle spacing. W is counted as hourglass energy.
 //
-// Units: the model's. Owns its pair list and the pairs' last forces.
+// Units: the model's. Owns its pair list, the pairs' stiffnesses and their last energies.
 
 #include <cstdint>
 #include <span>
