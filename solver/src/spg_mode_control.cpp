@@ -12,7 +12,8 @@ constexpr double lattice_modulus_per_spring = 13.0 / 3.0;
 }  // namespace
 
 void SpgModeControl::rebuild(const NeighbourLists& bonds, std::span<const unsigned char> regular,
-                             std::span<const double> stiffness_scale) {
+                             std::span<const double> stiffness_scale, std::span<const Vec3> initial,
+                             std::span<const Mat3> at_update) {
   const std::size_t n = regular.size();
   std::vector<std::uint64_t> key;
   for (std::size_t i = 0; i < n; ++i) {
@@ -29,24 +30,26 @@ void SpgModeControl::rebuild(const NeighbourLists& bonds, std::span<const unsign
   for (std::size_t k = 0; k < key.size(); ++k)  // the pairs kept carry their last energy over
     if (auto at = std::lower_bound(key_.begin(), key_.end(), key[k]); at != key_.end() && *at == key[k])
       last[k] = last_energy_[static_cast<std::size_t>(at - key_.begin())];
-  stiffness_.resize(key.size());
+  stiffness_.resize(key.size()), through_i_.resize(key.size()), through_j_.resize(key.size());
   row_bound_.assign(n, 0.0);
   for (std::size_t k = 0; k < key.size(); ++k) {
     const auto i = static_cast<std::size_t>(key[k] >> 32), j = static_cast<std::size_t>(key[k] & 0xffffffffu);
     stiffness_[k] = 0.5 * (stiffness_scale[i] + stiffness_scale[j]) / lattice_modulus_per_spring;
     row_bound_[i] += 2.0 * stiffness_[k], row_bound_[j] += 2.0 * stiffness_[k];
+    const Vec3 start = initial[j] - initial[i];
+    through_i_[k] = at_update[i] * start, through_j_[k] = at_update[j] * start;
   }
   key_.swap(key), last_energy_.swap(last);
 }
 
-double SpgModeControl::add_forces(std::span<const Vec3> x, std::span<const Vec3> initial, std::span<const Mat3> total,
-                                  std::span<const Mat3> at_update, std::span<Vec3> force, std::span<Mat3> pseudo_stress) {
+double SpgModeControl::add_forces(std::span<const Vec3> x, std::span<const Mat3> f, std::span<Vec3> force,
+                                  std::span<Mat3> pseudo_stress) {
   double change = 0.0;
   // In pair order, serially: the same sums for any number of threads (a pair writes two rows).
   for (std::size_t k = 0; k < key_.size(); ++k) {
     const auto i = static_cast<std::size_t>(key_[k] >> 32), j = static_cast<std::size_t>(key_[k] & 0xffffffffu);
-    const Vec3 bond = x[j] - x[i], start = initial[j] - initial[i];
-    const Vec3 described = 0.5 * (total[i] + total[j]) * start;
+    const Vec3 bond = x[j] - x[i];
+    const Vec3 described = 0.5 * (f[i] * through_i_[k] + f[j] * through_j_[k]);  // F_IJ (X_J - X_I)
     const double length = bond.norm(), described_length = described.norm();
     if (!(length > 0.0) || !(described_length > 0.0)) continue;
     const double q = length - described_length, tension = stiffness_[k] * q;
@@ -54,8 +57,8 @@ double SpgModeControl::add_forces(std::span<const Vec3> x, std::span<const Vec3>
     force[j] += on_j, force[i] -= on_j;
     // d(described_length) / dx through F_I = f_I F_I^r: (n (x) F_I^r start) G_IK at each K of I's row.
     const Vec3 n = described / described_length;
-    pseudo_stress[i] -= (0.5 * tension) * n * (at_update[i] * start).transpose();
-    pseudo_stress[j] -= (0.5 * tension) * n * (at_update[j] * start).transpose();
+    pseudo_stress[i] -= (0.5 * tension) * n * through_i_[k].transpose();
+    pseudo_stress[j] -= (0.5 * tension) * n * through_j_[k].transpose();
     const double energy = 0.5 * tension * q;
     change += energy - last_energy_[k];
     last_energy_[k] = energy;

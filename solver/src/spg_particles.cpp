@@ -156,7 +156,7 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
     const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;
     mode_scale_[p] = qm * modulus * std::cbrt(8.0 * volume_[p] / elements_at[p]);
   }
-  total_at_update_.assign(n, Mat3::Identity()), total_ = total_at_update_, mode_force_.assign(n, Vec3::Zero());
+  total_at_update_.assign(n, Mat3::Identity()), mode_force_.assign(n, Vec3::Zero());
   bonds_ = neighbours_within_parts(initial_);
   build_kernel(initial_);
   initial_bonds_.resize(n);
@@ -216,7 +216,7 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
   kernel_.build(x, candidates, weight, scale, shared_);
   std::vector<unsigned char> regular(n);
   for (std::size_t p = 0; p < n; ++p) regular[p] = kernel_.regular(p) ? 1 : 0;
-  mode_control_.rebuild(kernel_.neighbours(), regular, mode_scale_);
+  mode_control_.rebuild(kernel_.neighbours(), regular, mode_scale_, initial_, total_at_update_);
   mode_bound_.resize(n);
   kernel_.smoothed_bound(mode_control_.row_bounds(), mode_bound_);
   // The stiffness bound is linear in the volumes and otherwise a property of the kernel: taken
@@ -358,8 +358,8 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   kernel_due_ = steps_since_update_ >= update_interval_ || inverted.deformation > largest_deformation_between_updates;
   for (std::size_t p = 0; p < n; ++p) weighted_stress_[p] = volume_[p] * symmetric_tensor(state_[p].stress) * f_inverse_[p].transpose();
   // The mode control's central forces, and its pseudo-stress through the same DNI operator.
-  for (std::size_t p = 0; p < n; ++p) total_[p] = f_[p] * total_at_update_[p], mode_force_[p].setZero();
-  result.mode_energy = mode_control_.add_forces(scratch_x_, initial_, total_, total_at_update_, mode_force_, weighted_stress_);
+  std::fill(mode_force_.begin(), mode_force_.end(), Vec3::Zero());
+  result.mode_energy = mode_control_.add_forces(scratch_x_, f_, mode_force_, weighted_stress_);
   result.internal_energy += result.mode_energy;
   kernel_.internal_forces(weighted_stress_, scratch_force_);
   for (std::size_t p = 0; p < n; ++p) scratch_force_[p] += mode_force_[p];

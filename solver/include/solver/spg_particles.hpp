@@ -178,11 +178,11 @@ class SpgParticles {
   std::vector<double> bound_, bound_volume_;
   double volume_growth_ = 1.0;
   // The low-energy modes' springs: QM (lambda + 2 mu) h per particle, the bound on their rows
-  // through the smoothing (for the step), and the total deformation gradient at the last kernel
-  // update and at the last update().
+  // through the smoothing (for the step), the total deformation gradient at the last kernel
+  // update, and the springs' central forces of the last update().
   SpgModeControl mode_control_;
   std::vector<double> mode_scale_, mode_bound_;
-  std::vector<Mat3> total_at_update_, total_;
+  std::vector<Mat3> total_at_update_;
   std::vector<Vec3> mode_force_;
 };
 

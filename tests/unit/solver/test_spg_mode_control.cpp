@@ -40,7 +40,8 @@ void make(Cloud& c) {
   c.kernel.build(c.start, std::vector<Vec3>(n, Vec3::Constant(1.5)), std::vector<double>(n, 1.0), KernelShape::cubical);
   std::vector<unsigned char> regular(n);
   for (std::size_t p = 0; p < n; ++p) regular[p] = c.kernel.regular(p) ? 1 : 0;
-  c.control.rebuild(c.kernel.neighbours(), regular, std::vector<double>(n, 13.0 / 3.0));
+  c.control.rebuild(c.kernel.neighbours(), regular, std::vector<double>(n, 13.0 / 3.0), c.start,
+                    std::vector<Mat3>(n, Mat3::Identity()));
 }
 
 struct Loads {
@@ -56,7 +57,7 @@ Loads loads(Cloud& c, const std::vector<Vec3>& x) {
   c.kernel.deformation_gradient(u, f);
   SpgModeControl fresh = c.control;  // a copy: its energy is W itself
   Loads l;
-  l.energy = fresh.add_forces(x, c.start, f, std::vector<Mat3>(n, Mat3::Identity()), central, pseudo);
+  l.energy = fresh.add_forces(x, f, central, pseudo);
   l.force.resize(n);
   c.kernel.internal_forces(pseudo, l.force);
   for (std::size_t p = 0; p < n; ++p) l.force[p] += central[p];
@@ -129,16 +130,16 @@ TEST(SpgModeControl, OnePairPulledApartCarriesKTimesItsStretchAndStoresHalfKStre
   bonds.index = {0, 1, 0, 1};
   const double scale = 0.1 * 282692.0 * 0.5, k = scale / (13.0 / 3.0);
   SpgModeControl control;
-  control.rebuild(bonds, std::vector<unsigned char>(2, 1), std::vector<double>(2, scale));
-  ASSERT_EQ(control.pairs(), 1u);
-  EXPECT_DOUBLE_EQ(control.row_bound(0), 2.0 * k);
   const std::vector<Mat3> held(2, Mat3::Identity());
+  control.rebuild(bonds, std::vector<unsigned char>(2, 1), std::vector<double>(2, scale), start, held);
+  ASSERT_EQ(control.pairs(), 1u);
+  EXPECT_DOUBLE_EQ(control.row_bounds()[0], 2.0 * k);
   double energy = 0.0;
   std::vector<Vec3> force(2, Vec3::Zero());
   std::vector<Mat3> pseudo(2, Mat3::Zero());
   for (const double q : {0.1, 0.25, 0.2}) {  // out, further, back: W follows the stretch
     force.assign(2, Vec3::Zero());
-    energy += control.add_forces(std::vector<Vec3>{start[0], start[1] + q * Vec3::UnitX()}, start, held, held, force, pseudo);
+    energy += control.add_forces(std::vector<Vec3>{start[0], start[1] + q * Vec3::UnitX()}, held, force, pseudo);
     EXPECT_NEAR(force[1].x(), k * q, 1e-12 * k);
     EXPECT_NEAR(force[0].x(), -k * q, 1e-12 * k);
     EXPECT_NEAR(energy, 0.5 * k * q * q, 1e-12 * k);
