@@ -26,6 +26,13 @@ void SpgModeControl::rebuild(const NeighbourLists& bonds, std::span<const unsign
   }
   std::sort(key.begin(), key.end());
   key.erase(std::unique(key.begin(), key.end()), key.end());
+  // After the first build pairs only leave: one that left (its bond broke, or one of its
+  // particles fell singular) and came back would bring a mismatch whose energy was never stored,
+  // energy from nothing (a torn sheet gained 1.2 % of the work that way).
+  if (built_)
+    key.erase(std::remove_if(key.begin(), key.end(), [&](std::uint64_t pair) { return !std::binary_search(key_.begin(), key_.end(), pair); }),
+              key.end());
+  built_ = true;
   std::vector<double> last(key.size(), 0.0);
   for (std::size_t k = 0; k < key.size(); ++k)  // the pairs kept carry their last energy over
     if (auto at = std::lower_bound(key_.begin(), key_.end(), key[k]); at != key_.end() && *at == key[k])

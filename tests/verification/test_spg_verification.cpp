@@ -576,10 +576,7 @@ TearResult tear(double floor, double budget, int pulled_columns = 12, double spe
   d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n" + ifield(2) + ifield(3) + ifield(0) + ifield(1) + field(speed) + "\n";
   d += "*DEFINE_CURVE\n" + ifield(1) + "\n" + field(0.0, 20) + field(0.0, 20) + "\n" + field(0.02, 20) + field(1.0, 20) + "\n" +
        field(10.0, 20) + field(1.0, 20) + "\n*END\n";
-  // Without the low-energy mode control (QM 0): with it the partly pulled sheet's balance is off
-  // by 1.2 % as its corner tears (APartlyPulledEdgeKeepsTheEnergyBalance): open.
-  Model model = build(d);
-  for (SolidSection& section : model.solid_sections) section.hourglass.qm = 0.0;
+  const Model model = build(d);
   Domain domain(model);
   if (floor > 0.0) domain.hold_particle_step(floor, budget);
   TearResult r;
@@ -609,13 +606,13 @@ TearResult tear(double floor, double budget, int pulled_columns = 12, double spe
 
 // Torn particles set the step: those left with a one-sided neighbourhood have steep gradients
 // and a stiffness bound many times the intact lattice's (the sheet pulled at 10 mm/ms: its step
-// falls to 0.20 of the first without help; at 2 mm/ms it stays above 0.78). Held at half the
+// falls to 0.18 of the first without help). Held at half the
 // first step (hold_particle_step, a budget of 5 % of the plate's mass), the torn plate's step
 // never falls below it; the energy balance holds within 1 % (the added mass's kinetic energy
 // counted as work), and the tear is the same: peak force within 2 %, broken bonds within 5 %.
 // With a budget a tenth of what that took, the budget stops the scaling, and no more than it is
-// added. Measured: 0.52 % of the mass added, the same peak (1,463 N) and bonds (383), energy
-// ratio 1.0091 without, 1.0015 held.
+// added. Measured: 1.11 % of the mass added, the same peak (2,185 N without, 2,187 held) and
+// bonds (383), energy ratio 0.9992 without, 0.9990 held.
 TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
   const TearResult free = tear(0.0, 0.0, 12, 10.0), held = tear(0.5, 0.05, 12, 10.0);
   std::printf("[ held step ] without: smallest step %.3g of the first, %zu bonds broken, peak %.1f N, energy ratio %.4f; held at 0.5: "
@@ -644,9 +641,11 @@ TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
 // (over 100 bonds), keeps its energy balance within 1 % all the way (0.06 % measured). With the
 // constrained particles' forces spread by the scatter like the others', the internal forces did
 // work on velocities the pulled particles did not have, and the sheet gained 1.7 % of the work
-// before a bond broke.
+// before a bond broke; with the mode control's pairs let back in when a particle that had fallen
+// singular was regular again, their energy came from nothing and it gained 1.2 %.
 TEST(SpgRun, APartlyPulledEdgeKeepsTheEnergyBalance) {
   const TearResult r = tear(0.0, 0.0, 4);
+  std::printf("[ energy ] %zu bonds broken, worst energy ratio %.4f\n", r.broken_bonds, r.worst_energy_ratio);
   EXPECT_GT(r.broken_bonds, 100u);
   EXPECT_NEAR(r.worst_energy_ratio, 1.0, 0.01);
 }

@@ -53,7 +53,7 @@ class SpgModeControl {
   /// per particle, force per length; a pair with a zero scale at either end is left out), and
   /// their bond vectors at the start, from `initial`, through the total deformation gradients
   /// `at_update` of this update (all per particle). A pair the control had before keeps its last
-  /// energy (a rebuild releases nothing).
+  /// energy (a rebuild releases nothing); after the first rebuild no pair enters.
   void rebuild(const NeighbourLists& bonds, std::span<const unsigned char> regular, std::span<const double> stiffness_scale,
                std::span<const Vec3> initial, std::span<const Mat3> at_update);
 
@@ -76,6 +76,7 @@ class SpgModeControl {
   std::vector<Vec3> through_i_, through_j_;  // F_I^r (X_J - X_I) and F_J^r (X_J - X_I)
   std::vector<double> last_energy_;  // k q^2 / 2 at the last call
   std::vector<double> row_bound_;
+  bool built_ = false;  // pairs enter at the first rebuild only
 };
 
 }  // namespace solver

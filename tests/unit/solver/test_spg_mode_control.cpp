@@ -8,6 +8,7 @@
 //  - an odd-even displacement, which the gradients barely see, is resisted;
 //  - one pair pulled apart along its bond with the gradients held: the force k q, with
 //    k = QM (lambda + 2 mu) h / 4.33, and W = k q^2 / 2.
+//  - a pair that left the control (a particle fell singular) stays out when it could come back.
 
 #include <gtest/gtest.h>
 
@@ -144,4 +145,27 @@ TEST(SpgModeControl, OnePairPulledApartCarriesKTimesItsStretchAndStoresHalfKStre
     EXPECT_NEAR(force[0].x(), -k * q, 1e-12 * k);
     EXPECT_NEAR(energy, 0.5 * k * q * q, 1e-12 * k);
   }
+}
+
+TEST(SpgModeControl, APairThatLeftDoesNotComeBackWithEnergyItNeverStored) {
+  // Two particles 1 apart along x, their bond stretched by 0.2 while one of them is singular
+  // (the pair out of the control), then regular again at the next rebuild: the pair stays out,
+  // and W does not jump by k 0.2^2 / 2 from nothing.
+  const std::vector<Vec3> start{Vec3::Zero(), Vec3::UnitX()};
+  NeighbourLists bonds;
+  bonds.offset = {0, 2, 4};
+  bonds.index = {0, 1, 0, 1};
+  const std::vector<double> scale(2, 13.0 / 3.0);  // k = 1
+  const std::vector<Mat3> held(2, Mat3::Identity());
+  SpgModeControl control;
+  control.rebuild(bonds, std::vector<unsigned char>(2, 1), scale, start, held);
+  ASSERT_EQ(control.pairs(), 1u);
+  control.rebuild(bonds, std::vector<unsigned char>{1, 0}, scale, start, held);
+  EXPECT_EQ(control.pairs(), 0u);
+  control.rebuild(bonds, std::vector<unsigned char>(2, 1), scale, start, held);
+  EXPECT_EQ(control.pairs(), 0u);
+  std::vector<Vec3> force(2, Vec3::Zero());
+  std::vector<Mat3> pseudo(2, Mat3::Zero());
+  EXPECT_EQ(control.add_forces(std::vector<Vec3>{start[0], start[1] + 0.2 * Vec3::UnitX()}, held, force, pseudo), 0.0);
+  EXPECT_EQ(force[1].norm(), 0.0);
 }
