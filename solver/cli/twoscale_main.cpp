@@ -9,8 +9,10 @@
 // batch: 0 every case finished, 1 some failed, 2 input error (nothing run), 130 interrupted;
 // report: 0 written, 1 some part not written, 2 DIR holds no study (batch/README.md).
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +30,29 @@
 
 namespace {
 constexpr int kInputError = 2, kNumericalFailure = 3;
+
+// A finite number within [low, high] (CLI11's ranges let "nan" through and print the largest
+// double as an open end); `what` says what it must be when it is not.
+CLI::Validator within(double low, double high, std::string what = {}) {
+  if (what.empty()) {
+    std::ostringstream range;
+    range << "a number from " << low << " to " << high;
+    what = range.str();
+  }
+  return CLI::Validator(
+      [low, high, what](std::string& text) -> std::string {
+        double value = 0.0;
+        try {
+          std::size_t used = 0;
+          value = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        return std::isfinite(value) && value >= low && value <= high ? std::string() : "must be " + what + ", not " + text;
+      },
+      "", "within");
+}
 
 // Prints every diagnostic (on one rank only); keeps the warnings for messages.log. False when
 // there were errors.
@@ -52,23 +77,23 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", output, "results folder (created if missing)")->required();
   run->add_flag("-q,--quiet", quiet, "no progress line");
   int threads = 0;
-  run->add_option("-t,--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(CLI::PositiveNumber);
+  run->add_option("-t,--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(within(1, 1024));
   double end_time = 0.0;
   run->add_option("--end-time", end_time, "stop at this time instead of *CONTROL_TERMINATION ENDTIM (a quick look at a deck)")
-      ->check(CLI::PositiveNumber);
+      ->check(within(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(), "a positive time (ms)"));
   double tssfac = 0.0;
   run->add_option("--tssfac", tssfac, "time step scale factor instead of *CONTROL_TIMESTEP TSSFAC (and of the meso domains' TSSFM unless "
                                       "*CONTROL_TWOSCALE sets one)")
-      ->check(CLI::Range(1e-3, 1.0));
+      ->check(within(1e-3, 1.0));
   batch::BatchOptions batch_options;
   auto* batch_command = app.add_subcommand("batch", "run a design study's cases through jointgen and the solver, then report");
   batch_command->add_option("cases", batch_options.cases_file, "CASES file (TOML, batch/README.md)")->required()->check(CLI::ExistingFile);
   batch_command->add_option("-o,--output", batch_options.output, "output folder: one folder per case, the report")->required();
-  batch_command->add_option("-j,--jobs", batch_options.jobs, "cases run at the same time (default 1)")->check(CLI::PositiveNumber);
+  batch_command->add_option("-j,--jobs", batch_options.jobs, "cases run at the same time (default 1)")->check(within(1, 1024));
   batch_command->add_option("--resolution", batch_options.resolution, "every case's jointgen resolution, whatever the CASES file says")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
   batch_command->add_option("--end-time", batch_options.end_time, "every case's termination time (ms), whatever the CASES file says")
-      ->check(CLI::PositiveNumber);
+      ->check(within(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(), "a positive time (ms)"));
   batch_command->add_flag("--force", batch_options.force, "run the cases that are up to date too");
   std::string report_folder;
   auto* report_command = app.add_subcommand("report", "write a batch's report again from its cases' results");

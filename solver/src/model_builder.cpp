@@ -40,9 +40,12 @@ Model Builder::run() {
   link_rigid_bodies();
   link_fastener_contacts();
   link_two_scale();
-  if (model_.end_time <= 0.0 && model_.end_cycle <= 0)
-    diagnostics_.error(deck_start(), "*CONTROL_TERMINATION", "endtim",
-                       "the deck has no termination time (ENDTIM) or cycle count (ENDCYC)");
+  if (model_.n_shells() == 0 && model_.n_solids() == 0)
+    diagnostics_.error(deck_line_one(), "*ELEMENT_SHELL", "", "the deck has no elements (shells or solids): nothing to compute");
+  if (!termination_)
+    diagnostics_.error(deck_line_one(), "*CONTROL_TERMINATION", "endtim", "the deck has no *CONTROL_TERMINATION: no termination time");
+  else if (model_.end_time == 0.0 && model_.end_cycle == 0)
+    error(*termination_, termination_->cards.front(), "endtim", "neither a termination time (ENDTIM) nor a cycle count (ENDCYC)");
   return std::move(model_);
 }
 
@@ -56,6 +59,10 @@ keyword::SourceLocation Builder::block_of(keyword::MeshTable table, std::size_t 
   for (const KeywordBlock& b : deck_.blocks())
     if (b.table == table && row >= b.table_first && row < b.table_first + b.table_count) return at(b);
   return deck_start();
+}
+
+keyword::SourceLocation Builder::deck_line_one() const {
+  return {deck_.files().empty() ? std::string() : deck_.files()[0].path, 1, 1};
 }
 
 keyword::SourceLocation Builder::deck_start() const {
@@ -102,10 +109,10 @@ void Builder::second_pass(const KeywordBlock& b) {
   else if (base == "TWOSCALE_MESO_DOMAIN") pending_meso_domains_.push_back(&b);
   else if (base == "TWOSCALE_COUPLING_SHELL") pending_couplings_.push_back(&b);
   else if (base == "TWOSCALE_FASTENER_CONTACT") pending_fastener_contacts_.push_back(&b);
-  else if (base == "DATABASE_GLSTAT") model_.output.glstat = b.cards.front().real("dt");
-  else if (base == "DATABASE_NODOUT") model_.output.nodout = b.cards.front().real("dt");
-  else if (base == "DATABASE_BNDOUT") model_.output.bndout = b.cards.front().real("dt");
-  else if (base == "DATABASE_BINARY_D3PLOT") model_.output.d3plot = b.cards.front().real("dt");
+  else if (base == "DATABASE_GLSTAT") model_.output.glstat = output_interval(b);
+  else if (base == "DATABASE_NODOUT") model_.output.nodout = output_interval(b);
+  else if (base == "DATABASE_BNDOUT") model_.output.bndout = output_interval(b);
+  else if (base == "DATABASE_BINARY_D3PLOT") model_.output.d3plot = output_interval(b);
   else if (base == "DATABASE_HISTORY_NODE" || base == "DATABASE_HISTORY_NODE_SET") history(b, base.ends_with("_SET"));
   else if (base == "CONSTRAINED_EXTRA_NODES_SET" || base == "CONSTRAINED_EXTRA_NODES_NODE" ||
            base == "CONSTRAINED_NODAL_RIGID_BODY")

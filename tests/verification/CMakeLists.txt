@@ -17,10 +17,11 @@ set_property(DIRECTORY APPEND PROPERTY LABELS fast)
 # results it leaves.
 set(decks ${CMAKE_CURRENT_SOURCE_DIR}/decks)
 function(twoscale_cli_test name expect deck)
-  cmake_parse_arguments(arg "" "OUTPUT_HAS" "" ${ARGN})
+  cmake_parse_arguments(arg "" "OUTPUT_HAS" "ARGS" ${ARGN})
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  string(JOIN "|" extra "" ${arg_ARGS})
   add_test(NAME twoscale_cli_${name}
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|run|${deck}|-o|${out}|--quiet" -DEXPECT=${expect}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|run|${deck}|-o|${out}|--quiet${extra}" -DEXPECT=${expect}
                    "-DOUTPUT_HAS=${arg_OUTPUT_HAS}" -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
   set_tests_properties(twoscale_cli_${name} PROPERTIES LABELS fast)
 endfunction()
@@ -30,6 +31,16 @@ twoscale_cli_test(missing_section 2 ${decks}/missing_section.k
 twoscale_cli_test(unsupported_contact_type 2 ${decks}/unsupported_contact_type.k
                   OUTPUT_HAS "error: *CONTACT_AUTOMATIC_NODES_TO_SURFACE: not supported by the solver")
 twoscale_cli_test(unstable_time_step 3 ${decks}/unstable_time_step.k OUTPUT_HAS "numerical failure: energy balance broken")
+# A deck cut off inside *NODE (nodes, no elements) crashed the run's summary: now an input error.
+twoscale_cli_test(nodes_without_elements 2 ${decks}/nodes_without_elements.k
+                  OUTPUT_HAS "nodes_without_elements.k:1:1: error: *ELEMENT_SHELL: the deck has no elements")
+# Options that are not numbers in their range: "nan" passed CLI11's own checks and ran.
+twoscale_cli_test(end_time_nan 2 ${decks}/single_shell_tension.k ARGS --end-time nan
+                  OUTPUT_HAS "--end-time: must be a positive time (ms), not nan")
+twoscale_cli_test(tssfac_nan 2 ${decks}/single_shell_tension.k ARGS --tssfac nan
+                  OUTPUT_HAS "--tssfac: must be a number from 0.001 to 1, not nan")
+twoscale_cli_test(threads_zero 2 ${decks}/single_shell_tension.k ARGS --threads 0
+                  OUTPUT_HAS "--threads: must be a number from 1 to 1024, not 0")
 twoscale_cli_test(coupling_without_host 2 ${decks}/coupling_without_host.k
                   OUTPUT_HAS "coupling_without_host.k:48: *TWOSCALE_COUPLING_SHELL nsid: coupling 1: 4 coupling points find no host shell within half its thickness plus the tolerance: nodes 101, 102, 103, 104 (nothing was run)")
 

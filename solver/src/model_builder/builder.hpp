@@ -42,8 +42,10 @@ class Builder {
   keyword::SourceLocation at(const KeywordBlock& b, const CardRecord& c) const { return at(b, c.line()); }
   // The location of the block that holds row `row` of a mesh table.
   keyword::SourceLocation block_of(keyword::MeshTable table, std::size_t row) const;
-  // The first file of the deck, for problems of the whole model.
+  // The first file of the deck, for problems of the whole model; deck_line_one() its first line
+  // (where a keyword the deck lacks would go).
   keyword::SourceLocation deck_start() const;
+  keyword::SourceLocation deck_line_one() const;
   static std::string label(const KeywordBlock& b) { return "*" + b.name; }
   void error(const KeywordBlock& b, const CardRecord& c, const char* field, const std::string& message);
 
@@ -111,6 +113,8 @@ class Builder {
   void termination(const KeywordBlock& b);
   void timestep(const KeywordBlock& b);
   void history(const KeywordBlock& b, bool sets);
+  /// A *DATABASE_ keyword's DT: negative or not a number an error, zero a warning (no output).
+  double output_interval(const KeywordBlock& b);
 
   // --- two scales (two_scale.cpp) ------------------------------------------------------------
   void control_two_scale(const KeywordBlock& b);
@@ -163,6 +167,7 @@ class Builder {
   };
   std::vector<PendingRigidMotion> pending_rigid_motions_;
   double bulk_quadratic_ = 1.5, bulk_linear_ = 0.06;  // *CONTROL_BULK_VISCOSITY Q1, Q2
+  const KeywordBlock* termination_ = nullptr;          // the *CONTROL_TERMINATION read, if any
 };
 
 }  // namespace solver::detail

@@ -35,6 +35,9 @@ void Builder::termination(const KeywordBlock& b) {
   const CardRecord& c = b.cards.front();
   model_.end_time = c.real("endtim");
   model_.end_cycle = c.integer("endcyc");
+  termination_ = &b;
+  if (!(model_.end_time >= 0.0)) error(b, c, "endtim", "the termination time must be a positive time (0: none, with ENDCYC)");
+  if (model_.end_cycle < 0) error(b, c, "endcyc", "the cycle count must not be negative (0: none)");
   if (c.real("dtmin") != 0.0 || c.real("endeng") != 0.0)
     diagnostics_.warning(at(b, c), label(b), "dtmin", "DTMIN and ENDENG are not supported: ignored");
 }
@@ -42,6 +45,7 @@ void Builder::termination(const KeywordBlock& b) {
 void Builder::timestep(const KeywordBlock& b) {
   const CardRecord& c = b.cards.front();
   const double tssfac = c.real("tssfac");
+  if (!(tssfac >= 0.0)) error(b, c, "tssfac", "the time step scale factor must be a positive number (0: the default 0.9)");
   model_.time_step_scale = tssfac > 0.0 ? tssfac : 0.9;
   model_.mass_scaling_step = c.real("dt2ms");
   if (c.integer("isdo") != 0) error(b, c, "isdo", "only ISDO=0 (shell length from area and longest side) is supported");
@@ -53,6 +57,14 @@ void Builder::timestep(const KeywordBlock& b) {
       if (card.has(field) && card.real(field) != 0.0)
         error(b, card, field, std::string(field) + " (mass scaling options) is not supported");
   }
+}
+
+double Builder::output_interval(const KeywordBlock& b) {
+  const CardRecord& c = b.cards.front();
+  const double dt = c.real("dt");
+  if (!(dt >= 0.0)) error(b, c, "dt", "the output interval must be a positive time");
+  else if (dt == 0.0) diagnostics_.warning(at(b, c), label(b), "dt", "an interval of 0: nothing of it is written");
+  return dt > 0.0 ? dt : 0.0;
 }
 
 void Builder::history(const KeywordBlock& b, bool sets) {

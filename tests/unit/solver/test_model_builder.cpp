@@ -33,6 +33,12 @@ Built build(const std::string& body) {
 const std::string kShell = "*ELEMENT_SHELL\n       1       1       1       2       3       4\n*PART\np\n         1         1         1\n"
                            "*SECTION_SHELL\n         1         2       1.0         3\n       1.0\n";
 
+// A hexahedron of part 1 on the four nodes of build() and four above them: a deck needs an element.
+const std::string kSolidOfPart1 =
+    "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
+    "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n"
+    "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n";
+
 std::string errors(const keyword::Diagnostics& d) {
   std::string s;
   for (const auto& x : d.all()) s += keyword::to_string(x) + "\n";
@@ -185,7 +191,7 @@ TEST(ModelBuilder, RigidPartsAndTheirConstraints) {
 
 TEST(ModelBuilder, SpgSectionTakesLsDynaDefaultsAndMarksItsParts) {
   // Blank DX/DY/DZ are 1.5; SMSTEP 0 with KERNEL 2 (pseudo-Lagrangian) is 30; STRETCH blank is off.
-  const Built b = build("*PART\nspg\n         1         1         1\n"
+  const Built b = build(kSolidOfPart1 + "*PART\nspg\n         1         1         1\n"
                         "*SECTION_SOLID_SPG\n         1        47\n"
                         "                                                 2\n"  // KERNEL in columns 41-50
                         "         1       0.3                   3\n"
@@ -203,7 +209,7 @@ TEST(ModelBuilder, SpgSectionTakesLsDynaDefaultsAndMarksItsParts) {
 TEST(ModelBuilder, SpgInputThatCannotRunIsNamedAtItsField) {
   // DX below 1, the quadratic spline, the Eulerian kernel, the fluid-particle stabilisation and a
   // rigid SPG part: each an error at its field.
-  const Built b = build("*PART\nspg\n         1         1         1\n*PART\nrigid spg\n         2         2         2\n"
+  const Built b = build(kSolidOfPart1 + "*PART\nspg\n         1         1         1\n*PART\nrigid spg\n         2         2         2\n"
                         "*SECTION_SOLID_SPG\n         1        47\n       0.8       1.5       1.5         1         1\n"
                         "         1       0.3                   1\n"
                         "*SECTION_SOLID_SPG\n         2        47\n       1.5       1.5       1.5         0         0\n"
@@ -237,4 +243,22 @@ TEST(ModelBuilder, TwoScaleKeywordsAreChecked) {
   EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL ssid: part set 7 does not exist"), std::string::npos) << e;
   EXPECT_NE(e.find("*TWOSCALE_COUPLING_SHELL start: START/END other than the whole run are not supported yet"), std::string::npos) << e;
   EXPECT_NE(e.find("*CONTROL_TIMESTEP dt2ms: mass scaling (DT2MS) with meso domains is not supported yet"), std::string::npos) << e;
+}
+
+// What a careful starter checks before the first cycle: a negative termination time or cycle
+// count, a negative time step scale (the reader refuses "nan"), a negative output interval are
+// errors at their fields; an output interval of 0 is a warning (nothing written); a deck without
+// elements is an error at its first line (it crashed the run's summary once).
+TEST(ModelBuilder, ControlsAndOutputIntervalsThatCannotRunAreNamedAtTheirFields) {
+  const Built b = build(kShell + "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n" +
+                        "*CONTROL_TERMINATION\n      -1.0        -5\n*CONTROL_TIMESTEP\n       0.0      -0.5\n" +
+                        "*DATABASE_GLSTAT\n     -0.01\n*DATABASE_BINARY_D3PLOT\n       0.0\n");
+  std::string errors_at, warnings_at;
+  for (const auto& d : b.diagnostics.all()) (d.severity == keyword::Severity::error ? errors_at : warnings_at) += d.field + " ";
+  EXPECT_EQ(errors_at, "endtim endcyc tssfac dt ") << errors(b.diagnostics);
+  EXPECT_EQ(warnings_at, "dt ") << errors(b.diagnostics);
+  const Built empty = build("");
+  const std::string e = errors(empty.diagnostics);
+  EXPECT_NE(e.find("/tmp/model.k:1:1: error: *ELEMENT_SHELL: the deck has no elements (shells or solids): nothing to compute"),
+            std::string::npos) << e;
 }
