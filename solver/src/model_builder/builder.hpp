@@ -66,6 +66,7 @@ class Builder {
   static std::uint8_t constraint_bits(int code);
   int corner_node(keyword::MeshTable table, std::size_t e, std::size_t k);
   void shells();
+  void unique_element_ids(keyword::MeshTable table);
   void solids();
   void node_set(const KeywordBlock& b);
   void part_set(const KeywordBlock& b);

@@ -4,6 +4,8 @@
 
 #include "builder.hpp"
 
+#include <unordered_set>
+
 namespace solver::detail {
 
 void Builder::nodes() {
@@ -42,8 +44,22 @@ int Builder::corner_node(keyword::MeshTable table, std::size_t e, std::size_t k)
   return -1;
 }
 
+// Each element id once per element kind (LS-DYNA's rule): a second element of one id would be
+// a second element where the user meant one, and its results would share the id.
+void Builder::unique_element_ids(keyword::MeshTable table) {
+  const bool shell = table == keyword::MeshTable::shells;
+  const std::vector<std::int64_t>& ids = shell ? deck_.mesh().shells.id : deck_.mesh().solids.id;
+  std::unordered_set<std::int64_t> seen;
+  seen.reserve(ids.size());
+  for (std::size_t e = 0; e < ids.size(); ++e)
+    if (!seen.insert(ids[e]).second)
+      diagnostics_.error(block_of(table, e), shell ? "*ELEMENT_SHELL" : "*ELEMENT_SOLID", "eid",
+                         (shell ? "shell " : "solid ") + std::to_string(ids[e]) + " is defined twice");
+}
+
 void Builder::solids() {
   const auto& s = deck_.mesh().solids;
+  unique_element_ids(keyword::MeshTable::solids);
   model_.solid_id = s.id;
   model_.solid_nodes.resize(s.size());
   model_.solid_part.assign(s.size(), -1);
@@ -56,6 +72,7 @@ void Builder::solids() {
 
 void Builder::shells() {
   const auto& s = deck_.mesh().shells;
+  unique_element_ids(keyword::MeshTable::shells);
   model_.shell_id = s.id;
   model_.shell_nodes.resize(s.size());
   model_.shell_part.assign(s.size(), -1);

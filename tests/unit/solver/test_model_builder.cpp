@@ -262,3 +262,13 @@ TEST(ModelBuilder, ControlsAndOutputIntervalsThatCannotRunAreNamedAtTheirFields)
   EXPECT_NE(e.find("/tmp/model.k:1:1: error: *ELEMENT_SHELL: the deck has no elements (shells or solids): nothing to compute"),
             std::string::npos) << e;
 }
+
+// Two shells with one id (and two solids with one id) are an error naming the id: both ran, and
+// fields.h5 held two elements of one id.
+TEST(ModelBuilder, AnElementIdUsedTwiceIsAnError) {
+  const Built b = build(kShell + "*ELEMENT_SHELL\n       1       1       4       3       2       1\n" + kSolidOfPart1 +
+                        "*ELEMENT_SOLID\n       1       1       5       6       7       8       1       2       3       4\n");
+  const std::string e = errors(b.diagnostics);
+  EXPECT_NE(e.find("*ELEMENT_SHELL eid: shell 1 is defined twice"), std::string::npos) << e;
+  EXPECT_NE(e.find("*ELEMENT_SOLID eid: solid 1 is defined twice"), std::string::npos) << e;
+}
