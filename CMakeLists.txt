@@ -24,6 +24,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(Dependencies)
+include(ProjectVersion)
 
 enable_testing()
 

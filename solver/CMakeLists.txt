@@ -38,4 +38,4 @@ target_link_libraries(solver PRIVATE ${HDF5_LIBRARIES} MPI::MPI_C)  # parallel H
 target_compile_features(solver PUBLIC cxx_std_20)
 
 add_executable(twoscale cli/twoscale_main.cpp)
-target_link_libraries(twoscale PRIVATE solver CLI11::CLI11)
+target_link_libraries(twoscale PRIVATE solver CLI11::CLI11 project_version)

@@ -250,7 +250,7 @@ int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal
              << '\n';
     return kInterrupted;
   }
-  const ReportOutcome report = write_report(study, output);
+  const ReportOutcome report = write_report(study, output, options.program);
   if (!report.table_problem.empty()) messages << "error: report: " << report.table_problem << '\n';
   if (!report.plot_problem.empty()) messages << "warning: plots not drawn: " << report.plot_problem << '\n';
   messages << study.cases.size() << " cases: " << counts.done << " finished (" << counts.done - finished_here << " up to date), "
@@ -258,13 +258,13 @@ int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal
   return counts.failed > 0 ? kSomeFailed : kAllFinished;
 }
 
-int run_report(const fs::path& folder, std::ostream& messages) {
+int run_report(const fs::path& folder, std::ostream& messages, const std::string& program) {
   Study study;
   if (const std::string problem = read_manifest(folder, study); !problem.empty()) {
     messages << "error: " << problem << '\n';
     return kInputError;
   }
-  const ReportOutcome report = write_report(study, fs::absolute(folder));
+  const ReportOutcome report = write_report(study, fs::absolute(folder), program);
   if (!report.table_problem.empty()) messages << "error: " << report.table_problem << '\n';
   if (!report.plot_problem.empty()) messages << "error: plots not drawn: " << report.plot_problem << '\n';
   if (report.ok()) messages << "report " << (fs::absolute(folder) / "summary.md").string() << " and its plots written\n";

@@ -95,13 +95,14 @@ std::string summary_csv(const Study& study, const std::vector<CaseRow>& rows) {
   return s;
 }
 
-std::string summary_md(const Study& study, const std::vector<CaseRow>& rows) {
+std::string summary_md(const Study& study, const std::vector<CaseRow>& rows, const std::string& program) {
   std::size_t finished = 0;
   for (const CaseRow& r : rows) finished += r.finished();
   std::string s = fmt::format("# Design study {}\n\n{} cases, {} finished. Deck {}, connections {}{}.\n"
-                              "Units: forces N, displacements mm, times ms, energies N mm (mJ). The end of a run is glstat.csv's last row.\n\n",
+                              "Units: forces N, displacements mm, times ms, energies N mm (mJ). The end of a run is glstat.csv's last row.{}\n\n",
                               study.cases_file.filename().string(), rows.size(), finished, study.deck.string(), study.connections.string(),
-                              study.database.empty() ? "" : ", joint database " + study.database.string());
+                              study.database.empty() ? "" : ", joint database " + study.database.string(),
+                              program.empty() ? "" : " Report by " + program + ".");
   s += "| case | status | peak crush force (N) | mean crush force (N) | energy absorbed (N mm) | crush displacement (mm) | joints failed | "
        "wall time (s) |\n"
        "|---|---|---|---|---|---|---|---|\n";
@@ -181,12 +182,12 @@ std::string write_text(const fs::path& file, const std::string& text) {
 
 }  // namespace
 
-ReportOutcome write_report(const Study& study, const fs::path& folder) {
+ReportOutcome write_report(const Study& study, const fs::path& folder, const std::string& program) {
   std::vector<CaseRow> rows;
   for (const CaseDefinition& c : study.cases) rows.push_back({&c, read_case_results(folder / c.name, study)});
   ReportOutcome outcome;
   for (const auto& [file, text] : {std::pair{"joint_peaks.csv", joint_peaks_csv(study, rows)}, std::pair{"summary.csv", summary_csv(study, rows)},
-                                   std::pair{"summary.md", summary_md(study, rows)}})
+                                   std::pair{"summary.md", summary_md(study, rows, program)}})
     if (std::string problem = write_text(folder / file, text); !problem.empty() && outcome.table_problem.empty())
       outcome.table_problem = problem;
   const fs::path log = folder / "report.log";

@@ -85,6 +85,7 @@ if(PART STREQUAL "study")
   # run's last step, t = 0.0048...: a step is 1.3e-4 ms, the end 0.005).
   expect_match("${summary}" "\\| base \\| finished \\| ${number} \\| ${number} \\| ${number} \\| 0.048[0-9]* \\|" "summary.md")
   expect_match("${summary}" "\\| weld4 \\| finished \\|" "summary.md")
+  expect_match("${summary}" "Report by twoscale [0-9.]+ \\(commit [^)]+\\)\\." "summary.md names the program")
   expect_match("${summary}" "- weld4 absorbs (more|less) energy than base: ${number} against ${number} N mm \\([+-][0-9.]+ %\\)" "summary.md")
   file(READ ${WORK}/out/summary.csv summary_csv)
   expect_match("${summary_csv}" "^case,status,peak_crush_force,mean_crush_force,energy_absorbed,crush_displacement,joints_failed,wall_time,peak_force_bolt,time_of_peak_bolt,"

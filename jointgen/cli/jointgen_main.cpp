@@ -25,6 +25,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "project_version.hpp"
 #include "database/joint_database.hpp"
 #include "jointgen/assembly.hpp"
 #include "jointgen/assembly_check.hpp"
@@ -171,6 +172,7 @@ int check(const std::string& out, const database::JointDatabase& joints) {
 
 int main(int argc, char** argv) {
   CLI::App app{"jointgen: bolts, flow-drill screws and spot welds from the joint database, in a shell deck"};
+  app.set_version_flag("--version", std::string("jointgen ") + project::version() + " (commit " + project::commit() + ")");
   app.require_subcommand(1);
   std::string folder = database::JointDatabase::default_folder().string(), name;
   auto* db = app.add_subcommand("database", "the joint database");

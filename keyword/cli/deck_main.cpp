@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "project_version.hpp"
 #include "keyword/deck_diff.hpp"
 #include "keyword/deck_stats.hpp"
 #include "keyword/reader.hpp"
@@ -88,6 +89,7 @@ void print_stats(const std::string& path, const keyword::DeckStats& s, bool json
 
 int main(int argc, char** argv) {
   CLI::App app{"deck: check, format, flatten, summarise and compare LS-DYNA keyword decks"};
+  app.set_version_flag("--version", std::string("deck ") + project::version() + " (commit " + project::commit() + ")");
   app.require_subcommand(1);
 
   std::vector<std::string> check_files;

@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
+#include "project_version.hpp"
 #include "batch/batch_runner.hpp"
 
 #include "keyword/reader.hpp"
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
   const solver::MesoExchange exchange(&argc, &argv);  // MPI, when mpirun started this process
   const bool speaks = exchange.rank() == 0;
   CLI::App app{"twoscale: explicit two-scale crash solver for jointed shell structures"};
+  const std::string program = std::string("twoscale ") + project::version() + " (commit " + project::commit() + ")";
+  app.set_version_flag("--version", program);
   app.require_subcommand(1);
   std::string deck_path, output;
   bool quiet = false;
@@ -103,8 +106,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
+  batch_options.program = program;
   if (batch_command->parsed()) return batch::run_batch(batch_options, std::cerr, isatty(STDERR_FILENO) != 0);
-  if (report_command->parsed()) return batch::run_report(report_folder, std::cerr);
+  if (report_command->parsed()) return batch::run_report(report_folder, std::cerr, program);
 
   if (threads > 0) omp_set_num_threads(threads);
   keyword::Diagnostics diagnostics;
@@ -137,7 +141,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: cannot create " << output << ": " << ec.message() << '\n';
     return 1;
   }
-  solver::RunOptions options{output, quiet || !speaks, std::move(warnings), &exchange};
+  solver::RunOptions options{output, quiet || !speaks, std::move(warnings), &exchange, program};
   const solver::RunResult result = solver::run_simulation(model, options, std::cerr);
   if (!speaks) return result.status == solver::RunStatus::normal ? 0 : kNumericalFailure;
   switch (result.status) {

@@ -319,6 +319,7 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   if (options.exchange && options.exchange->active() && options.exchange->rank() != 0) return serve_meso(model, options, system);
   File log(std::fopen((std::filesystem::path(folder) / "messages.log").c_str(), "w"));
   if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/messages.log", 0, 0.0, 0.0};
+  if (!options.program.empty()) std::fprintf(log.get(), "%s\n", options.program.c_str());
   write_summary(log.get(), model, system);
   if (!options.warnings.empty()) {
     std::fprintf(log.get(), "warnings (%zu):\n", options.warnings.size());

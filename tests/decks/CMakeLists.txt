@@ -22,6 +22,7 @@ function(deck_cli_test name expect)
   set_tests_properties(deck_cli_${name} PROPERTIES LABELS fast)
 endfunction()
 deck_cli_test(check_clean 0 check ${tour})
+deck_cli_test(version 0 --version OUTPUT_HAS "deck ${PROJECT_VERSION} (commit ")
 deck_cli_test(check_errors 2 check ${malformed}/many_errors.k
               OUTPUT_HAS "many_errors.k:17:45: error: *BOUNDARY_PRESCRIBED_MOTION_SET sf: undefined parameter 'scale' ('&scale')")
 deck_cli_test(format_bad_input_writes_nothing 2 format ${malformed}/bad_real.k -o ${CMAKE_CURRENT_BINARY_DIR}/bad_real_formatted.k

@@ -31,6 +31,16 @@ twoscale_cli_test(missing_section 2 ${decks}/missing_section.k
 twoscale_cli_test(unsupported_contact_type 2 ${decks}/unsupported_contact_type.k
                   OUTPUT_HAS "error: *CONTACT_AUTOMATIC_NODES_TO_SURFACE: not supported by the solver")
 twoscale_cli_test(unstable_time_step 3 ${decks}/unstable_time_step.k OUTPUT_HAS "numerical failure: energy balance broken")
+# --version, and the same line at the top of messages.log.
+add_test(NAME twoscale_cli_version
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|--version" -DEXPECT=0
+                 "-DOUTPUT_HAS=twoscale ${PROJECT_VERSION} (commit " -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
+set_tests_properties(twoscale_cli_version PROPERTIES LABELS fast)
+add_test(NAME twoscale_messages_name_the_version
+         COMMAND ${CMAKE_COMMAND} -DTWOSCALE=$<TARGET_FILE:twoscale> -DDECK=${decks}/single_shell_tension.k
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/messages_version -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_messages_version.cmake)
+set_tests_properties(twoscale_messages_name_the_version PROPERTIES LABELS fast)
 # A deck cut off inside *NODE (nodes, no elements) crashed the run's summary: now an input error.
 twoscale_cli_test(nodes_without_elements 2 ${decks}/nodes_without_elements.k
                   OUTPUT_HAS "nodes_without_elements.k:1:1: error: *ELEMENT_SHELL: the deck has no elements")

@@ -23,6 +23,7 @@ struct BatchOptions {
   std::string resolution;            ///< replaces every case's resolution when not empty
   std::optional<double> end_time;    ///< replaces every case's termination time (ms) when set
   bool force = false;                ///< run the cases that are up to date too
+  std::string program;               ///< the tool, its version and commit, for summary.md (empty: none)
 };
 
 /// Runs a study. Messages and the progress line go to `messages`; `terminal`: it is a terminal
@@ -33,6 +34,6 @@ int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal
 
 /// Writes the report of the study in `folder` again from its cases' results. Returns 0, 1 when a
 /// part of it could not be written (the message says which), 2 when `folder` holds no study.
-int run_report(const std::filesystem::path& folder, std::ostream& messages);
+int run_report(const std::filesystem::path& folder, std::ostream& messages, const std::string& program = {});
 
 }  // namespace batch

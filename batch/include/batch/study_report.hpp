@@ -22,7 +22,8 @@ struct ReportOutcome {
   [[nodiscard]] bool ok() const { return table_problem.empty() && plot_problem.empty(); }
 };
 
-/// Writes the tables, then runs report.py on `folder` (which must hold cases.json).
-ReportOutcome write_report(const Study& study, const std::filesystem::path& folder);
+/// Writes the tables, then runs report.py on `folder` (which must hold cases.json). `program`
+/// (the tool, its version and commit; empty: none) is named in summary.md.
+ReportOutcome write_report(const Study& study, const std::filesystem::path& folder, const std::string& program = {});
 
 }  // namespace batch

@@ -17,6 +17,7 @@ struct RunOptions {
   bool quiet = false;  ///< no progress line
   std::vector<std::string> warnings;  ///< from reading and building the model, repeated in messages.log
   const MesoExchange* exchange = nullptr;  ///< MPI ranks (borrowed); null or inactive: one process
+  std::string program;  ///< the tool, its version and commit: messages.log's first line (empty: none)
 };
 
 enum class RunStatus { normal, numerical_failure, output_failure, input_error };

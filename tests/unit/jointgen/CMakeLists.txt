@@ -6,6 +6,12 @@ target_compile_definitions(jointgen_unit_tests PRIVATE COUPON_DECK="${CMAKE_SOUR
 gtest_discover_tests(jointgen_unit_tests)
 set_property(DIRECTORY APPEND PROPERTY LABELS fast)
 
+# jointgen --version: the version and the commit it was built from.
+add_test(NAME jointgen_version
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:jointgen>|--version" -DEXPECT=0
+                 "-DOUTPUT_HAS=jointgen ${PROJECT_VERSION} (commit " -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
+set_tests_properties(jointgen_version PROPERTIES LABELS fast)
+
 # jointgen database: list and show, and an unknown name (exit 2).
 add_test(NAME jointgen_database_show
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:jointgen>|database|show|bolt-M6" -DEXPECT=0

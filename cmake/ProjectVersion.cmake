@@ -1,0 +1,23 @@
+# project_version: a library that says the project's version (project() in CMakeLists.txt) and
+# the git commit the build was made from, for the tools' --version, messages.log and the reports.
+# The commit is taken again before every build (cmake/WriteProjectVersion.cmake).
+set(project_version_folder ${CMAKE_BINARY_DIR}/generated)
+set(project_version_source ${project_version_folder}/project_version.cpp)
+file(MAKE_DIRECTORY ${project_version_folder})
+file(WRITE ${project_version_folder}/project_version.hpp.in
+     "#pragma once\n"
+     "// The project's version and the git commit this build was made from (\"unknown\" outside a\n"
+     "// checkout; \"-dirty\" with uncommitted changes). Static strings: never freed.\n"
+     "namespace project {\n"
+     "const char* version();\n"
+     "const char* commit();\n"
+     "}  // namespace project\n")
+configure_file(${project_version_folder}/project_version.hpp.in ${project_version_folder}/project_version.hpp COPYONLY)
+set(project_version_write ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${project_version_source}
+    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/WriteProjectVersion.cmake)
+execute_process(COMMAND ${project_version_write})
+add_custom_target(project_version_commit COMMAND ${project_version_write} BYPRODUCTS ${project_version_source}
+                  COMMENT "project version: the commit")
+add_library(project_version STATIC ${project_version_source})
+add_dependencies(project_version project_version_commit)
+target_include_directories(project_version PUBLIC ${project_version_folder})

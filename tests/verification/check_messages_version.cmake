@@ -1,0 +1,15 @@
+# Runs TWOSCALE on DECK into OUT and requires messages.log's first line to be what
+# `twoscale --version` prints: "twoscale VERSION (commit ...)".
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TWOSCALE} --version OUTPUT_VARIABLE expected RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0 OR NOT expected MATCHES "^twoscale ${VERSION} \\(commit .+\\)$")
+  message(FATAL_ERROR "twoscale --version: exit ${rc}, '${expected}'")
+endif()
+execute_process(COMMAND ${TWOSCALE} run ${DECK} -o ${OUT} --quiet RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "twoscale run: exit ${rc}")
+endif()
+file(STRINGS ${OUT}/messages.log lines LIMIT_COUNT 1)
+if(NOT lines STREQUAL expected)
+  message(FATAL_ERROR "messages.log starts with '${lines}', not '${expected}'")
+endif()
