@@ -126,7 +126,8 @@ int main(int argc, char** argv) {
 
   keyword::ReadOptions read_options;
   for (auto* sub : {check, format, flatten, stats, diff}) {
-    sub->add_option("-I,--include-path", read_options.include_paths, "extra folder searched for include files");
+    sub->add_option("-I,--include-path", read_options.include_paths, "extra folder searched for include files (one per -I)")
+        ->allow_extra_args(false);
     sub->add_flag("--no-includes", [&](std::int64_t) { read_options.follow_includes = false; },
                   "do not read included files");
   }

@@ -23,6 +23,8 @@ function(deck_cli_test name expect)
 endfunction()
 deck_cli_test(check_clean 0 check ${tour})
 deck_cli_test(version 0 --version OUTPUT_HAS "deck ${PROJECT_VERSION} (commit ")
+# -I takes one folder each time it is given: the deck after it is the input, not a second folder.
+deck_cli_test(include_path_takes_one_folder 0 format -I ${malformed} ${tour} -o ${CMAKE_CURRENT_BINARY_DIR}/tour_include_path.k)
 deck_cli_test(check_errors 2 check ${malformed}/many_errors.k
               OUTPUT_HAS "many_errors.k:17:45: error: *BOUNDARY_PRESCRIBED_MOTION_SET sf: undefined parameter 'scale' ('&scale')")
 deck_cli_test(format_bad_input_writes_nothing 2 format ${malformed}/bad_real.k -o ${CMAKE_CURRENT_BINARY_DIR}/bad_real_formatted.k
