@@ -109,7 +109,8 @@ class DeckReader {
     state.path = &path_copy;
 
     std::vector<Line> pending_comments;
-    bool have_block = false, in_encrypted = false;
+    bool have_block = false, in_encrypted = false, any_keyword = false, any_content = false;
+    const std::size_t errors_before = diagnostics_.n_errors();
     std::string_view text;
     while (!diagnostics_.limit_reached() && source.next(text)) {
       const int number = source.line_number();
@@ -121,11 +122,17 @@ class DeckReader {
         }
         continue;
       }
+      if (text.find('\0') != std::string_view::npos) {  // text has no NUL (an encrypted block may): not cards
+        diagnostics_.error({path_copy, number, static_cast<int>(text.find('\0')) + 1}, "", "",
+                           "binary data (a NUL byte): not a keyword deck, nothing of it from here on is read");
+        break;
+      }
       const std::string_view stripped = trim_left(text);
+      if (!stripped.empty() && stripped[0] != '$') any_content = true;
       if (stripped.starts_with("-----BEGIN PGP MESSAGE-----")) {
         if (have_block) finish_block(state);
         start_opaque_block(state, "", text, number, pending_comments);
-        have_block = in_encrypted = true;
+        have_block = in_encrypted = any_keyword = true;  // an encrypted block is keywords too
         continue;
       }
       if (!stripped.empty() && stripped[0] == '$') {
@@ -133,6 +140,7 @@ class DeckReader {
         continue;
       }
       if (!stripped.empty() && stripped[0] == '*') {
+        any_keyword = true;
         if (have_block) finish_block(state);
         const Header header = parse_header(text, deck_.files()[static_cast<std::size_t>(index)].format);
         if (header.name == "END") {
@@ -162,6 +170,12 @@ class DeckReader {
       finish_block(state);
     }
     deck_.file(index).has_final_newline = source.final_newline();
+    // Text without a keyword is not a deck; an empty file (blank lines and comments at most) is
+    // one that says nothing, which is worth a word.
+    if (!any_keyword && !any_content && diagnostics_.n_errors() == errors_before)
+      diagnostics_.warning({path_copy, 1, 1}, is_main ? "" : "*INCLUDE", "", is_main ? "the file is empty: no keyword" : "the included file is empty: it adds nothing");
+    else if (!any_keyword && diagnostics_.n_errors() == errors_before)  // not after the file's own errors
+      diagnostics_.error({path_copy, 1, 1}, "", "", "no keyword in the file: a deck is keyword lines (*KEYWORD, *NODE, ...) and their cards");
   }
 
   // --- blocks ---------------------------------------------------------------------------------
@@ -553,12 +567,16 @@ class DeckReader {
     for (const auto& [name, line] : names) {
       const SourceLocation where{*state.path, line, 1};
       const fs::path found = find_include(name, here);
+      std::error_code ec;
       if (found.empty()) {
         diagnostics_.error(where, "*INCLUDE", "filename", "file not found (searched the including file's folder, "
                            "*INCLUDE_PATH folders, -I folders and the working directory)", name);
         continue;
       }
-      std::error_code ec;
+      if (fs::is_directory(found, ec)) {
+        diagnostics_.error(where, "*INCLUDE", "filename", found.string() + " is a folder, not a file", name);
+        continue;
+      }
       std::string key = fs::weakly_canonical(found, ec).string();
       if (ec) key = found.lexically_normal().string();
       if (std::find(open_files_.begin(), open_files_.end(), key) != open_files_.end()) {
@@ -580,16 +598,18 @@ class DeckReader {
     }
   }
 
+  // The first candidate that exists, a file or not (the caller says what is wrong with one that
+  // is not).
   fs::path find_include(const std::string& name, const fs::path& here) const {
     const fs::path p(name);
     std::error_code ec;
-    if (p.is_absolute()) return fs::is_regular_file(p, ec) ? p : fs::path();
+    if (p.is_absolute()) return fs::exists(p, ec) ? p : fs::path();
     std::vector<fs::path> candidates{here / p};
     for (const auto& d : include_dirs_) candidates.push_back(d / p);
     for (const auto& d : options_.include_paths) candidates.push_back(fs::path(d) / p);
     candidates.push_back(p);
     for (const auto& c : candidates)
-      if (fs::is_regular_file(c, ec)) return c;
+      if (fs::exists(c, ec)) return c;
     return {};
   }
 
@@ -621,6 +641,11 @@ std::string keyword_name(std::string_view header) { return parse_header(header, 
 
 Deck read_deck(const std::string& path, Diagnostics& diagnostics, const ReadOptions& options) {
   Deck deck;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {  // a pipe or a device is read as it comes
+    diagnostics.error({path, 0, 0}, "", "", "is a folder, not a file");
+    return deck;
+  }
   detail::LineSource source(path);
   if (!source.ok()) {
     diagnostics.error({path, 0, 0}, "", "", "cannot open file");

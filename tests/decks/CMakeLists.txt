@@ -23,6 +23,11 @@ function(deck_cli_test name expect)
 endfunction()
 deck_cli_test(check_clean 0 check ${tour})
 deck_cli_test(version 0 --version OUTPUT_HAS "deck ${PROJECT_VERSION} (commit ")
+# What is not a deck: text without a keyword is an error, and two such files are not "equal"
+# (deck diff exit 2, not 0); an empty file is a warning.
+deck_cli_test(check_empty_file 0 check ${malformed}/empty.k OUTPUT_HAS "empty.k:1:1: warning: the file is empty")
+deck_cli_test(check_without_keywords 2 check ${malformed}/no_keyword.k OUTPUT_HAS "no_keyword.k:1:1: error: no keyword in the file")
+deck_cli_test(diff_without_keywords 2 diff ${malformed}/empty.k ${malformed}/no_keyword.k OUTPUT_HAS "no_keyword.k:1:1: error: no keyword in the file")
 # -I takes one folder each time it is given: the deck after it is the input, not a second folder.
 deck_cli_test(include_path_takes_one_folder 0 format -I ${malformed} ${tour} -o ${CMAKE_CURRENT_BINARY_DIR}/tour_include_path.k)
 deck_cli_test(check_errors 2 check ${malformed}/many_errors.k

@@ -730,3 +730,56 @@ TEST(Reader, IncludeInheritsTheMainFileFormatUnlessSuffixed) {
 }
 
 }  // namespace
+
+// --- what is not a deck -----------------------------------------------------------------------
+
+// Text without any keyword line and binary data are errors at the file's first line (or at the
+// NUL byte), an empty file (comments at most) a warning, not a deck with "no errors": deck check
+// passed all three silently, and deck diff called two of them equal.
+TEST(Reader, WhatHasNoKeywordOrIsBinaryIsAnErrorAndAnEmptyFileAWarning) {
+  {
+    Diagnostics d;
+    read_deck_text("hello\nworld\n", kName, d);
+    const auto e = errors_of(d);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].where.line, 1);
+    EXPECT_NE(e[0].message.find("no keyword in the file"), std::string::npos) << e[0].message;
+  }
+  for (const std::string text : {std::string(), std::string("\n  \n"), std::string("$ a comment only\n")}) {
+    Diagnostics d;
+    read_deck_text(text, kName, d);
+    EXPECT_FALSE(d.has_errors()) << "'" << text << "'";
+    ASSERT_EQ(d.all().size(), 1u) << "'" << text << "'";
+    EXPECT_NE(d.all()[0].message.find("the file is empty"), std::string::npos) << d.all()[0].message;
+  }
+  Diagnostics d;
+  read_deck_text(std::string("*KEYWORD\nab\0cd\n*NODE\n", 20), kName, d);
+  const auto e = errors_of(d);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].where.line, 2);
+  EXPECT_EQ(e[0].where.column, 3);
+  EXPECT_NE(e[0].message.find("binary data (a NUL byte)"), std::string::npos) << e[0].message;
+}
+
+// An include (or the deck itself) that names a folder says so, not "file not found"; one that
+// is a device (/dev/null) is read as it comes, and being empty it is a warning.
+TEST(Reader, AnIncludeThatIsAFolderIsNamedAsSuchAndAnEmptyDeviceWarns) {
+  const fs::path folder = fs::temp_directory_path() / ("reader_include_folder_" + std::to_string(::getpid()));
+  fs::create_directories(folder / "sub");
+  const fs::path deck = folder / "main.k";
+  std::ofstream(deck) << "*KEYWORD\n*INCLUDE\nsub\n*INCLUDE\n/dev/null\n*END\n";
+  Diagnostics d;
+  read_deck(deck.string(), d);
+  const auto e = errors_of(d);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].where.line, 3);
+  EXPECT_NE(e[0].message.find("is a folder, not a file"), std::string::npos) << e[0].message;
+  ASSERT_EQ(d.all().size(), 2u);
+  EXPECT_EQ(d.all()[1].severity, Severity::warning);
+  EXPECT_NE(d.all()[1].message.find("the included file is empty"), std::string::npos) << d.all()[1].message;
+  Diagnostics main;
+  read_deck((folder / "sub").string(), main);
+  ASSERT_EQ(errors_of(main).size(), 1u);
+  EXPECT_NE(errors_of(main)[0].message.find("is a folder, not a file"), std::string::npos);
+  fs::remove_all(folder);
+}
