@@ -98,6 +98,10 @@ int realise(const Placement& p, const database::JointDatabase& joints, const std
   const keyword::Deck deck = keyword::read_deck(p.deck, diagnostics);
   for (const auto& d : diagnostics.all()) std::cerr << keyword::to_string(d) << '\n';
   if (diagnostics.has_errors()) return kInputError;
+  if (deck.mesh().shells.size() == 0) {  // an empty deck is the user's mistake, not a joint that failed
+    std::cerr << p.deck << ": error: the deck has no shells (*ELEMENT_SHELL): nothing to join, nothing written\n";
+    return kInputError;
+  }
   jointgen::AssemblyOptions options;
   options.resolution = *resolution, options.tolerance = p.tolerance;
   std::vector<std::string> problems;

@@ -12,6 +12,14 @@ add_test(NAME jointgen_version
                  "-DOUTPUT_HAS=jointgen ${PROJECT_VERSION} (commit " -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
 set_tests_properties(jointgen_version PROPERTIES LABELS fast)
 
+# A deck without shells (an empty file) is an input error: exit 2 and nothing written (it was
+# exit 1 with a master deck of no joint written).
+add_test(NAME jointgen_empty_deck
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:jointgen>|add-bolt|${CMAKE_SOURCE_DIR}/tests/decks/malformed/empty.k|--at|0,0,0|--type|M6|-o|${CMAKE_CURRENT_BINARY_DIR}/empty_joined.k"
+                 -DEXPECT=2 -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/empty_joined.k
+                 "-DOUTPUT_HAS=error: the deck has no shells (*ELEMENT_SHELL): nothing to join" -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
+set_tests_properties(jointgen_empty_deck PROPERTIES LABELS fast)
+
 # jointgen database: list and show, and an unknown name (exit 2).
 add_test(NAME jointgen_database_show
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:jointgen>|database|show|bolt-M6" -DEXPECT=0
