@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include <fmt/format.h>
+
 namespace jointgen {
 
 ShellSurface shell_surface(const keyword::Deck& deck, std::vector<std::string>& problems) {
@@ -40,13 +42,16 @@ ShellSurface shell_surface(const keyword::Deck& deck, std::vector<std::string>& 
       if (it == node_index.end()) found = false;
       else corners[k] = it->second;
     }
-    double t = 0.0;
-    if (!shells.thickness.empty() && shells.thickness[4 * e] > 0.0) t = shells.thickness[4 * e];
-    else if (auto it = part_thickness.find(shells.part[e]); it != part_thickness.end()) t = it->second;
-    if (!found || !(t > 0.0)) {
-      problems.push_back("shell " + std::to_string(shells.id[e]) + (found ? ": no thickness (its part has no *SECTION_SHELL)" : ": a node does not exist"));
-      continue;
-    }
+    // The element's own thickness (*ELEMENT_SHELL_THICKNESS, 0: its section's), else its part's section's T1.
+    const std::string shell = "shell " + std::to_string(shells.id[e]);
+    const double own = shells.thickness.empty() ? 0.0 : shells.thickness[4 * e];
+    const auto section = part_thickness.find(shells.part[e]);
+    const double t = own != 0.0 ? own : section != part_thickness.end() ? section->second : 0.0;
+    if (!found) problems.push_back(shell + ": a node does not exist");
+    else if (own < 0.0) problems.push_back(fmt::format("{}: negative thickness {:g} (*ELEMENT_SHELL_THICKNESS)", shell, own));
+    else if (own == 0.0 && section == part_thickness.end()) problems.push_back(shell + ": no thickness (its part has no *SECTION_SHELL)");
+    else if (!(t > 0.0)) problems.push_back(fmt::format("{}: its section's thickness T1 is {:g}, not positive", shell, t));
+    if (!found || !(t > 0.0)) continue;
     s.elements.push_back(corners), s.element_id.push_back(shells.id[e]), s.part.push_back(shells.part[e]), s.thickness.push_back(t);
   }
   return s;

@@ -120,3 +120,29 @@ TEST(ShellSurface, ReadsTheShellsOfADeck) {
   EXPECT_EQ(r.layers[0].part, 3);
   EXPECT_NEAR(std::fabs(r.layers[0].distance), 0.5, 1e-12);
 }
+
+// A shell whose thickness is negative (its own, or its section's T1) is named for that, not for a
+// missing *SECTION_SHELL (which the user had given).
+TEST(ShellSurface, ANegativeThicknessIsNamedAsSuch) {
+  const std::string deck_text =
+      "*KEYWORD\n*NODE\n       1             0.0             0.0             0.0\n       2             1.0             0.0             0.0\n"
+      "       3             1.0             1.0             0.0\n       4             0.0             1.0             0.0\n"
+      "*ELEMENT_SHELL\n       1       1       1       2       3       4\n       2       2       1       2       3       4\n"
+      "       3       3       1       2       3       4\n"
+      "*ELEMENT_SHELL_THICKNESS\n       4       1       1       2       3       4\n"
+      "            -1.0            -1.0            -1.0            -1.0\n"
+      "*PART\np\n         1         1         1\n*PART\nq\n         2         2         1\n*PART\nr\n         3         9         1\n"
+      "*SECTION_SHELL\n         1         2\n       1.0\n*SECTION_SHELL\n         2         2\n      -0.5\n*END\n";
+  keyword::Diagnostics diagnostics;
+  const keyword::Deck deck = keyword::read_deck_text(deck_text, "/tmp/negative.k", diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors());
+  std::vector<std::string> problems;
+  const ShellSurface s = shell_surface(deck, problems);
+  EXPECT_EQ(s.elements.size(), 1u);  // shell 1 only
+  ASSERT_EQ(problems.size(), 3u);
+  std::string all;
+  for (const std::string& p : problems) all += p + "\n";
+  EXPECT_NE(all.find("shell 2: its section's thickness T1 is -0.5, not positive"), std::string::npos) << all;
+  EXPECT_NE(all.find("shell 3: no thickness (its part has no *SECTION_SHELL)"), std::string::npos) << all;
+  EXPECT_NE(all.find("shell 4: negative thickness -1 (*ELEMENT_SHELL_THICKNESS)"), std::string::npos) << all;
+}
