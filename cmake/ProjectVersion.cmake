@@ -3,16 +3,15 @@
 # The commit is taken again before every build (cmake/WriteProjectVersion.cmake).
 set(project_version_folder ${CMAKE_BINARY_DIR}/generated)
 set(project_version_source ${project_version_folder}/project_version.cpp)
-file(MAKE_DIRECTORY ${project_version_folder})
-file(WRITE ${project_version_folder}/project_version.hpp.in
-     "#pragma once\n"
-     "// The project's version and the git commit this build was made from (\"unknown\" outside a\n"
-     "// checkout; \"-dirty\" with uncommitted changes). Static strings: never freed.\n"
-     "namespace project {\n"
-     "const char* version();\n"
-     "const char* commit();\n"
-     "}  // namespace project\n")
-configure_file(${project_version_folder}/project_version.hpp.in ${project_version_folder}/project_version.hpp COPYONLY)
+file(CONFIGURE OUTPUT ${project_version_folder}/project_version.hpp CONTENT
+     "#pragma once
+// The project's version and the git commit this build was made from (\"unknown\" outside a
+// checkout; \"-dirty\" with uncommitted changes). Static strings: never freed.
+namespace project {
+const char* version();
+const char* commit();
+}  // namespace project
+")
 set(project_version_write ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${project_version_source}
     -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/WriteProjectVersion.cmake)
 execute_process(COMMAND ${project_version_write})

@@ -1,7 +1,7 @@
 # Writes OUT, the body of project_version.hpp's functions: the project's VERSION and the git
 # commit of SOURCE_DIR ("-dirty" with uncommitted changes to tracked files; "unknown" outside a
-# checkout or without git). Run at configure time and before every build; OUT is rewritten only
-# when its text changes, so that nothing recompiles for nothing.
+# checkout or without git). Run at configure time and before every build; file(CONFIGURE)
+# rewrites OUT only when its text changes, so that nothing recompiles for nothing.
 set(commit unknown)
 find_program(git_program git)
 if(git_program)
@@ -15,10 +15,4 @@ string(CONCAT text "// Written by cmake/WriteProjectVersion.cmake at build time:
                    "#include \"project_version.hpp\"\n\n"
                    "const char* project::version() { return \"${VERSION}\"; }\n"
                    "const char* project::commit() { return \"${commit}\"; }\n")
-set(old "")
-if(EXISTS ${OUT})
-  file(READ ${OUT} old)
-endif()
-if(NOT old STREQUAL text)
-  file(WRITE ${OUT} "${text}")
-endif()
+file(CONFIGURE OUTPUT ${OUT} CONTENT "${text}")

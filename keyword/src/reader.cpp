@@ -122,8 +122,8 @@ class DeckReader {
         }
         continue;
       }
-      if (text.find('\0') != std::string_view::npos) {  // text has no NUL (an encrypted block may): not cards
-        diagnostics_.error({path_copy, number, static_cast<int>(text.find('\0')) + 1}, "", "",
+      if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {  // text has no NUL (an encrypted block may)
+        diagnostics_.error({path_copy, number, static_cast<int>(nul) + 1}, "", "",
                            "binary data (a NUL byte): not a keyword deck, nothing of it from here on is read");
         break;
       }
@@ -172,10 +172,12 @@ class DeckReader {
     deck_.file(index).has_final_newline = source.final_newline();
     // Text without a keyword is not a deck; an empty file (blank lines and comments at most) is
     // one that says nothing, which is worth a word.
-    if (!any_keyword && !any_content && diagnostics_.n_errors() == errors_before)
-      diagnostics_.warning({path_copy, 1, 1}, is_main ? "" : "*INCLUDE", "", is_main ? "the file is empty: no keyword" : "the included file is empty: it adds nothing");
-    else if (!any_keyword && diagnostics_.n_errors() == errors_before)  // not after the file's own errors
-      diagnostics_.error({path_copy, 1, 1}, "", "", "no keyword in the file: a deck is keyword lines (*KEYWORD, *NODE, ...) and their cards");
+    if (!any_keyword && diagnostics_.n_errors() == errors_before) {  // not after the file's own errors
+      if (any_content)
+        diagnostics_.error({path_copy, 1, 1}, "", "", "no keyword in the file: a deck is keyword lines (*KEYWORD, *NODE, ...) and their cards");
+      else
+        diagnostics_.warning({path_copy, 1, 1}, is_main ? "" : "*INCLUDE", "", is_main ? "the file is empty: no keyword" : "the included file is empty: it adds nothing");
+    }
   }
 
   // --- blocks ---------------------------------------------------------------------------------

@@ -41,9 +41,9 @@ Model Builder::run() {
   link_fastener_contacts();
   link_two_scale();
   if (model_.n_shells() == 0 && model_.n_solids() == 0)
-    diagnostics_.error(deck_line_one(), "*ELEMENT_SHELL", "", "the deck has no elements (shells or solids): nothing to compute");
+    diagnostics_.error(deck_start(1), "*ELEMENT_SHELL", "", "the deck has no elements (shells or solids): nothing to compute");
   if (!termination_)
-    diagnostics_.error(deck_line_one(), "*CONTROL_TERMINATION", "endtim", "the deck has no *CONTROL_TERMINATION: no termination time");
+    diagnostics_.error(deck_start(1), "*CONTROL_TERMINATION", "endtim", "the deck has no *CONTROL_TERMINATION: no termination time");
   else if (model_.end_time == 0.0 && model_.end_cycle == 0)
     error(*termination_, termination_->cards.front(), "endtim", "neither a termination time (ENDTIM) nor a cycle count (ENDCYC)");
   return std::move(model_);
@@ -61,12 +61,8 @@ keyword::SourceLocation Builder::block_of(keyword::MeshTable table, std::size_t 
   return deck_start();
 }
 
-keyword::SourceLocation Builder::deck_line_one() const {
-  return {deck_.files().empty() ? std::string() : deck_.files()[0].path, 1, 1};
-}
-
-keyword::SourceLocation Builder::deck_start() const {
-  return {deck_.files().empty() ? std::string() : deck_.files()[0].path, 0, 0};
+keyword::SourceLocation Builder::deck_start(int line) const {
+  return {deck_.files().empty() ? std::string() : deck_.files()[0].path, line, line > 0 ? 1 : 0};
 }
 
 void Builder::error(const KeywordBlock& b, const CardRecord& c, const char* field, const std::string& message) {

@@ -28,15 +28,21 @@ void SpgModeControl::rebuild(const NeighbourLists& bonds, std::span<const unsign
   key.erase(std::unique(key.begin(), key.end()), key.end());
   // After the first build pairs only leave: one that left (its bond broke, or one of its
   // particles fell singular) and came back would bring a mismatch whose energy was never stored,
-  // energy from nothing (a torn sheet gained 1.2 % of the work that way).
-  if (built_)
-    key.erase(std::remove_if(key.begin(), key.end(), [&](std::uint64_t pair) { return !std::binary_search(key_.begin(), key_.end(), pair); }),
-              key.end());
+  // energy from nothing (a torn sheet gained 1.2 % of the work that way). One walk along both
+  // sorted lists keeps the pairs still there, with their last energies.
+  std::vector<double> last;
+  if (built_) {
+    std::vector<std::uint64_t> kept;
+    std::size_t old = 0;
+    for (const std::uint64_t pair : key) {
+      while (old < key_.size() && key_[old] < pair) ++old;
+      if (old < key_.size() && key_[old] == pair) kept.push_back(pair), last.push_back(last_energy_[old]);
+    }
+    key.swap(kept);
+  } else {
+    last.assign(key.size(), 0.0);
+  }
   built_ = true;
-  std::vector<double> last(key.size(), 0.0);
-  for (std::size_t k = 0; k < key.size(); ++k)  // the pairs kept carry their last energy over
-    if (auto at = std::lower_bound(key_.begin(), key_.end(), key[k]); at != key_.end() && *at == key[k])
-      last[k] = last_energy_[static_cast<std::size_t>(at - key_.begin())];
   stiffness_.resize(key.size()), through_i_.resize(key.size()), through_j_.resize(key.size());
   row_bound_.assign(n, 0.0);
   for (std::size_t k = 0; k < key.size(); ++k) {

@@ -42,10 +42,9 @@ class Builder {
   keyword::SourceLocation at(const KeywordBlock& b, const CardRecord& c) const { return at(b, c.line()); }
   // The location of the block that holds row `row` of a mesh table.
   keyword::SourceLocation block_of(keyword::MeshTable table, std::size_t row) const;
-  // The first file of the deck, for problems of the whole model; deck_line_one() its first line
-  // (where a keyword the deck lacks would go).
-  keyword::SourceLocation deck_start() const;
-  keyword::SourceLocation deck_line_one() const;
+  // The first file of the deck, for problems of the whole model; at `line` 1 for a keyword the
+  // deck lacks (where it would go).
+  keyword::SourceLocation deck_start(int line = 0) const;
   static std::string label(const KeywordBlock& b) { return "*" + b.name; }
   void error(const KeywordBlock& b, const CardRecord& c, const char* field, const std::string& message);
 
