@@ -3,6 +3,7 @@ add_library(keyword
   src/card_parser.cpp
   src/deck.cpp
   src/deck_diff.cpp
+  src/deck_files.cpp
   src/deck_stats.cpp
   src/diagnostics.cpp
   src/fortran_number.cpp

@@ -30,6 +30,7 @@
 #include "jointgen/assembly.hpp"
 #include "jointgen/assembly_check.hpp"
 #include "jointgen/connection_file.hpp"
+#include "keyword/deck_files.hpp"
 #include "keyword/reader.hpp"
 
 namespace {
@@ -71,6 +72,18 @@ std::optional<std::array<double, 3>> triple(const std::string& text) {  // X,Y,Z
   return v;
 }
 
+// What of `deck`'s own files (the deck and what it includes) writing OUT would replace: OUT
+// itself, its report, or a file in the joints folder that is written anew. Empty when none.
+std::string overwritten_input(const keyword::Deck& deck, const fs::path& out) {
+  for (const fs::path& written : {out, jointgen::report_csv_path(out), jointgen::report_json_path(out)})
+    if (const std::string read = keyword::deck_file_at(deck, written); !read.empty())
+      return written.string() + " is " + (read == deck.files().front().path ? "the input deck" : "a file the deck includes (" + read + ")");
+  const fs::path joints = out.parent_path() / (out.stem().string() + ".joints");
+  if (const std::vector<std::string> inside = keyword::deck_files_under(deck, joints); !inside.empty())
+    return "the deck includes " + inside.front() + ", in " + joints.string() + ", which is written anew";
+  return {};
+}
+
 struct Placement {  // what every command that realises joints is told
   std::string deck, out, resolution = "medium", folder;
   double tolerance = 5.0;
@@ -80,11 +93,6 @@ struct Placement {  // what every command that realises joints is told
 // per connection and a summary.
 int realise(const Placement& p, const database::JointDatabase& joints, const std::vector<jointgen::Connection>& connections,
             const std::vector<jointgen::UnsupportedConnection>& unsupported) {
-  std::error_code ec;
-  if (fs::weakly_canonical(p.out, ec) == fs::weakly_canonical(p.deck, ec)) {
-    std::cerr << "error: -o " << p.out << " is the deck itself: give another name\n";
-    return kInputError;
-  }
   if (fs::is_directory(p.out)) {
     std::cerr << "error: -o " << p.out << " is a folder\n";
     return kInputError;
@@ -98,6 +106,10 @@ int realise(const Placement& p, const database::JointDatabase& joints, const std
   const keyword::Deck deck = keyword::read_deck(p.deck, diagnostics);
   for (const auto& d : diagnostics.all()) std::cerr << keyword::to_string(d) << '\n';
   if (diagnostics.has_errors()) return kInputError;
+  if (const std::string problem = overwritten_input(deck, p.out); !problem.empty()) {
+    std::cerr << "error: " << problem << ": give another name for -o (nothing written)\n";
+    return kInputError;
+  }
   if (deck.mesh().shells.size() == 0) {  // an empty deck is the user's mistake, not a joint that failed
     std::cerr << p.deck << ": error: the deck has no shells (*ELEMENT_SHELL): nothing to join, nothing written\n";
     return kInputError;

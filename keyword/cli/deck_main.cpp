@@ -17,6 +17,7 @@
 
 #include "project_version.hpp"
 #include "keyword/deck_diff.hpp"
+#include "keyword/deck_files.hpp"
 #include "keyword/deck_stats.hpp"
 #include "keyword/reader.hpp"
 #include "keyword/writer.hpp"
@@ -149,10 +150,16 @@ int main(int argc, char** argv) {
   if (*format || *flatten) {
     const std::string& in = *format ? format_in : flatten_in;
     if (!read_reporting(in, read_options, deck)) return kExitInputError;  // nothing is written
+    const std::string& out = *format ? format_out : flatten_out;
+    if (const std::string read = keyword::deck_file_at(deck, out); !read.empty()) {
+      std::cerr << "error: -o " << out << " is " << (read == deck.files().front().path ? "the input deck" : "a file the deck includes")
+                << " (" << read << "): give another name (nothing written)\n";
+      return kExitInputError;
+    }
     keyword::WriteOptions options;
     options.flatten = static_cast<bool>(*flatten);
     if (format_preserve) options.style = keyword::WriteOptions::Style::preserve;
-    return write_out(deck, *format ? format_out : flatten_out, options);
+    return write_out(deck, out, options);
   }
   if (*stats) {
     if (!read_reporting(stats_file, read_options, deck, true)) return kExitInputError;

@@ -14,11 +14,11 @@ set_property(DIRECTORY APPEND PROPERTY LABELS fast sanitize)
 set(malformed ${CMAKE_CURRENT_SOURCE_DIR}/malformed)
 set(tour ${CMAKE_SOURCE_DIR}/examples/keyword_tour/tube.k)
 function(deck_cli_test name expect)
-  cmake_parse_arguments(arg "" "ABSENT;OUTPUT_HAS" "" ${ARGN})
+  cmake_parse_arguments(arg "" "ABSENT;OUTPUT_HAS;UNCHANGED" "" ${ARGN})
   string(REPLACE ";" "|" command "$<TARGET_FILE:deck>;${arg_UNPARSED_ARGUMENTS}")
   add_test(NAME deck_cli_${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" -DEXPECT=${expect} "-DABSENT=${arg_ABSENT}"
-                   "-DOUTPUT_HAS=${arg_OUTPUT_HAS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_code.cmake)
+                   "-DOUTPUT_HAS=${arg_OUTPUT_HAS}" "-DUNCHANGED=${arg_UNCHANGED}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_code.cmake)
   set_tests_properties(deck_cli_${name} PROPERTIES LABELS fast)
 endfunction()
 deck_cli_test(check_clean 0 check ${tour})
@@ -30,6 +30,15 @@ deck_cli_test(check_without_keywords 2 check ${malformed}/no_keyword.k OUTPUT_HA
 deck_cli_test(diff_without_keywords 2 diff ${malformed}/empty.k ${malformed}/no_keyword.k OUTPUT_HAS "no_keyword.k:1:1: error: no keyword in the file")
 # -I takes one folder each time it is given: the deck after it is the input, not a second folder.
 deck_cli_test(include_path_takes_one_folder 0 format -I ${malformed} ${tour} -o ${CMAKE_CURRENT_BINARY_DIR}/tour_include_path.k)
+# An output that is the input or one of its includes is refused, and the file stays as it was
+# (a copy of the keyword tour in the build tree, so that a failure cannot touch the source).
+set(tour_copy ${CMAKE_CURRENT_BINARY_DIR}/tour_copy)
+configure_file(${CMAKE_SOURCE_DIR}/examples/keyword_tour/tube.k ${tour_copy}/tube.k COPYONLY)
+configure_file(${CMAKE_SOURCE_DIR}/examples/keyword_tour/tube_mesh.k ${tour_copy}/tube_mesh.k COPYONLY)
+deck_cli_test(format_over_an_include 2 format ${tour_copy}/tube.k -o ${tour_copy}/tube_mesh.k
+              UNCHANGED ${tour_copy}/tube_mesh.k OUTPUT_HAS "is a file the deck includes")
+deck_cli_test(flatten_over_the_input 2 flatten ${tour_copy}/tube.k -o ${tour_copy}/../tour_copy/tube.k
+              UNCHANGED ${tour_copy}/tube.k OUTPUT_HAS "is the input deck")
 deck_cli_test(check_errors 2 check ${malformed}/many_errors.k
               OUTPUT_HAS "many_errors.k:17:45: error: *BOUNDARY_PRESCRIBED_MOTION_SET sf: undefined parameter 'scale' ('&scale')")
 deck_cli_test(format_bad_input_writes_nothing 2 format ${malformed}/bad_real.k -o ${CMAKE_CURRENT_BINARY_DIR}/bad_real_formatted.k

@@ -1,6 +1,10 @@
 # Runs COMMAND (arguments separated by '|') and requires exit code EXPECT; with ABSENT, also requires that the file
 # ABSENT does not exist afterwards (nothing written half-way); with OUTPUT_HAS, that stdout or
-# stderr contains that text; with OUTPUT_MATCHES, that they match that regular expression.
+# stderr contains that text; with OUTPUT_MATCHES, that they match that regular expression; with
+# UNCHANGED, that the file UNCHANGED has the same content afterwards (an input not written over).
+if(UNCHANGED)
+  file(SHA256 "${UNCHANGED}" before)
+endif()
 if(ABSENT)
   file(REMOVE "${ABSENT}")
 endif()
@@ -19,5 +23,11 @@ if(OUTPUT_HAS)
   string(FIND "${out}${err}" "${OUTPUT_HAS}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "output lacks '${OUTPUT_HAS}'\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+endif()
+if(UNCHANGED)
+  file(SHA256 "${UNCHANGED}" after)
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "${UNCHANGED} was written over\nstdout:\n${out}\nstderr:\n${err}")
   endif()
 endif()
