@@ -82,8 +82,8 @@ std::size_t card_length(const CardSchema& card, CardFormat format) {
   return length < 80 ? 80 : length;
 }
 
-void split_card(std::string_view line, const CardSchema& card, CardFormat format, bool free_format,
-                std::vector<FieldSlice>& out) {
+int split_card(std::string_view line, const CardSchema& card, CardFormat format, bool free_format,
+               std::vector<FieldSlice>& out) {
   const std::size_t n = card.fields.size();
   out.assign(n, FieldSlice{});
   if (!free_format) {
@@ -94,7 +94,7 @@ void split_card(std::string_view line, const CardSchema& card, CardFormat format
       if (column < line.size()) out[i].text = line.substr(column, width);
       column += width;
     }
-    return;
+    return 0;
   }
   // Free format still ignores text past the card's fixed-format length.
   const std::size_t limit = card_length(card, format);
@@ -112,6 +112,19 @@ void split_card(std::string_view line, const CardSchema& card, CardFormat format
       start = i + 1;
     }
   }
+  // Entries after the last field: text that is not blanks and commas was meant to be read.
+  if (field < n || start >= line.size()) return 0;
+  const std::string_view rest = line.substr(start);
+  return rest.find_first_not_of(" \t,") == std::string_view::npos ? 0 : static_cast<int>(start) + 1;
+}
+
+void split_card_checked(const Line& line, const CardSchema& card, CardFormat format, bool free_format, const CardContext& context,
+                        std::vector<FieldSlice>& out) {
+  if (const int extra = split_card(line.text, card, format, free_format, out); extra > 0)
+    context.diagnostics->warning(at(context, line.number, extra), std::string(context.keyword), card.fields.back().name,
+                                 "entries after the card's " + std::to_string(card.fields.size()) +
+                                     " fields are not read (a field too many, or one card's values on the line of another?)",
+                                 std::string(trim(line.text.substr(static_cast<std::size_t>(extra - 1)))));
 }
 
 bool read_field(const FieldSlice& slice, const FieldSchema& field, const CardContext& context, int line,
@@ -179,7 +192,7 @@ bool read_card(const Line& line, const CardSchema& card, CardFormat format, cons
   const bool free_format =
       card.fields.size() > 1 && is_free_format(line.text.substr(0, card_length(card, format)));
   thread_local std::vector<FieldSlice> slices;
-  split_card(line.text, card, format, free_format, slices);
+  split_card_checked(line, card, format, free_format, context, slices);
   bool ok = true;
   for (std::size_t i = 0; i < card.fields.size(); ++i) {
     Value value;

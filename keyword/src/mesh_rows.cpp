@@ -30,7 +30,7 @@ const CardSchema& solid_node_card() {
 // a bad field; sets `uses_parameters` when a field was a reference.
 bool read_row(const Line& line, const CardSchema& schema, CardFormat format, const CardContext& context,
               std::vector<FieldSlice>& slices, Value* values, bool& uses_parameters) {
-  split_card(line.text, schema, format, is_free_format(line.text.substr(0, card_length(schema, format))), slices);
+  split_card_checked(line, schema, format, is_free_format(line.text.substr(0, card_length(schema, format))), context, slices);
   bool ok = true;
   for (std::size_t i = 0; i < schema.fields.size(); ++i) {
     bool is_reference = false;

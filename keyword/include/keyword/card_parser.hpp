@@ -28,9 +28,11 @@ struct FieldSlice {
 
 /// Cuts `line` into the fields of `card`. Fixed format: consecutive columns of the widths `format`
 /// gives; text past the last field is ignored. Free format: comma-separated entries in field order.
-/// Missing trailing fields come out empty. `out` is resized to the card's field count.
-void split_card(std::string_view line, const CardSchema& card, CardFormat format, bool free_format,
-                std::vector<FieldSlice>& out);
+/// Missing trailing fields come out empty. `out` is resized to the card's field count. Returns the
+/// 1-based column where free-format entries beyond the card's fields begin (they are not read),
+/// 0 when there are none.
+int split_card(std::string_view line, const CardSchema& card, CardFormat format, bool free_format,
+               std::vector<FieldSlice>& out);
 
 /// Where a card is being read: names used in diagnostics and the parameters it can see.
 struct CardContext {
@@ -40,6 +42,11 @@ struct CardContext {
   ParameterScope scope;
   Diagnostics* diagnostics = nullptr;
 };
+
+/// split_card, with a warning through `context` (at the column they begin) when free-format
+/// entries beyond the card's fields are left unread.
+void split_card_checked(const Line& line, const CardSchema& card, CardFormat format, bool free_format, const CardContext& context,
+                        std::vector<FieldSlice>& out);
 
 /// Converts one field's text to a value of `field`'s type: blank gives std::monostate; a parameter
 /// reference gives its value. Reports a diagnostic and returns false on bad input. Sets

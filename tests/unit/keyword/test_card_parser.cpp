@@ -208,6 +208,25 @@ TEST(ReadCard, FreeFormatCard) {
   EXPECT_EQ(c.text("name"), "steel");
 }
 
+// A free-format card with more entries than the card has fields: the extra ones were dropped
+// without a word; now a warning at the column they start, the card's fields read as before.
+// Trailing commas (empty entries) are not values and say nothing.
+TEST(ReadCard, FreeFormatEntriesBeyondTheFieldsWarn) {
+  Reading r;
+  const CardRecord c = r.read(mixed_card(), "5,1.0,4,steel,7,8", 9);
+  EXPECT_FALSE(r.diagnostics.has_errors());
+  ASSERT_EQ(r.diagnostics.n_warnings(), 1u);
+  const Diagnostic& d = r.diagnostics.all()[0];
+  EXPECT_EQ(d.where.line, 9);
+  EXPECT_EQ(d.where.column, 15);  // the '7'
+  EXPECT_EQ(d.text, "7,8");
+  EXPECT_NE(d.message.find("entries after the card's 4 fields are not read"), std::string::npos) << d.message;
+  EXPECT_EQ(c.text("name"), "steel");
+  Reading trailing;
+  trailing.read(mixed_card(), "5,1.0,4,steel,, ,");
+  EXPECT_EQ(trailing.diagnostics.all().size(), 0u);
+}
+
 TEST(ReadCard, SingleTextFieldIsNeverFreeFormat) {
   Reading r;
   const CardSchema title = card("title:a80");
