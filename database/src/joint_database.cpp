@@ -118,7 +118,8 @@ class FileReader {
       }
     } else if (const toml::table* f = table(t, "fastener", at, true)) {
       const std::string here = at + ".fastener";
-      only(*f, {"shank_diameter", "hole_diameter", "clearance_diameter", "head_diameter", "head_height", "nut_diameter", "nut_height", "density"},
+      only(*f, {"shank_diameter", "hole_diameter", "clearance_diameter", "head_diameter", "head_height", "nut_diameter", "nut_height",
+                "bearing_diameter", "nut_bearing_diameter", "edge_radius", "density"},
            here);
       Fastener v;
       v.shank_diameter = number(*f, "shank_diameter", here), v.hole_diameter = number(*f, "hole_diameter", here);
@@ -132,6 +133,23 @@ class FileReader {
         problem(line(f->get("clearance_diameter"), *f), here + ".clearance_diameter", "a bolt's clearance hole is its hole_diameter");
       else if (!nut) v.clearance_diameter = number(*f, "clearance_diameter", here, 0.0, true);
       if (v.head_diameter <= v.hole_diameter) problem(line(f->get("head_diameter"), *f), here + ".head_diameter", "must exceed the hole diameter");
+      // The bearing faces: by default the whole head and nut; never wider than them, always wider
+      // than the hole, with room for the rounded rim.
+      v.bearing_diameter = number(*f, "bearing_diameter", here, v.head_diameter);
+      if (!nut && f->contains("nut_bearing_diameter"))
+        problem(line(f->get("nut_bearing_diameter"), *f), here + ".nut_bearing_diameter", "a screw has no nut");
+      v.nut_bearing_diameter = nut ? number(*f, "nut_bearing_diameter", here, v.nut_diameter) : 0.0;
+      v.edge_radius = number(*f, "edge_radius", here, 0.0, true);
+      const auto check_face = [&](const char* key, double diameter, double outer, double height) {
+        const toml::node* given = f->contains(key) ? f->get(key) : f->get("head_diameter");
+        if (diameter > outer || diameter <= v.hole_diameter)
+          problem(line(given, *f), here + "." + key, "must exceed the hole diameter and not the part's own diameter");
+        else if (v.edge_radius > std::min(0.5 * (diameter - v.shank_diameter), height))
+          problem(line(f->get("edge_radius"), *f), here + ".edge_radius",
+                  std::string("must not exceed the width of the ") + key + "'s face nor the part's height");
+      };
+      check_face("bearing_diameter", v.bearing_diameter, v.head_diameter, v.head_height);
+      if (nut) check_face("nut_bearing_diameter", v.nut_bearing_diameter, v.nut_diameter, v.nut_height);
       e.fastener = v;
     }
     // The patch: the SPG ring outside the hole (or nugget), the solid ring outside it, the band inside that.

@@ -45,6 +45,9 @@ void show(const database::JointEntry& e) {
     std::printf("  fastener: shank %.3g mm, hole %.3g mm, head %.3g x %.3g mm", f.shank_diameter, f.hole_diameter, f.head_diameter, f.head_height);
     if (f.nut_height > 0.0) std::printf(", nut %.3g x %.3g mm", f.nut_diameter, f.nut_height);
     std::printf(", rigid, density %.4g g/mm^3\n", f.density);
+    std::printf("  bearing faces: head %.3g mm", f.bearing_diameter);
+    if (f.nut_height > 0.0) std::printf(", nut %.3g mm", f.nut_bearing_diameter);
+    std::printf(", edge radius %.3g mm\n", f.edge_radius);
   }
   if (e.weld)
     std::printf("  weld: nugget %.3g mm, heat-affected ring %.3g mm wide with %.3g times the sheet's failure strain\n",

@@ -108,10 +108,11 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
            entry.attachment.preload, entry.attachment.preload > 0.0 ? entry.attachment.preload_time : 0.0);
     w.card("$       XC        YC        ZC        AX        AY        AZ");
     w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", at[0], at[1], at[2], frame.axis[0], frame.axis[1], frame.axis[2]);
-    w.card("$       RS       ZS1       ZS2        RH        ZH        RN        ZN");
-    const double bears = entry.attachment.head_contact ? 0.5 : 0.0;  // head and nut radii, or none
-    w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", 0.5 * f.shank_diameter, head_face - f.head_height,
-           nut_face + (screw ? 0.5 * f.shank_diameter : f.nut_height), bears * f.head_diameter, head_face, bears * f.nut_diameter, nut_face);
+    w.card("$       RS       ZS1       ZS2        RH        ZH        RN        ZN        RE");
+    const double bears = entry.attachment.head_contact ? 0.5 : 0.0;  // the bearing faces' radii, or none
+    w.card("{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}{:10.6g}", 0.5 * f.shank_diameter, head_face - f.head_height,
+           nut_face + (screw ? 0.5 * f.shank_diameter : f.nut_height), bears * f.bearing_diameter, head_face, bears * f.nut_bearing_diameter,
+           nut_face, entry.attachment.head_contact ? f.edge_radius : 0.0);
   }
   w.sheet_contacts(sheet_parts, entry.attachment.friction);
   w.finish(id, meso_parts, bands, nodes, elements, joint);

@@ -190,7 +190,7 @@ std::vector<KeywordSchema> builtin_schemas() {
   k.push_back(keyword("CONTROL_TWOSCALE", {}, {card("tssfm:r=0 nsmax:i=1000 nsfix:i=0 dist:i=0 msfac:r=0 msmax:r=0.05")}));
   k.push_back(keyword("TWOSCALE_FASTENER_CONTACT", {title_option()},
                       {card("pid:i nsid:i fric:r=0.2 sfs:r=1 preload:r=0 tpre:r=0"), card("xc:r=0 yc:r=0 zc:r=0 ax:r=0 ay:r=0 az:r=1"),
-                       card("rs:r zs1:r zs2:r rh:r=0 zh:r=0 rn:r=0 zn:r=0")}));
+                       card("rs:r zs1:r zs2:r rh:r=0 zh:r=0 rn:r=0 zn:r=0 re:r=0")}));
 
   k.push_back(keyword("DATABASE_BINARY_D3PLOT", {},
                       {card("dt:r=0 lcdt:i=0 beam:i=0 npltc:i=0 psetid:i=0"),

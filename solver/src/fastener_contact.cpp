@@ -22,6 +22,23 @@ std::pair<double, Vec3> cylinder_depth(double radius, double low, double high, d
   return below < above ? std::pair{below, Vec3(-axis)} : std::pair{above, axis};
 }
 
+// cylinder_depth with the rim of its face at `face` (its low or its high end) rounded to
+// `edge`: in the corner a point's depth is measured to the quarter torus of that radius, and its
+// normal turns with it from the face's to the side's, so that no corner digs into what it
+// presses on and the push's direction has no jump.
+std::pair<double, Vec3> rounded_cylinder_depth(double radius, double low, double high, bool rounded_at_high, double edge, double r, double z,
+                                               const Vec3& radial, const Vec3& axis) {
+  const std::pair<double, Vec3> sharp = cylinder_depth(radius, low, high, r, z, radial, axis);
+  if (edge <= 0.0 || sharp.first <= 0.0) return sharp;
+  const double face = rounded_at_high ? high : low, towards = rounded_at_high ? 1.0 : -1.0;
+  const double along = (z - (face - towards * edge)) * towards;  // beyond the torus' centre, towards the face
+  const double across = r - (radius - edge);                       // beyond it, towards the side
+  if (along <= 0.0 || across <= 0.0) return sharp;  // not in the corner
+  const double distance = std::hypot(along, across);
+  if (distance >= edge) return {0.0, Vec3::Zero()};  // outside the rounded rim
+  return {edge - distance, Vec3((across * radial + along * towards * axis) / distance)};
+}
+
 // The rotation vector of a small rotation matrix (the step's turn of the body).
 Vec3 rotation_vector(const Mat3& turn) {
   const Eigen::AngleAxisd a(turn);
@@ -59,8 +76,9 @@ std::pair<double, Vec3> FastenerContact::penetration(const Vec3& p) const {
   radial = r > 1e-12 * std::max(d.shank_radius, 1.0) ? Vec3(radial / r) : Vec3(d.axis.unitOrthogonal());
   std::pair<double, Vec3> deepest{0.0, Vec3::Zero()};
   for (const auto& piece : {cylinder_depth(d.shank_radius, d.shank_start, d.shank_end, r, z, radial, d.axis),
-                            cylinder_depth(d.head_radius, d.shank_start, d.head_face, r, z, radial, d.axis),
-                            cylinder_depth(d.nut_radius, d.nut_face - nut_travel_, d.shank_end, r, z, radial, d.axis)})
+                            rounded_cylinder_depth(d.head_radius, d.shank_start, d.head_face, true, d.edge_radius, r, z, radial, d.axis),
+                            rounded_cylinder_depth(d.nut_radius, d.nut_face - nut_travel_, d.shank_end, false, d.edge_radius, r, z, radial,
+                                                   d.axis)})
     if (piece.first > deepest.first) deepest = piece;
   return deepest;
 }

@@ -165,6 +165,33 @@ TEST(FastenerContact, ShapeGivesTheDepthAndTheFaceOfTheNearestExit) {
   EXPECT_LE(contact.penetration(Vec3(0.0, 0.0, 2.1)).first, 0.0);   // beyond the shank's end
 }
 
+// bolt() with its bearing faces' rims rounded to 0.5 mm (torus centres at r = 1.5, z = -1.5
+// under the head and z = 2.0 above the nut): in the corner the depth is 0.5 less the distance to
+// the centre, the normal points away from the centre; away from the corner the faces are flat.
+TEST(FastenerContact, ARoundedRimPushesOutFromItsTorusCentre) {
+  FastenerContactDefinition d = bolt();
+  d.edge_radius = 0.5;
+  RigidBody body;
+  const FastenerContact contact(d, {}, body);
+  // Under the head at 45 degrees from the torus centre, 0.3 from it: depth 0.2, normal (1, 0, 1)/sqrt 2.
+  const double s = 0.3 / std::sqrt(2.0);
+  auto [depth, normal] = contact.penetration(Vec3(1.5 + s, 0.0, -1.5 + s));
+  EXPECT_NEAR(depth, 0.2, 1e-12);
+  EXPECT_NEAR((normal - Vec3(1.0, 0.0, 1.0).normalized()).norm(), 0.0, 1e-12);
+  // The same on the nut, mirrored: normal (0, 1, -1)/sqrt 2.
+  std::tie(depth, normal) = contact.penetration(Vec3(0.0, 1.5 + s, 2.0 - s));
+  EXPECT_NEAR(depth, 0.2, 1e-12);
+  EXPECT_NEAR((normal - Vec3(0.0, 1.0, -1.0).normalized()).norm(), 0.0, 1e-12);
+  // The sharp corner's point, 0.05 under the face at r = 1.95: outside the rounded rim.
+  EXPECT_LE(contact.penetration(Vec3(1.95, 0.0, -1.05)).first, 0.0);
+  // Inside the flat part of the face (r < 1.5) the depth is the face's, as without rounding.
+  std::tie(depth, normal) = contact.penetration(Vec3(0.0, 1.4, -1.05));
+  EXPECT_NEAR(depth, 0.05, 1e-12);
+  EXPECT_NEAR((normal - Vec3::UnitZ()).norm(), 0.0, 1e-12);
+  // Where face and torus meet (r = 1.5) the two depths agree: no jump in the push.
+  EXPECT_NEAR(contact.penetration(Vec3(1.5 + 1e-9, 0.0, -1.05)).first, contact.penetration(Vec3(1.5 - 1e-9, 0.0, -1.05)).first, 1e-8);
+}
+
 // The block thrown at 10 mm/ms at the free fastener's shank from 0.5 mm away, between head and
 // nut: it bounces back, the fastener moves on. No external force acts: the total momentum is
 // that of the start to round-off. Energy: the penalty stores and gives back; what the trapezoid
@@ -214,6 +241,25 @@ TEST(FastenerContact, BadCardsAreNamedAtTheirFields) {
   for (const auto& d : diagnostics.all())
     if (d.severity == keyword::Severity::error) fields += d.field + " ";
   EXPECT_EQ(fields, "pid az nsid zs2 zh ");
+}
+
+// An edge radius larger than the head's height (rigid_fastener(): 1 mm, its face 2 mm wide) or
+// negative: an error at RE.
+TEST(FastenerContact, AnEdgeRadiusThatDoesNotFitIsNamed) {
+  for (const double edge : {1.5, -0.1}) {
+    std::string fastener = rigid_fastener(0.2);
+    fastener.insert(fastener.size() - 1, field(edge));  // RE at the end of the shape card, the last line
+    const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(Vec3(1.5, -0.5, -0.5), Vec3::Zero()) + fastener +
+                             "*END\n";
+    keyword::Diagnostics diagnostics;
+    const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/fastener_edge.k", diagnostics);
+    ASSERT_FALSE(diagnostics.has_errors());
+    (void)build_model(parsed, diagnostics);
+    std::string fields;
+    for (const auto& d : diagnostics.all())
+      if (d.severity == keyword::Severity::error) fields += d.field + " ";
+    EXPECT_EQ(fields, "re ") << "edge radius " << edge;
+  }
 }
 
 // A fastener in a meso domain whose contact names nodes outside it (here the block, left in the

@@ -30,6 +30,9 @@ struct Fastener {
   double clearance_diameter = 0.0;  ///< screws: the top sheet's hole (0: the pilot, as the bottom sheet's)
   double head_diameter = 0.0, head_height = 0.0;
   double nut_diameter = 0.0, nut_height = 0.0;
+  /// What touches the sheets: the head's and the nut's bearing faces (ISO 4017 / 4032 dw: a
+  /// hexagon's face is smaller than its width across flats), their rims rounded to edge_radius.
+  double bearing_diameter = 0.0, nut_bearing_diameter = 0.0, edge_radius = 0.0;
   double density = 0.0;  ///< for the rigid body's mass and inertia
 };
 

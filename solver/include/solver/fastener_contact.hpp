@@ -1,7 +1,9 @@
 #pragma once
 // *TWOSCALE_FASTENER_CONTACT: the meso nodes and particles of the sheets against the analytic
 // shape of a rigid fastener (shank, head and nut: three coaxial cylinders, see
-// FastenerContactDefinition), instead of a tie. The shape is exact and cheap for a rigid body:
+// FastenerContactDefinition; the rims of the head's and the nut's bearing faces rounded to the
+// edge radius RE, as a bolt's bearing face ends in a chamfer or radius rather than a knife
+// edge), instead of a tie. The shape is exact and cheap for a rigid body:
 // each node's depth inside it comes from its axial and radial coordinates in the body's frame.
 //
 // A node inside the shape is pushed out through the nearest face of the cylinder it is deepest

@@ -75,6 +75,9 @@ struct FastenerContactDefinition {
   Vec3 point = Vec3::Zero(), axis = Vec3::UnitZ();
   double shank_radius = 0.0, shank_start = 0.0, shank_end = 0.0;
   double head_radius = 0.0, head_face = 0.0, nut_radius = 0.0, nut_face = 0.0;
+  /// The rim of the head's and the nut's bearing faces rounded to this radius (a quarter torus
+  /// in place of the sharp edge; 0: sharp). At most the smaller of the two radii and their heights.
+  double edge_radius = 0.0;
   /// Bolt preload: the nut's bearing face is drawn towards the head until it presses the sheets
   /// with `preload` (force), reached over the first half of `preload_time` and held to its end;
   /// from then on the fastener is rigid again (0: none).

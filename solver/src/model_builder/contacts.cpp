@@ -129,6 +129,7 @@ void Builder::link_fastener_contacts() {
     d.shank_radius = shape.real("rs"), d.shank_start = shape.real("zs1"), d.shank_end = shape.real("zs2");
     d.head_radius = shape.real("rh"), d.head_face = shape.real("zh");
     d.nut_radius = shape.real("rn"), d.nut_face = shape.real("zn");
+    d.edge_radius = shape.real("re");
     if (!(d.shank_radius > 0.0)) error(b, shape, "rs", "the shank radius must be positive");
     if (!(d.shank_end > d.shank_start)) error(b, shape, "zs2", "the shank must end (ZS2) beyond where it starts (ZS1)");
     if (d.head_radius < 0.0 || d.nut_radius < 0.0) error(b, shape, d.head_radius < 0.0 ? "rh" : "rn", "a radius must not be negative");
@@ -137,6 +138,13 @@ void Builder::link_fastener_contacts() {
     if (d.preload > 0.0 && !(d.nut_radius > 0.0)) error(b, *c1, "preload", "a preload needs a nut (RN > 0) to draw");
     if (d.nut_radius > 0.0 && !(d.nut_face > d.shank_start && d.nut_face < d.shank_end && (d.head_radius <= 0.0 || d.nut_face > d.head_face)))
       error(b, shape, "zn", "the nut's bearing face (ZN) must lie between the head's face and the shank's end");
+    // A rounded rim fits inside the face it rounds and the part it belongs to.
+    const double head_height = d.head_face - d.shank_start, nut_height = d.shank_end - d.nut_face;
+    if (d.edge_radius < 0.0) error(b, shape, "re", "the bearing faces' edge radius must not be negative");
+    else if (d.edge_radius > 0.0 && ((d.head_radius > 0.0 && d.edge_radius > std::min(d.head_radius - d.shank_radius, head_height)) ||
+                                     (d.nut_radius > 0.0 && d.edge_radius > std::min(d.nut_radius - d.shank_radius, nut_height))))
+      error(b, shape, "re", "the edge radius " + std::to_string(d.edge_radius) +
+                                " is larger than the bearing face (radius less the shank's) or the head or nut's height");
     model_.fastener_contacts.push_back(std::move(d));
   }
 }
