@@ -14,9 +14,11 @@ add_library(solver
   src/two_scale_model.cpp
   src/shell_coupling.cpp
   src/two_scale_system.cpp
+  src/interrupt_watch.cpp
   src/meso_exchange.cpp
   src/neighbour_search.cpp
   src/rigid_body.cpp
+  src/results_folder.cpp
   src/rk_shape.cpp
   src/shell_bt.cpp
   src/surface_contact.cpp

@@ -183,7 +183,10 @@ void CaseJob::terminate() {
 }
 
 bool CaseJob::ended_by_interrupt_signal() const {
-  return state_ == CaseState::failed && last_status_ && (last_status_->signal == SIGINT || last_status_->signal == SIGTERM);
+  // A child that takes the signal and stops cleanly exits with 128 + it, as `twoscale run` does.
+  return state_ == CaseState::failed && last_status_ &&
+         (last_status_->signal == SIGINT || last_status_->signal == SIGTERM || last_status_->code == 128 + SIGINT ||
+          last_status_->code == 128 + SIGTERM);
 }
 
 void CaseJob::interrupt() {

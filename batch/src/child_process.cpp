@@ -2,12 +2,14 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -44,6 +46,13 @@ struct SpawnSettings {
 
 }  // namespace
 
+void stop_with_parent() {
+  const char* parent = std::getenv(kParentPidVariable);
+  if (!parent) return;
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != static_cast<pid_t>(std::atoll(parent))) raise(SIGTERM);  // it died before the prctl
+}
+
 std::string ExitStatus::to_string() const {
   if (signal != 0) return "signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
   return "exit " + std::to_string(code);
@@ -60,12 +69,14 @@ ChildProcess ChildProcess::start(const std::filesystem::path& program, const std
   }
   std::vector<std::string> args{program.string()};
   args.insert(args.end(), arguments.begin(), arguments.end());
+  std::map<std::string, std::string> set = environment;
+  set[kParentPidVariable] = std::to_string(getpid());  // the child may stop with us (stop_with_parent)
   std::vector<std::string> variables;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string v(*e);
-    if (!environment.contains(v.substr(0, v.find('=')))) variables.push_back(v);
+    if (!set.contains(v.substr(0, v.find('=')))) variables.push_back(v);
   }
-  for (const auto& [name, value] : environment) variables.push_back(name + "=" + value);
+  for (const auto& [name, value] : set) variables.push_back(name + "=" + value);
   std::vector<char*> argv, envp;
   for (std::string& a : args) argv.push_back(a.data());
   for (std::string& v : variables) envp.push_back(v.data());

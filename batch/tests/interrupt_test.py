@@ -3,6 +3,7 @@
 case's solver runs. The batch must pass SIGTERM on to its child, wait for it, say which case was
 interrupted, exit 130, and leave that case unfinished (no inputs.hash, outcome.json
 "interrupted") with no process of it left behind; a next batch then runs the case in that folder.
+A batch killed with SIGKILL leaves no solver running either.
 
     interrupt_test.py TWOSCALE GOLDEN WORK
 """
@@ -87,6 +88,33 @@ def main(twoscale, golden, work):
                            capture_output=True, text=True, timeout=120)
     if again.returncode != 0 or "long: finished" not in again.stderr:
         fail(f"the rerun: exit {again.returncode}\n{again.stderr}")
+
+    # A batch killed outright (SIGKILL: it cannot pass anything on) takes its running solver with
+    # it: the kernel sends the run SIGTERM when its parent dies, and the run stops cleanly.
+    (work / "cases.toml").write_text(cases.replace("end_time = 0.005", "end_time = 2.0"))
+    killed_out = work / "killed"
+    batch = subprocess.Popen([twoscale, "batch", "cases.toml", "-o", str(killed_out), "--jobs", "2"], cwd=work,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    run_log = killed_out / "long" / "run.log"
+    deadline = time.monotonic() + 60
+    while not run_log.exists():
+        if batch.poll() is not None or time.monotonic() > deadline:
+            fail(f"the solver never started under the batch to be killed (batch exit {batch.poll()})")
+        time.sleep(0.05)
+    time.sleep(0.5)
+    batch.kill()
+    batch.wait()
+    deadline = time.monotonic() + 30
+    while processes_writing_to(killed_out / "long") and time.monotonic() < deadline:
+        time.sleep(0.1)
+    left = processes_writing_to(killed_out / "long")
+    if left:
+        for pid in left:
+            os.kill(pid, signal.SIGKILL)
+        fail(f"the solver outlived its batch killed with SIGKILL by 30 s: {left}")
+    log = killed_out / "long" / "results" / "messages.log"
+    if log.exists() and "interrupted: SIGTERM" not in log.read_text() and "normal termination" in log.read_text():
+        fail("the orphaned solver ran on to its end instead of stopping")
     print("interrupt test passed")
 
 

@@ -1,11 +1,12 @@
 // twoscale: the explicit two-scale solver.
 //
-//   twoscale run DECK -o DIR [--threads N] [--end-time T] [--tssfac F] [--quiet]
+//   twoscale run DECK -o DIR [--threads N] [--end-time T] [--tssfac F] [--quiet] [--overwrite]
 //   mpirun -np N twoscale run DECK -o DIR ...   (rank 0: the macro domain; meso domains spread over the ranks)
 //   twoscale batch CASES -o DIR [--jobs N] [--resolution coarse|medium|fine] [--end-time T] [--force]
 //   twoscale report DIR
 //
-// Exit codes of run: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
+// Exit codes of run: 0 normal termination, 2 input error, 3 numerical failure, 130 / 143 stopped by
+// SIGINT / SIGTERM (the results up to there written), 1 anything else.
 // batch: 0 every case finished, 1 some failed, 2 input error (nothing run), 130 interrupted;
 // report: 0 written, 1 some part not written, 2 DIR holds no study (batch/README.md).
 
@@ -24,9 +25,13 @@
 
 #include "project_version.hpp"
 #include "batch/batch_runner.hpp"
+#include "batch/child_process.hpp"
 
+#include "keyword/deck_files.hpp"
 #include "keyword/reader.hpp"
+#include "solver/interrupt_watch.hpp"
 #include "solver/model_builder.hpp"
+#include "solver/results_folder.hpp"
 #include "solver/simulation.hpp"
 
 namespace {
@@ -64,9 +69,22 @@ bool report(const keyword::Diagnostics& diagnostics, std::vector<std::string>& w
   }
   return !diagnostics.has_errors();
 }
+// The deck's file (the deck or an include) that a run into `folder` would write over or remove,
+// if any: one in the folder itself with the name of a file the run writes.
+std::string input_among_results(const keyword::Deck& deck, const std::string& folder) {
+  for (const std::string& file : keyword::deck_files_under(deck, folder)) {
+    const std::filesystem::path path(file);
+    std::error_code ec;
+    const std::filesystem::path parent = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    if (solver::is_run_output(path.filename().string()) && std::filesystem::equivalent(parent, folder, ec)) return file;
+  }
+  return {};
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before MPI and OpenMP start threads: every thread inherits the blocked interrupts.
+  solver::InterruptWatch interrupts;
   const solver::MesoExchange exchange(&argc, &argv);  // MPI, when mpirun started this process
   const bool speaks = exchange.rank() == 0;
   CLI::App app{"twoscale: explicit two-scale crash solver for jointed shell structures"};
@@ -79,6 +97,8 @@ int main(int argc, char** argv) {
   run->add_option("deck", deck_path, "keyword deck")->required()->check(CLI::ExistingFile);
   run->add_option("-o,--output", output, "results folder (created if missing)")->required();
   run->add_flag("-q,--quiet", quiet, "no progress line");
+  bool overwrite = false;
+  run->add_flag("--overwrite", overwrite, "replace results in the folder that no manifest of an earlier run lists");
   int threads = 0;
   run->add_option("-t,--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")->check(within(1, 1024));
   double end_time = 0.0;
@@ -107,9 +127,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
   batch_options.program = program;
+  if (!run->parsed()) interrupts.release();  // batch takes them its own way; report does not poll
   if (batch_command->parsed()) return batch::run_batch(batch_options, std::cerr, isatty(STDERR_FILENO) != 0);
   if (report_command->parsed()) return batch::run_report(report_folder, std::cerr, program);
 
+  batch::stop_with_parent();  // under a batch: a batch killed takes its runs with it
   if (threads > 0) omp_set_num_threads(threads);
   keyword::Diagnostics diagnostics;
   keyword::ReadOptions read_options;
@@ -135,13 +157,26 @@ int main(int argc, char** argv) {
     warnings.push_back(note.str());
     model.time_step_scale = tssfac;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(output, ec);
-  if (ec) {
-    std::cerr << "error: cannot create " << output << ": " << ec.message() << '\n';
-    return 1;
+  // The folder made ready by rank 0 alone, before any rank writes into it; every rank learns
+  // whether it could be.
+  bool ready = true;
+  if (speaks) {
+    if (const std::string file = input_among_results(deck, output); !file.empty()) {
+      std::cerr << "error: " << file << " is read by the deck and is a file the run writes in " << output
+                << ": give another results folder (nothing was run)\n";
+      ready = false;
+    }
+    if (ready) {
+      const solver::FolderPreparation prepared = solver::prepare_results_folder(output, overwrite);
+      if (!prepared.ok) std::cerr << "error: " << prepared.error << " (nothing was run)\n";
+      else if (!prepared.removed.empty())
+        warnings.push_back("the earlier run's " + std::to_string(prepared.removed.size()) + " files in " + output +
+                           " were removed (its " + solver::kManifestName + ")");
+      ready = prepared.ok;
+    }
   }
-  solver::RunOptions options{output, quiet || !speaks, std::move(warnings), &exchange, program};
+  if (!exchange.broadcast(ready)) return kInputError;
+  solver::RunOptions options{output, quiet || !speaks, std::move(warnings), &exchange, program, speaks ? &interrupts : nullptr};
   const solver::RunResult result = solver::run_simulation(model, options, std::cerr);
   if (!speaks) return result.status == solver::RunStatus::normal ? 0 : kNumericalFailure;
   switch (result.status) {
@@ -154,6 +189,9 @@ int main(int argc, char** argv) {
     case solver::RunStatus::output_failure:
       std::cerr << "error: " << result.message << '\n';
       return 1;
+    case solver::RunStatus::interrupted:
+      std::cerr << "interrupted: " << result.message << '\n';
+      return 128 + result.signal;
     case solver::RunStatus::input_error:
       std::cerr << "error: " << result.message << " (nothing was run)\n";
       return kInputError;

@@ -28,6 +28,13 @@ void MesoExchange::broadcast(StepOrder& order) const {
   order = {data[0], data[1], data[2] != 0.0};
 }
 
+bool MesoExchange::broadcast(bool value) const {
+  if (!active()) return value;
+  int flag = value ? 1 : 0;
+  MPI_Bcast(&flag, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return flag != 0;
+}
+
 void MesoExchange::send(int to, int tag, const std::vector<double>& data) const {
   MPI_Send(data.data(), static_cast<int>(data.size()), MPI_DOUBLE, to, tag, MPI_COMM_WORLD);
 }

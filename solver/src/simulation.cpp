@@ -4,6 +4,7 @@
 #include <limits>
 #include <array>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include "solver/field_output.hpp"
+#include "solver/results_folder.hpp"
 #include "solver/two_scale_system.hpp"
 
 namespace solver {
@@ -224,6 +226,7 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
   const Domain& macro = system.macro();
   std::fprintf(log, "%s\n", result.status == RunStatus::normal              ? "normal termination"
                             : result.status == RunStatus::numerical_failure ? ("numerical failure: " + result.message).c_str()
+                            : result.status == RunStatus::interrupted       ? ("interrupted: " + result.message).c_str()
                                                                              : ("output failure: " + result.message).c_str());
   for (std::size_t c = 0; c < macro.contacts().size(); ++c)
     std::fprintf(log,
@@ -279,6 +282,22 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
                omp_get_max_threads());
 }
 
+// The files the run writes into its folder (on every rank), as run_simulation() and
+// serve_meso() open them: the manifest's list.
+std::vector<std::string> output_files(const Model& model, const TwoScaleSystem& system) {
+  std::vector<std::string> names{"messages.log"};
+  if (model.output.glstat > 0 && system.n_meso() > 0) names.insert(names.end(), {"domains.csv", "jntforc.csv"});
+  if (model.output.glstat > 0) names.emplace_back("glstat.csv");
+  if (model.output.nodout > 0 && !model.output.history_nodes.empty()) names.emplace_back("nodout.csv");
+  if (model.output.bndout > 0) names.emplace_back("bndout.csv");
+  if (model.output.d3plot > 0) {
+    names.insert(names.end(), {"fields.h5", "fields.xdmf"});
+    for (const MesoDomainStatistics& d : system.statistics())
+      for (const char* extension : {".h5", ".xdmf"}) names.push_back("fields_meso_" + std::to_string(d.id) + extension);
+  }
+  return names;
+}
+
 // A rank other than 0: its meso domains, window by window as rank 0 orders, and their field
 // output (the frames at the deck's interval and the last state). Rank 0 writes everything else.
 RunResult serve_meso(const Model& model, const RunOptions& options, TwoScaleSystem& system) {
@@ -317,6 +336,11 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   TwoScaleSystem& system = *built;
   const std::string& folder = options.output_folder;
   if (options.exchange && options.exchange->active() && options.exchange->rank() != 0) return serve_meso(model, options, system);
+  try {
+    write_manifest(folder, output_files(model, system));
+  } catch (const std::exception& e) {
+    return {RunStatus::output_failure, e.what(), 0, 0.0, 0.0};
+  }
   File log(std::fopen((std::filesystem::path(folder) / "messages.log").c_str(), "w"));
   if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/messages.log", 0, 0.0, 0.0};
   if (!options.program.empty()) std::fprintf(log.get(), "%s\n", options.program.c_str());
@@ -393,16 +417,27 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
     const GlobalState g = system.global();
     // The histories' time is the state's (t^n, one step behind the fields'): the last step's row
     // would otherwise be left out.
+    // An interrupt ends the run here, after this state's histories: they end where the run did.
+    const int signal = options.interrupts ? options.interrupts->take() : 0;
     const bool last = (model.end_time > 0 && system.time() >= model.end_time * (1.0 - 1e-12)) ||
-                      (model.end_cycle > 0 && system.cycle() >= model.end_cycle);
+                      (model.end_cycle > 0 && system.cycle() >= model.end_cycle) || signal != 0;
     if (initial_energy < 0.0) initial_energy = g.kinetic + g.internal;
-    // An unstable integration shows as energy from nowhere: more than half again what came in.
+    // An unstable integration shows as energy from nowhere: more than half again what came in. An
+    // integration that no longer follows the motion (a step far too large for it, an element
+    // turned inside out) shows as energy below zero: internal energy (stored plus dissipated)
+    // or what came in negative by more than 1 % of all that flowed in and out.
     const double reference = initial_energy + g.external_work;  // what came in: initial energy plus work
-    if (reference > 0.0 && g.kinetic + g.internal + g.contact > 1.5 * reference) {
+    const double flowed = initial_energy + std::abs(g.external_work);
+    const char* broken = reference > 0.0 && g.kinetic + g.internal + g.contact > 1.5 * reference ? "energy balance broken"
+                         : g.internal < -0.01 * flowed                                           ? "internal energy below zero"
+                         : reference < -0.01 * flowed                                            ? "external work below zero"
+                                                                                                  : nullptr;
+    if (broken) {
       result.status = RunStatus::numerical_failure;
-      result.message = "energy balance broken at cycle " + std::to_string(system.cycle()) + ", time " + std::to_string(g.time) +
-                       ": kinetic + internal energy " + std::to_string(g.kinetic + g.internal + g.contact) + " against " +
-                       std::to_string(reference) + " put in (unstable: is the time step too large?); the step was set by " +
+      result.message = std::string(broken) + " at cycle " + std::to_string(system.cycle()) + ", time " + std::to_string(g.time) +
+                       ": kinetic + internal energy " + std::to_string(g.kinetic + g.internal + g.contact) + " (internal " +
+                       std::to_string(g.internal) + ") against " + std::to_string(reference) +
+                       " put in (unstable: is the time step too large, or the load too fast for the mesh?); the step was set by " +
                        describe_controlling(system, controlling);
       break;
     }
@@ -443,6 +478,12 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
                      static_cast<long long>(model.node_id[i]), x.x(), x.y(), x.z(), d.x(), d.y(), d.z(), v.x(), v.y(), v.z());
       }
       std::fflush(nodout.get());
+    }
+    if (signal != 0) {
+      result.status = RunStatus::interrupted, result.signal = signal;
+      result.message = std::string(signal == SIGINT ? "SIGINT" : "SIGTERM") + " at cycle " + std::to_string(system.cycle()) +
+                       ", time " + std::to_string(system.time()) + ": the results hold the run up to here";
+      break;
     }
     const auto now = Clock::now();
     if (!options.quiet && now - last_progress > std::chrono::milliseconds(terminal ? 250 : 5000)) {

@@ -58,7 +58,7 @@ const Crush& crush() {
     std::filesystem::remove_all(c.folder);
     std::filesystem::create_directories(c.folder);
     std::ostringstream progress;
-    c.result = solver::run_simulation(c.model, solver::RunOptions{c.folder.string(), true, {}}, progress);
+    c.result = solver::run_simulation(c.model, solver::RunOptions{c.folder.string(), true, {}, nullptr, {}, nullptr}, progress);
     return c;
   }();
   return run;

@@ -31,6 +31,9 @@ twoscale_cli_test(missing_section 2 ${decks}/missing_section.k
 twoscale_cli_test(unsupported_contact_type 2 ${decks}/unsupported_contact_type.k
                   OUTPUT_HAS "error: *CONTACT_AUTOMATIC_NODES_TO_SURFACE: not supported by the solver")
 twoscale_cli_test(unstable_time_step 3 ${decks}/unstable_time_step.k OUTPUT_HAS "numerical failure: energy balance broken")
+# An edge driven at 1e7 mm/ms: the element is stretched a thousand times its size in a step, the
+# energies go negative; that ran to "normal termination" (exit 0).
+twoscale_cli_test(driven_too_fast 3 ${decks}/driven_too_fast.k OUTPUT_HAS "below zero at cycle")
 # --version, and the same line at the top of messages.log.
 add_test(NAME twoscale_cli_version
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:twoscale>|--version" -DEXPECT=0
@@ -41,6 +44,14 @@ add_test(NAME twoscale_messages_name_the_version
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/messages_version -DVERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_messages_version.cmake)
 set_tests_properties(twoscale_messages_name_the_version PROPERTIES LABELS fast)
+add_test(NAME twoscale_interrupted_by_signals
+         COMMAND ${CMAKE_COMMAND} -DTWOSCALE=$<TARGET_FILE:twoscale> -DDECK=${decks}/at_rest.k
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/interrupted -P ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.cmake)
+set_tests_properties(twoscale_interrupted_by_signals PROPERTIES LABELS fast)
+add_test(NAME twoscale_results_folder_is_the_runs
+         COMMAND ${CMAKE_COMMAND} -DTWOSCALE=$<TARGET_FILE:twoscale> -DDECK=${decks}/single_shell_tension.k
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/results_folder/run -P ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.cmake)
+set_tests_properties(twoscale_results_folder_is_the_runs PROPERTIES LABELS fast)
 # A deck cut off inside *NODE (nodes, no elements) crashed the run's summary: now an input error.
 twoscale_cli_test(nodes_without_elements 2 ${decks}/nodes_without_elements.k
                   OUTPUT_HAS "nodes_without_elements.k:1:1: error: *ELEMENT_SHELL: the deck has no elements")

@@ -55,7 +55,8 @@ class CaseJob {
   /// interrupted; so too a case that has just failed because SIGINT or SIGTERM ended its child
   /// (a terminal's Ctrl-C reaches the children as well as the batch).
   void interrupt();
-  /// Whether the case failed because SIGINT or SIGTERM ended its child.
+  /// Whether the case failed because SIGINT or SIGTERM ended its child (killed by it, or exited
+  /// with 128 + it after stopping cleanly).
   [[nodiscard]] bool ended_by_interrupt_signal() const;
 
   [[nodiscard]] CaseState state() const { return state_; }

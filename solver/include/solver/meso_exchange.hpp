@@ -34,6 +34,9 @@ class MesoExchange {
     bool stop = false;
   };
   void broadcast(StepOrder& order) const;
+  /// Rank 0's `value`, on every rank; a collective call (every rank waits for rank 0's answer).
+  /// Inactive: `value`.
+  [[nodiscard]] bool broadcast(bool value) const;
   void send(int to, int tag, const std::vector<double>& data) const;
   [[nodiscard]] std::vector<double> receive(int from, int tag) const;
   /// Stops every rank (MPI_Abort) after a failure that leaves the ranks out of step.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/interrupt_watch.hpp"
 #include "solver/meso_exchange.hpp"
 #include "solver/model.hpp"
 
@@ -18,9 +19,10 @@ struct RunOptions {
   std::vector<std::string> warnings;  ///< from reading and building the model, repeated in messages.log
   const MesoExchange* exchange = nullptr;  ///< MPI ranks (borrowed); null or inactive: one process
   std::string program;  ///< the tool, its version and commit: messages.log's first line (empty: none)
+  const InterruptWatch* interrupts = nullptr;  ///< SIGINT / SIGTERM taken each cycle (borrowed); null: none
 };
 
-enum class RunStatus { normal, numerical_failure, output_failure, input_error };
+enum class RunStatus { normal, numerical_failure, output_failure, input_error, interrupted };
 
 struct RunResult {
   RunStatus status = RunStatus::normal;
@@ -28,6 +30,7 @@ struct RunResult {
   std::int64_t cycles = 0;
   double end_time = 0.0;
   double seconds = 0.0;  ///< wall time of the time loop
+  int signal = 0;        ///< interrupted: the signal that stopped the run
 };
 
 /// Runs `model` to its termination time or cycle. Precondition: the model was built without

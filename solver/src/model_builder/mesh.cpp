@@ -4,7 +4,12 @@
 
 #include "builder.hpp"
 
+#include <algorithm>
+#include <array>
 #include <unordered_set>
+
+#include "solver/shell_bt.hpp"
+#include "solver/solid_hex.hpp"
 
 namespace solver::detail {
 
@@ -63,11 +68,23 @@ void Builder::solids() {
   model_.solid_id = s.id;
   model_.solid_nodes.resize(s.size());
   model_.solid_part.assign(s.size(), -1);
-  for (std::size_t e = 0; e < s.size(); ++e)
+  for (std::size_t e = 0; e < s.size(); ++e) {
+    bool missing = false;
+    std::array<Vec3, 8> x;
     for (std::size_t k = 0; k < 8; ++k) {
       const int n = corner_node(keyword::MeshTable::solids, e, k);
+      missing |= n < 0;
       model_.solid_nodes[e][k] = n >= 0 ? n : 0;
+      x[k] = model_.position[static_cast<std::size_t>(model_.solid_nodes[e][k])];
     }
+    // A volume that is not positive is a mass that is not either: the run would start with a
+    // negative total mass and end in a collapsed step. Said here, where the user can fix it.
+    if (const double volume = hex_volume(x); !missing && !(volume > 0.0))
+      diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", "n1",
+                         "solid " + std::to_string(s.id[e]) + " has volume " + std::to_string(volume) +
+                             (volume < 0.0 ? ": it is inverted (N5-N8 on the wrong side of N1-N4, or the corners out of order)"
+                                           : ": its corners are flat or coincide"));
+  }
 }
 
 void Builder::shells() {
@@ -99,9 +116,19 @@ void Builder::shells() {
     }
     // Degenerate corners: only N3 = N4 (a triangle) is a shell.
     const auto& c = model_.shell_nodes[e];
-    if (!missing && (c[0] == c[1] || c[0] == c[2] || c[1] == c[2] || c[0] == c[3] || c[1] == c[3]))
+    if (!missing && (c[0] == c[1] || c[0] == c[2] || c[1] == c[2] || c[0] == c[3] || c[1] == c[3])) {
       diagnostics_.error(block_of(keyword::MeshTable::shells, e), "*ELEMENT_SHELL", "n1",
                          "shell " + std::to_string(s.id[e]) + " repeats a node (only N3 = N4, a triangle, may)");
+    } else if (!missing) {
+      // Zero area (corners on a line, or two at one place): no mass, no step.
+      std::array<Vec3, 4> x;
+      double longest = 0.0;
+      for (std::size_t k = 0; k < 4; ++k) x[k] = model_.position[static_cast<std::size_t>(c[k])];
+      for (std::size_t k = 0; k < 4; ++k) longest = std::max(longest, (x[(k + 1) % 4] - x[k]).squaredNorm());
+      if (!(shell_area(x) > 1e-12 * longest))
+        diagnostics_.error(block_of(keyword::MeshTable::shells, e), "*ELEMENT_SHELL", "n1",
+                           "shell " + std::to_string(s.id[e]) + " has no area: its corners lie on a line or at one point");
+    }
   }
 }
 

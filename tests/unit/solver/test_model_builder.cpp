@@ -272,3 +272,23 @@ TEST(ModelBuilder, AnElementIdUsedTwiceIsAnError) {
   EXPECT_NE(e.find("*ELEMENT_SHELL eid: shell 1 is defined twice"), std::string::npos) << e;
   EXPECT_NE(e.find("*ELEMENT_SOLID eid: solid 1 is defined twice"), std::string::npos) << e;
 }
+
+// A shell of no area (here its corners on one line) and an inverted hexahedron (N1-N4 and N5-N8
+// swapped: volume -1) are input errors naming the element; they ran, and ended in a collapsed
+// step with a negative total mass.
+TEST(ModelBuilder, AShellWithoutAreaAndAnInvertedSolidAreInputErrors) {
+  const std::string line_nodes = "*NODE\n      11             0.0             0.0             2.0\n      12             1.0             0.0             2.0\n"
+                                 "      13             2.0             0.0             2.0\n      14             3.0             0.0             2.0\n";
+  const Built b = build(kShell + line_nodes + "*ELEMENT_SHELL\n       2       1      11      12      13      14\n" +
+                        "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
+                        "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n"
+                        "*ELEMENT_SOLID\n       1       1       5       6       7       8       1       2       3       4\n");
+  const std::string e = errors(b.diagnostics);
+  EXPECT_NE(e.find("*ELEMENT_SHELL n1: shell 2 has no area: its corners lie on a line or at one point"), std::string::npos) << e;
+  EXPECT_NE(e.find("*ELEMENT_SOLID n1: solid 1 has volume -1.000000: it is inverted"), std::string::npos) << e;
+  // The same solid the right way round, and the unit square shell: neither is named (the deck's
+  // other errors, a missing material, are not this test's).
+  const std::string good = errors(build(kShell + kSolidOfPart1).diagnostics);
+  EXPECT_EQ(good.find("has no area"), std::string::npos) << good;
+  EXPECT_EQ(good.find("has volume"), std::string::npos) << good;
+}

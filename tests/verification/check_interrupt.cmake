@@ -1,0 +1,25 @@
+# SIGINT and SIGTERM stop `twoscale run` cleanly (TWOSCALE, DECK: a run far longer than the
+# test, OUT): exit 128 + the signal, stderr and messages.log say which signal and when, and the
+# histories end with the state the run stopped at. They stopped it at once, saying nothing.
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/CliChecks.cmake)
+find_program(TIMEOUT timeout REQUIRED)
+foreach(signal INT TERM)
+  file(REMOVE_RECURSE ${OUT})
+  execute_process(COMMAND ${TIMEOUT} --preserve-status -s ${signal} 2 ${TWOSCALE} run ${DECK} -o ${OUT} --quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(expected 130)
+  if(signal STREQUAL "TERM")
+    set(expected 143)
+  endif()
+  if(NOT rc EQUAL expected)
+    message(FATAL_ERROR "SIG${signal}: exit ${rc}, expected ${expected}\n${out}${err}")
+  endif()
+  expect_match("${err}" "interrupted: SIG${signal} at cycle [0-9]+, time " "stderr after SIG${signal}")
+  file(READ ${OUT}/messages.log log)
+  expect_match("${log}" "interrupted: SIG${signal} at cycle" "messages.log after SIG${signal}")
+  file(STRINGS ${OUT}/glstat.csv rows)
+  list(LENGTH rows count)
+  if(count LESS 3)
+    message(FATAL_ERROR "SIG${signal}: glstat.csv has ${count} lines: the header, the start and the state at the interrupt were expected")
+  endif()
+endforeach()

@@ -1,0 +1,45 @@
+# A results folder is the run's alone (TWOSCALE, DECK, OUT):
+#  - a run lists what it writes in manifest.txt; the next run into the folder removes exactly
+#    those files (here one of a meso domain the new run does not have) and keeps the user's own;
+#  - results without a manifest are refused (exit 2, the files kept) unless --overwrite;
+#  - a deck read from the folder under the name of a file the run writes is refused (exit 2).
+cmake_policy(VERSION 3.25)  # IN_LIST
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/CliChecks.cmake)
+file(REMOVE_RECURSE ${OUT})
+run_checked(0 ${TWOSCALE} run ${DECK} -o ${OUT} --quiet)
+file(STRINGS ${OUT}/manifest.txt listed)
+foreach(name messages.log glstat.csv)
+  if(NOT name IN_LIST listed)
+    message(FATAL_ERROR "manifest.txt does not list ${name}: ${listed}")
+  endif()
+endforeach()
+file(APPEND ${OUT}/manifest.txt "fields_meso_7.h5\n../outside.txt\n")
+file(WRITE ${OUT}/fields_meso_7.h5 "an earlier run's field output")
+file(WRITE ${OUT}/notes.txt "the user's")
+file(WRITE ${OUT}/../outside.txt "not the folder's")
+run_checked(0 ${TWOSCALE} run ${DECK} -o ${OUT} --quiet)
+if(EXISTS ${OUT}/fields_meso_7.h5)
+  message(FATAL_ERROR "the earlier run's fields_meso_7.h5 (in its manifest) was left beside the new results")
+endif()
+if(NOT EXISTS ${OUT}/notes.txt OR NOT EXISTS ${OUT}/../outside.txt)
+  message(FATAL_ERROR "a file the manifest does not own was removed")
+endif()
+file(READ ${OUT}/messages.log log)
+expect_match("${log}" "the earlier run's [0-9]+ files in [^\n]* were removed \\(its manifest.txt\\)" "messages.log")
+
+file(REMOVE ${OUT}/manifest.txt)
+run_checked(2 ${TWOSCALE} run ${DECK} -o ${OUT} --quiet)
+expect_match("${output}" "holds results without a manifest \\(manifest.txt\\) of the run that wrote them" "no manifest")
+expect_match("${output}" "give --overwrite to replace them" "no manifest")
+if(NOT EXISTS ${OUT}/glstat.csv)
+  message(FATAL_ERROR "a refused run removed glstat.csv")
+endif()
+run_checked(0 ${TWOSCALE} run ${DECK} -o ${OUT} --quiet --overwrite)
+if(NOT EXISTS ${OUT}/notes.txt OR NOT EXISTS ${OUT}/manifest.txt)
+  message(FATAL_ERROR "--overwrite removed the user's notes.txt, or the run wrote no manifest")
+endif()
+
+file(COPY_FILE ${DECK} ${OUT}/messages.log)
+run_checked(2 ${TWOSCALE} run ${OUT}/messages.log -o ${OUT} --quiet)
+expect_match("${output}" "is read by the deck and is a file the run writes" "deck among the results")
+file(REMOVE ${OUT}/../outside.txt)
