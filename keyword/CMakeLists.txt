@@ -4,8 +4,10 @@ add_library(keyword
   src/deck.cpp
   src/deck_diff.cpp
   src/deck_stats.cpp
+  src/define_transformation.cpp
   src/diagnostics.cpp
   src/fortran_number.cpp
+  src/include_transform.cpp
   src/line_source.cpp
   src/mesh_rows.cpp
   src/parameters.cpp

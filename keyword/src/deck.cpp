@@ -10,7 +10,8 @@ constexpr std::size_t kChunkSize = std::size_t(1) << 20;
 Deck::Deck() = default;
 
 bool is_include_or_parameter(std::string_view name) {
-  return name == "INCLUDE" || name == "INCLUDE_PATH" || name == "INCLUDE_PATH_RELATIVE" || name == "PARAMETER" ||
+  return name == "INCLUDE" || name == "INCLUDE_PATH" || name == "INCLUDE_PATH_RELATIVE" || name == "INCLUDE_TRANSFORM" ||
+         name == "PARAMETER" ||
          name == "PARAMETER_LOCAL" || name == "PARAMETER_EXPRESSION" || name == "PARAMETER_EXPRESSION_LOCAL" ||
          name == "PARAMETER_DUPLICATION";
 }

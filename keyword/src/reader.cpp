@@ -8,6 +8,7 @@
 
 #include "keyword/card_parser.hpp"
 #include "keyword/fortran_number.hpp"
+#include "include_transform.hpp"
 #include "line_source.hpp"
 #include "mesh_rows.hpp"
 
@@ -35,6 +36,7 @@ enum class BlockMode {
   unknown,    // kept verbatim, parameter references checked
   mesh,       // *NODE / *ELEMENT_SHELL / *ELEMENT_SOLID rows parsed as they stream in
   include,    // *INCLUDE, *INCLUDE_PATH, *INCLUDE_PATH_RELATIVE
+  include_transform,  // *INCLUDE_TRANSFORM: cards parsed, the file read, the transform applied later
   parameter,  // *PARAMETER(_LOCAL), *PARAMETER_EXPRESSION(_LOCAL)
   opaque,     // *COMMENT, *KEYWORD, encrypted blocks, loose lines: never interpreted
 };
@@ -82,7 +84,7 @@ class DeckReader {
 
   void read_main(detail::LineSource& source, const std::string& name) {
     main_dir_ = fs::path(name).parent_path();
-    read_file(source, name, -1, CardFormat::standard, true);
+    read_file(source, name, -1, CardFormat::standard, true, -1);
   }
 
  private:
@@ -97,11 +99,12 @@ class DeckReader {
   // --- one file -------------------------------------------------------------------------------
 
   void read_file(detail::LineSource& source, const std::string& path, int parent, CardFormat format,
-                 bool is_main) {
+                 bool is_main, int include_transform) {
     SourceFile file;
     file.path = path;
     file.format = format;
     file.parent = parent;
+    file.include_transform = include_transform;
     file.instance = deck_.parameters().add_file_instance(parent < 0 ? -1 : deck_.files()[static_cast<std::size_t>(parent)].instance);
     const int index = deck_.add_file(file);
     FileState state{index, file.instance, is_main, &deck_.files()[static_cast<std::size_t>(index)].path, &source};
@@ -217,6 +220,11 @@ class DeckReader {
       block_.verbatim = true;
     } else if (n == "INCLUDE" || n == "INCLUDE_PATH" || n == "INCLUDE_PATH_RELATIVE") {
       mode_ = BlockMode::include;
+    } else if (n == "INCLUDE_TRANSFORM") {
+      // Written back as read: its file name may be longer than the card's 80 columns.
+      mode_ = BlockMode::include_transform;
+      block_.resolved = SchemaRegistry::builtin().resolve(n);
+      block_.verbatim = true;
     } else if (n == "PARAMETER" || n == "PARAMETER_LOCAL" || n == "PARAMETER_EXPRESSION" ||
                n == "PARAMETER_EXPRESSION_LOCAL") {
       mode_ = BlockMode::parameter;
@@ -288,11 +296,14 @@ class DeckReader {
       case BlockMode::parameter: define_parameters(state); break;
       case BlockMode::opaque: break;
       case BlockMode::include: break;  // handled after the block is stored, see below
+      case BlockMode::include_transform: parse_known(context); break;
     }
-    const bool is_include = mode_ == BlockMode::include;
+    const BlockMode mode = mode_;
     KeywordBlock& stored = deck_.add_block(std::move(block_));
     block_ = KeywordBlock{};
-    if (is_include) process_include(stored, state);
+    if (mode == BlockMode::include) process_include(stored, state);
+    if (mode == BlockMode::include_transform)
+      process_include_transform(stored, static_cast<int>(deck_.blocks().size()) - 1, state);
     mode_ = BlockMode::opaque;
   }
 
@@ -565,39 +576,69 @@ class DeckReader {
       return;
     }
     if (!options_.follow_includes) return;
-    const CardFormat format = block.format_suffix ? block.format : deck_.files().front().format;
-    for (const auto& [name, line] : names) {
-      const SourceLocation where{*state.path, line, 1};
-      const fs::path found = find_include(name, here);
-      std::error_code ec;
-      if (found.empty()) {
-        diagnostics_.error(where, "*INCLUDE", "filename", "file not found (searched the including file's folder, "
-                           "*INCLUDE_PATH folders, -I folders and the working directory)", name);
-        continue;
+    for (const auto& [name, line] : names) read_included(block, name, line, state, -1);
+  }
+
+  // Card 1 is the file name (one line; LS-DYNA's " +" continuation is not read here), the other
+  // cards were parsed with the schema; the transform is applied once the whole deck is read.
+  void process_include_transform(const KeywordBlock& block, int block_index, const FileState& state) {
+    const Line* name_line = nullptr;
+    for (const Line& line : block.lines)
+      if (line.kind == LineKind::card) {
+        name_line = &line;
+        break;
       }
-      if (fs::is_directory(found, ec)) {
-        diagnostics_.error(where, "*INCLUDE", "filename", found.string() + " is a folder, not a file", name);
-        continue;
-      }
-      std::string key = fs::weakly_canonical(found, ec).string();
-      if (ec) key = found.lexically_normal().string();
-      if (std::find(open_files_.begin(), open_files_.end(), key) != open_files_.end()) {
-        std::string cycle;
-        for (const auto& f : open_files_) cycle += f + " -> ";
-        diagnostics_.error(where, "*INCLUDE", "filename", "include cycle: " + cycle + key, name);
-        continue;
-      }
-      detail::LineSource source(found.string());
-      if (!source.ok()) {
-        diagnostics_.error(where, "*INCLUDE", "filename", "cannot open file", name);
-        continue;
-      }
-      open_files_.push_back(key);
-      const std::string saved_label = keyword_label_;
-      read_file(source, found.lexically_normal().string(), state.index, format, false);
-      keyword_label_ = saved_label;
-      open_files_.pop_back();
+    const std::string name = name_line ? std::string(trim(name_line->text)) : std::string();
+    const SourceLocation where{*state.path, name_line ? name_line->number : block.line, 1};
+    if (name.empty()) {
+      diagnostics_.error(where, "*INCLUDE_TRANSFORM", "filename", "no file name (card 1)");
+      return;
     }
+    if (name.size() >= 2 && name.ends_with(" +")) {
+      diagnostics_.error(where, "*INCLUDE_TRANSFORM", "filename",
+                         "a file name continued on the next line (' +') is not supported here: give it on one line", name);
+      return;
+    }
+    if (!options_.follow_includes) return;
+    read_included(block, name, where.line, state, block_index);
+  }
+
+  // Reads the file `name` that `block` (an include keyword at `line` of the current file) names.
+  void read_included(const KeywordBlock& block, const std::string& name, int line, const FileState& state,
+                     int include_transform) {
+    const fs::path here = fs::path(*state.path).parent_path();
+    const CardFormat format = block.format_suffix ? block.format : deck_.files().front().format;
+    const std::string keyword = "*" + block.name;
+    const SourceLocation where{*state.path, line, 1};
+    const fs::path found = find_include(name, here);
+    std::error_code ec;
+    if (found.empty()) {
+      diagnostics_.error(where, keyword, "filename", "file not found (searched the including file's folder, "
+                         "*INCLUDE_PATH folders, -I folders and the working directory)", name);
+      return;
+    }
+    if (fs::is_directory(found, ec)) {
+      diagnostics_.error(where, keyword, "filename", found.string() + " is a folder, not a file", name);
+      return;
+    }
+    std::string key = fs::weakly_canonical(found, ec).string();
+    if (ec) key = found.lexically_normal().string();
+    if (std::find(open_files_.begin(), open_files_.end(), key) != open_files_.end()) {
+      std::string cycle;
+      for (const auto& f : open_files_) cycle += f + " -> ";
+      diagnostics_.error(where, keyword, "filename", "include cycle: " + cycle + key, name);
+      return;
+    }
+    detail::LineSource source(found.string());
+    if (!source.ok()) {
+      diagnostics_.error(where, keyword, "filename", "cannot open file", name);
+      return;
+    }
+    open_files_.push_back(key);
+    const std::string saved_label = keyword_label_;
+    read_file(source, found.lexically_normal().string(), state.index, format, false, include_transform);
+    keyword_label_ = saved_label;
+    open_files_.pop_back();
   }
 
   // The first candidate that exists, a file or not (the caller says what is wrong with one that
@@ -656,6 +697,7 @@ Deck read_deck(const std::string& path, Diagnostics& diagnostics, const ReadOpti
   DeckReader reader(deck, diagnostics, options);
   reader.note_main_file(path);
   reader.read_main(source, path);
+  detail::apply_include_transforms(deck, diagnostics, options.follow_includes);
   return deck;
 }
 
@@ -665,6 +707,7 @@ Deck read_deck_text(std::string_view text, const std::string& name, Diagnostics&
   detail::LineSource source(text);
   DeckReader reader(deck, diagnostics, options);
   reader.read_main(source, name);
+  detail::apply_include_transforms(deck, diagnostics, options.follow_includes);
   return deck;
 }
 

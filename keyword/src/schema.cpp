@@ -54,6 +54,34 @@ std::string CardRecord::text(std::string_view field) const {
   return {};
 }
 
+namespace {
+
+IdKind id_kind_named(std::string_view name, std::string_view item) {
+  static constexpr std::pair<std::string_view, IdKind> kinds[] = {
+      {"node", IdKind::node},   {"element", IdKind::element}, {"part", IdKind::part},
+      {"material", IdKind::material}, {"set", IdKind::set}, {"curve", IdKind::curve},
+      {"define", IdKind::define}, {"other", IdKind::other}, {"by_type", IdKind::by_type}};
+  for (const auto& [n, k] : kinds)
+    if (n == name) return k;
+  throw std::invalid_argument("unknown id kind in: " + std::string(item));
+}
+
+Dimension dimension_named(std::string_view name, std::string_view item) {
+  struct Named {
+    std::string_view name;
+    std::int8_t mass, length, time;
+  };
+  static constexpr Named dimensions[] = {
+      {"1", 0, 0, 0},        {"length", 0, 1, 0},  {"time", 0, 0, 1},     {"mass", 1, 0, 0},
+      {"density", 1, -3, 0}, {"stress", 1, -1, -2}, {"velocity", 0, 1, -1}, {"rate", 0, 0, -1},
+      {"force", 1, 1, -2},   {"energy", 1, 2, -2},  {"mass_per_area", 1, -2, 0}};
+  for (const Named& d : dimensions)
+    if (d.name == name) return {d.mass, d.length, d.time, true};
+  throw std::invalid_argument("unknown dimension in: " + std::string(item));
+}
+
+}  // namespace
+
 CardSchema card(std::string_view spec) {
   CardSchema result;
   std::size_t pos = 0;
@@ -71,6 +99,22 @@ CardSchema card(std::string_view spec) {
     FieldSchema field;
     field.name = std::string(item.substr(0, colon));
     std::string_view rest = item.substr(colon + 1);
+    // Markers after type, width and default: `@kind`, `~dimension`, `^` (geometric).
+    if (const std::size_t first = rest.find_first_of("@~^"); first != std::string_view::npos) {
+      std::string_view markers = rest.substr(first);
+      rest = rest.substr(0, first);
+      while (!markers.empty()) {
+        const char marker = markers[0];
+        std::size_t next = markers.find_first_of("@~^", 1);
+        if (next == std::string_view::npos) next = markers.size();
+        const std::string_view value = markers.substr(1, next - 1);
+        if (marker == '@') field.id_kind = id_kind_named(value, item);
+        else if (marker == '~') field.dimension = dimension_named(value, item);
+        else if (!value.empty()) throw std::invalid_argument("text after ^ in: " + std::string(item));
+        else field.geometric = true;
+        markers.remove_prefix(next);
+      }
+    }
     std::string_view default_text;
     if (std::size_t eq = rest.find('='); eq != std::string_view::npos) {
       default_text = rest.substr(eq + 1);

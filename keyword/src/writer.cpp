@@ -132,6 +132,9 @@ class DeckWriter {
   bool canonical(const KeywordBlock& b) const {
     if (b.verbatim || b.name.empty()) return false;
     if (!b.known() && b.table == MeshTable::none) return false;
+    // Values with an include's transform applied: the flattened deck needs them, the include's
+    // own file its text (its *INCLUDE_TRANSFORM still applies the transform when read again).
+    if (b.transformed) return options_.flatten || !b.has_text;
     if (!b.has_text || b.modified) return true;
     if (options_.style == WriteOptions::Style::preserve) return false;
     // Mesh arrays hold values, not references: keep such tables as read unless flattening.

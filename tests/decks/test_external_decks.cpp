@@ -46,6 +46,10 @@ const std::map<std::string, std::vector<ExpectedError>>& expected_failures() {
       {"external/pydyna/keywords/expand_parameters/local/sibling_test_top.k", {{6, "elform", "undefined parameter 'aloc'"}}},
       // A template placeholder in a real field, and a curve point shifted by one column.
       {"external/pydyna/keywords/encoding_sample.k", {{11, "offa", "not a number"}, {14, "o1", "not a number"}}},
+      // Its *INCLUDE_TRANSFORM names a file the corpus does not hold, through a TRANID whose
+      // only step is a MIRROR, which this library does not apply.
+      {"external/pydyna/standard/solution/elementary_main.k",
+       {{30, "filename", "file not found"}, {27, "option", "MIRROR is not supported"}}},
   };
   return m;
 }
@@ -78,7 +82,7 @@ std::vector<std::string> include_names(const fs::path& file) {
     if (line[0] == '*') {
       std::string name = line.substr(1, line.find(' ') == std::string::npos ? std::string::npos : line.find(' ') - 1);
       for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      after_include = name == "INCLUDE";
+      after_include = name == "INCLUDE" || name == "INCLUDE_TRANSFORM";
       continue;
     }
     if (after_include) {
@@ -160,8 +164,9 @@ TEST_P(ExternalDeck, ReadsAndRoundTrips) {
   const Deck flattened = read_deck_text(flat_text, path, flat_diagnostics, no_includes);
   ASSERT_FALSE(flat_diagnostics.has_errors()) << listing(flat_diagnostics);
   if (options.follow_includes) {
-    // Includes that are followed and parameters are gone; *INCLUDE_TRANSFORM (not followed) stays.
+    // Includes that are followed and parameters are gone.
     EXPECT_EQ(flat_text.find("\n*INCLUDE\n"), std::string::npos);
+    EXPECT_EQ(flat_text.find("\n*INCLUDE_TRANSFORM"), std::string::npos);
     EXPECT_EQ(flat_text.find("\n*INCLUDE_PATH"), std::string::npos);
     EXPECT_EQ(flat_text.find("\n*PARAMETER"), std::string::npos);
   }

@@ -25,9 +25,10 @@ enum class CardFormat : std::uint8_t { standard, i10, long_format };
 int field_width(int width, CardFormat format);
 
 /// The keywords that bring in other files or define parameters, which a flattened deck replaces by
-/// their effect: *INCLUDE, *INCLUDE_PATH(_RELATIVE), *PARAMETER(_LOCAL), *PARAMETER_EXPRESSION(_LOCAL),
-/// *PARAMETER_DUPLICATION.
-/// (*INCLUDE_TRANSFORM and the other include variants are not followed, so they are not among them.)
+/// their effect: *INCLUDE, *INCLUDE_PATH(_RELATIVE), *INCLUDE_TRANSFORM, *PARAMETER(_LOCAL),
+/// *PARAMETER_EXPRESSION(_LOCAL), *PARAMETER_DUPLICATION.
+/// (The other include variants, *INCLUDE_BINARY and the like, are not followed, so they are not
+/// among them.)
 bool is_include_or_parameter(std::string_view name);
 
 enum class LineKind : std::uint8_t { card, comment };
@@ -44,6 +45,9 @@ struct SourceFile {
   int parent = -1;       ///< including file index, -1 for the main file
   int instance = 0;      ///< parameter-visibility instance
   bool has_final_newline = true;
+  /// Index into Deck::blocks() of the *INCLUDE_TRANSFORM that read this file, -1 for other
+  /// files. A file included from a transformed one has -1 here and inherits its parent's.
+  int include_transform = -1;
 };
 
 /// The mesh tables, structure of arrays, in reading order. Node coordinates are interleaved xyz.
@@ -88,6 +92,10 @@ struct KeywordBlock {
   bool uses_parameters = false;
   ParameterScope parameter_scope;  ///< the parameters its references could see when it was read
   bool modified = false;       ///< changed after reading: the writer re-emits it canonically
+  /// Its values carry the offsets, unit factors and transformation of the *INCLUDE_TRANSFORM its
+  /// file was read through, so they differ from its text: a flattened deck writes the values, a
+  /// write of its own file the text.
+  bool transformed = false;
   ResolvedName resolved;       ///< schema and options; empty schema for unknown keywords
   std::vector<CardRecord> cards;  ///< parsed cards of known keywords, in order
   MeshTable table = MeshTable::none;

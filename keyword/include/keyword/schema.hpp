@@ -19,11 +19,30 @@ enum class FieldType { integer, real, text };
 /// A field value: blank (no value and no default), integer, real or text.
 using Value = std::variant<std::monostate, std::int64_t, double, std::string>;
 
+/// What an integer field identifies, in the classes *INCLUDE_TRANSFORM offsets separately
+/// (IDNOFF nodes, IDEOFF elements, IDPOFF parts and nodal rigid bodies, IDMOFF materials and
+/// equations of state, IDSOFF sets, IDFOFF curves, tables and functions, IDDOFF other *DEFINE
+/// entities, IDROFF everything else: sections, hourglass sets, contacts, the project's ids).
+/// `by_type` ids change class with another field of the card (a contact's SSID with SSTYP).
+enum class IdKind : std::uint8_t { none, node, element, part, material, set, curve, define, other, by_type };
+
+/// Physical dimension of a real field as powers of mass, length and time (stress: 1, -1, -2).
+/// `known` false: the schema does not say, and a unit conversion cannot scale the field.
+struct Dimension {
+  std::int8_t mass = 0, length = 0, time = 0;
+  bool known = false;
+};
+
 struct FieldSchema {
   std::string name;  ///< lower-case, as in the LS-DYNA manual ("secid", "elform")
   FieldType type = FieldType::integer;
   int width = 10;    ///< width in the standard (small) format, in characters
   Value default_value;
+  IdKind id_kind = IdKind::none;  ///< integer fields that identify an entity
+  Dimension dimension;            ///< real fields: what unit conversion does to them
+  /// A component of a point or a direction in space (a coordinate, a velocity): a geometric
+  /// transformation of the deck would have to move it.
+  bool geometric = false;
 };
 
 class CardRecord;
@@ -114,9 +133,13 @@ class SchemaRegistry {
   std::vector<std::pair<std::string, std::size_t>> index_;  // name or alias -> schema, sorted
 };
 
-/// Builds a card from a compact spec: space-separated `name:TW[=default]`, T one of i (integer),
-/// r (real), a (text), W the small-format width (10 when omitted). Example:
-/// `card("nid:i8 x:r16 y:r16 z:r16 tc:i8=0 rc:i8=0")`. Throws std::invalid_argument on a bad spec.
+/// Builds a card from a compact spec: space-separated `name:TW[=default][@kind][~dimension][^]`,
+/// T one of i (integer), r (real), a (text), W the small-format width (10 when omitted);
+/// `@kind` the id class of an integer field (node, element, part, material, set, curve, define,
+/// other, by_type); `~dimension` a real field's dimension (1, length, time, mass, density,
+/// stress, velocity, rate, force, energy, mass_per_area); `^` a geometric component. Example:
+/// `card("nid:i8@node x:r16~length^ y:r16~length^ z:r16~length^ tc:i8=0 rc:i8=0")`.
+/// Throws std::invalid_argument on a bad spec.
 CardSchema card(std::string_view spec);
 
 }  // namespace keyword

@@ -8,6 +8,7 @@ add_executable(keyword_unit_tests
   test_reader.cpp
   test_writer.cpp
   test_edge_cases.cpp
+  test_include_transform.cpp
 )
 target_link_libraries(keyword_unit_tests PRIVATE keyword GTest::gtest_main)
 gtest_discover_tests(keyword_unit_tests)

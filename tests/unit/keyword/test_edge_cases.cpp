@@ -1,6 +1,6 @@
 // Inputs that once went wrong, each pinned with the answer it must give: blank part headings,
 // two-card solids in long format, cards beyond a layout, eight-node shells, chained expressions,
-// pipes, hostile nesting, include variants in flattened decks, references wider than their field,
+// pipes, hostile nesting, include variants in flattened decks (and *INCLUDE_TRANSFORM followed), references wider than their field,
 // extreme reals, out-of-range parameters, diff on thickness shells and split set lists, missing
 // cards, suffixes after hints, underflow.
 
@@ -151,10 +151,21 @@ TEST(EdgeCases, ReadsFromAPipe) {
 
 TEST(EdgeCases, FlattenKeepsIncludeVariantsItDoesNotFollow) {
   Diagnostics d;
-  const Deck deck = read("*KEYWORD\n*INCLUDE_TRANSFORM\nother.k\n         0         0         0         0         0         0\n*END\n", d);
+  const Deck deck = read("*KEYWORD\n*INCLUDE_BINARY\nother.bin\n*END\n", d);
+  ASSERT_FALSE(d.has_errors()) << all_messages(d);
   WriteOptions flat;
   flat.flatten = true;
-  EXPECT_NE(write_deck(deck, flat).find("*INCLUDE_TRANSFORM"), std::string::npos);
+  EXPECT_NE(write_deck(deck, flat).find("*INCLUDE_BINARY\nother.bin\n"), std::string::npos);
+}
+
+// *INCLUDE_TRANSFORM is followed (test_include_transform.cpp): a missing file is an error.
+TEST(EdgeCases, IncludeTransformIsFollowed) {
+  Diagnostics d;
+  read("*KEYWORD\n*INCLUDE_TRANSFORM\nother.k\n         0         0         0         0         0         0\n*END\n", d);
+  ASSERT_EQ(d.n_errors(), 1u) << all_messages(d);
+  EXPECT_EQ(d.all()[0].where.line, 3);
+  EXPECT_EQ(d.all()[0].keyword, "*INCLUDE_TRANSFORM");
+  EXPECT_NE(d.all()[0].message.find("file not found"), std::string::npos);
 }
 
 TEST(EdgeCases, FlattenKeepsTheFormatOfALongInclude) {
