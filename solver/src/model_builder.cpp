@@ -21,9 +21,13 @@ bool ignorable(const std::string& name) {
   return std::any_of(std::begin(prefixes), std::end(prefixes), [&](const char* p) { return name.starts_with(p); });
 }
 
+// The includes the keyword library follows (an include it does not follow, *INCLUDE_BINARY say,
+// would leave its content out: an error) and *DEFINE_TRANSFORMATION, which it applies to the
+// files of *INCLUDE_TRANSFORM.
 bool structural(const std::string& name) {
   return name.empty() || name == "KEYWORD" || name == "END" || name == "TITLE" || name == "COMMENT" ||
-         name.starts_with("INCLUDE") || name.starts_with("PARAMETER");
+         keyword::is_include_or_parameter(name) || name.starts_with("PARAMETER") || name == "DEFINE_TRANSFORMATION" ||
+         name == "DEFINE_TRANSFORMATION_TITLE";
 }
 
 }  // namespace

@@ -30,6 +30,11 @@ twoscale_cli_test(missing_section 2 ${decks}/missing_section.k
                   OUTPUT_HAS "missing_section.k:25:1: error: *PART secid: section 7 does not exist")
 twoscale_cli_test(unsupported_contact_type 2 ${decks}/unsupported_contact_type.k
                   OUTPUT_HAS "error: *CONTACT_AUTOMATIC_NODES_TO_SURFACE: not supported by the solver")
+# A plate included twice, once through *INCLUDE_TRANSFORM (offsets and a translation), runs; a
+# TRANID without its *DEFINE_TRANSFORMATION is an input error at its field.
+twoscale_cli_test(include_transform 0 ${decks}/transformed_plates.k)
+twoscale_cli_test(include_transform_bad_tranid 2 ${decks}/bad_tranid.k
+                  OUTPUT_HAS "bad_tranid.k:13:0: error: *INCLUDE_TRANSFORM tranid: no *DEFINE_TRANSFORMATION with TRANID 4 in the deck")
 twoscale_cli_test(unstable_time_step 3 ${decks}/unstable_time_step.k OUTPUT_HAS "numerical failure: energy balance broken")
 # --version, and the same line at the top of messages.log.
 add_test(NAME twoscale_cli_version
