@@ -25,9 +25,11 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(Dependencies)
 include(ProjectVersion)
+include(GNUInstallDirs)
 
 enable_testing()
 
+add_subdirectory(installation)
 add_subdirectory(keyword)
 add_subdirectory(database)
 add_subdirectory(jointgen)

@@ -17,16 +17,18 @@ add_library(batch
   src/batch_runner.cpp
 )
 target_include_directories(batch PUBLIC include)
-target_link_libraries(batch PRIVATE keyword tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(batch PUBLIC installation PRIVATE keyword tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_features(batch PUBLIC cxx_std_20)
-# The plots are drawn by report.py where it is in the source tree, with Debian's python3 (it has
-# matplotlib and numpy; another python3 first on PATH may not).
+# The plots are drawn by report.py with Debian's python3 (it has matplotlib and numpy; another
+# python3 first on PATH may not): the build tree's twoscale runs it where it is in the source
+# tree, an installed one the copy installed beside it (TWOSCALE_REPORT_SCRIPT overrides).
 find_program(TWOSCALE_REPORT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT TWOSCALE_REPORT_PYTHON)
   set(TWOSCALE_REPORT_PYTHON /usr/bin/python3)
 endif()
-target_compile_definitions(batch PRIVATE TWOSCALE_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report.py"
-                                         TWOSCALE_REPORT_PYTHON="${TWOSCALE_REPORT_PYTHON}")
+target_compile_definitions(batch PRIVATE TWOSCALE_REPORT_SCRIPT_BUILD_TREE="${CMAKE_CURRENT_SOURCE_DIR}/report.py"
+                                         TWOSCALE_REPORT_SCRIPT_INSTALLED="report.py" TWOSCALE_REPORT_PYTHON="${TWOSCALE_REPORT_PYTHON}")
+install(FILES report.py DESTINATION ${TWOSCALE_DATA_DESTINATION})
 # The two subcommands live in twoscale (solver/cli/twoscale_main.cpp).
 target_link_libraries(twoscale PRIVATE batch)
 

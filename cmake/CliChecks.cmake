@@ -1,7 +1,8 @@
 # For cmake -P test scripts that drive the command-line programs:
 #   run_checked(EXPECT PROGRAM ARGS...)  runs PROGRAM (in RUN_IN when it is set), fails unless it exits
 #                                        EXPECT, and leaves its stdout and stderr in `output`;
-#   expect_match(TEXT PATTERN WHAT), expect_no_match(TEXT PATTERN WHAT)  fail naming WHAT.
+#   expect_match(TEXT PATTERN WHAT), expect_no_match(TEXT PATTERN WHAT)  fail naming WHAT;
+#   expect_contains(TEXT PART WHAT)      the same for a literal PART (paths need no escaping).
 function(run_checked expect program)
   set(where)
   if(RUN_IN)
@@ -17,6 +18,12 @@ endfunction()
 function(expect_match text pattern what)
   if(NOT text MATCHES "${pattern}")
     message(FATAL_ERROR "${what}: '${pattern}' not found in\n${text}")
+  endif()
+endfunction()
+function(expect_contains text part what)
+  string(FIND "${text}" "${part}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${what}: '${part}' not found in\n${text}")
   endif()
 endfunction()
 function(expect_no_match text pattern what)

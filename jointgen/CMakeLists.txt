@@ -12,3 +12,4 @@ target_link_libraries(jointgen_geometry PUBLIC keyword database PRIVATE CGAL::CG
 add_executable(jointgen cli/jointgen_main.cpp)
 target_link_libraries(jointgen PRIVATE database jointgen_geometry keyword CLI11::CLI11 project_version)
 set_target_properties(jointgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS jointgen)

@@ -39,3 +39,4 @@ target_compile_features(solver PUBLIC cxx_std_20)
 
 add_executable(twoscale cli/twoscale_main.cpp)
 target_link_libraries(twoscale PRIVATE solver CLI11::CLI11 project_version)
+install(TARGETS twoscale)

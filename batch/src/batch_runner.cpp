@@ -20,6 +20,7 @@
 #include "batch/study.hpp"
 #include "batch/study_manifest.hpp"
 #include "batch/study_report.hpp"
+#include "installation/locate.hpp"
 
 namespace batch {
 namespace fs = std::filesystem;
@@ -146,11 +147,17 @@ int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal
   }
   const std::string shared = problems.empty() ? shared_inputs_text(study) : "";
   if (problems.empty() && shared.empty()) problems.push_back({options.cases_file.string(), 0, "", "cannot read the deck, connection file or database"});
-  const fs::path bin = executable_folder();
+  const fs::path bin = installation::executable_folder();  // where the project's other commands are
   CaseSetup setup{&study, &connections, &deck, bin / "jointgen", bin / "twoscale",
                   std::max(1, usable_cores() / std::max(1, options.jobs))};
   for (const fs::path& tool : {setup.jointgen, setup.twoscale})
     if (!is_executable(tool)) problems.push_back({tool.string(), 0, "", "not found (jointgen and twoscale must be in the same folder)"});
+  fs::path plot_script;  // looked for now: a study's cases can take hours before the report needs it
+  try {
+    plot_script = report_script();
+  } catch (const installation::NotFound& e) {
+    problems.push_back({setup.twoscale.string(), 0, "", e.what()});
+  }
   if (!problems.empty()) {
     std::stable_sort(problems.begin(), problems.end(), [](const InputProblem& a, const InputProblem& b) {
       return a.file != b.file ? a.file < b.file : a.line < b.line;
@@ -250,7 +257,7 @@ int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal
              << '\n';
     return kInterrupted;
   }
-  const ReportOutcome report = write_report(study, output, options.program);
+  const ReportOutcome report = write_report(study, output, plot_script, options.program);
   if (!report.table_problem.empty()) messages << "error: report: " << report.table_problem << '\n';
   if (!report.plot_problem.empty()) messages << "warning: plots not drawn: " << report.plot_problem << '\n';
   messages << study.cases.size() << " cases: " << counts.done << " finished (" << counts.done - finished_here << " up to date), "
@@ -264,7 +271,14 @@ int run_report(const fs::path& folder, std::ostream& messages, const std::string
     messages << "error: " << problem << '\n';
     return kInputError;
   }
-  const ReportOutcome report = write_report(study, fs::absolute(folder), program);
+  fs::path plot_script;
+  try {
+    plot_script = report_script();
+  } catch (const installation::NotFound& e) {
+    messages << "error: " << e.what() << '\n';
+    return kInputError;
+  }
+  const ReportOutcome report = write_report(study, fs::absolute(folder), plot_script, program);
   if (!report.table_problem.empty()) messages << "error: " << report.table_problem << '\n';
   if (!report.plot_problem.empty()) messages << "error: plots not drawn: " << report.plot_problem << '\n';
   if (report.ok()) messages << "report " << (fs::absolute(folder) / "summary.md").string() << " and its plots written\n";

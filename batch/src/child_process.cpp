@@ -147,10 +147,4 @@ std::string last_lines(const std::filesystem::path& log, std::size_t n, const st
   return s;
 }
 
-std::filesystem::path executable_folder() {
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : self.parent_path();
-}
-
 }  // namespace batch

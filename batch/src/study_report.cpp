@@ -10,9 +10,13 @@
 
 #include "batch/case_results.hpp"
 #include "batch/child_process.hpp"
+#include "installation/locate.hpp"
 
-#ifndef TWOSCALE_REPORT_SCRIPT
-#error "TWOSCALE_REPORT_SCRIPT (batch/report.py) must be defined by the build"
+#ifndef TWOSCALE_REPORT_SCRIPT_BUILD_TREE
+#error "TWOSCALE_REPORT_SCRIPT_BUILD_TREE (batch/report.py in the source tree) must be defined by the build"
+#endif
+#ifndef TWOSCALE_REPORT_SCRIPT_INSTALLED
+#error "TWOSCALE_REPORT_SCRIPT_INSTALLED (report.py's place in the installed data folder) must be defined by the build"
 #endif
 #ifndef TWOSCALE_REPORT_PYTHON
 #error "TWOSCALE_REPORT_PYTHON (a python3 with matplotlib and numpy) must be defined by the build"
@@ -182,7 +186,15 @@ std::string write_text(const fs::path& file, const std::string& text) {
 
 }  // namespace
 
-ReportOutcome write_report(const Study& study, const fs::path& folder, const std::string& program) {
+fs::path report_script() {
+  return installation::locate({"the report's plot script", "the file report.py", "TWOSCALE_REPORT_SCRIPT", TWOSCALE_REPORT_SCRIPT_INSTALLED,
+                               TWOSCALE_REPORT_SCRIPT_BUILD_TREE, [](const fs::path& file) {
+                                 std::error_code ec;
+                                 return fs::is_regular_file(file, ec);
+                               }});
+}
+
+ReportOutcome write_report(const Study& study, const fs::path& folder, const fs::path& plot_script, const std::string& program) {
   std::vector<CaseRow> rows;
   for (const CaseDefinition& c : study.cases) rows.push_back({&c, read_case_results(folder / c.name, study)});
   ReportOutcome outcome;
@@ -192,7 +204,7 @@ ReportOutcome write_report(const Study& study, const fs::path& folder, const std
       outcome.table_problem = problem;
   const fs::path log = folder / "report.log";
   try {
-    ChildProcess plots = ChildProcess::start(TWOSCALE_REPORT_PYTHON, {TWOSCALE_REPORT_SCRIPT, folder.string()}, {{"MPLBACKEND", "Agg"}}, log);
+    ChildProcess plots = ChildProcess::start(TWOSCALE_REPORT_PYTHON, {plot_script.string(), folder.string()}, {{"MPLBACKEND", "Agg"}}, log);
     if (const ExitStatus status = plots.wait(); !status.ok())
       outcome.plot_problem = "report.py " + status.to_string() + " (" + log.string() + "):\n" + last_lines(log, 5, "  ");
   } catch (const std::runtime_error& e) {

@@ -176,7 +176,7 @@ TEST(StudyReport, EnergyDifferenceWithinTheBalanceErrorsIsNone) {
   finished_case(folder / "a", "0,1e-4,0,0,0,0,0,0,1\n0.5,1e-4,1,2,0,0,100,3,0.999\n");
   finished_case(folder / "b", "0,1e-4,0,0,0,0,0,0,1\n0.5,1e-4,1,2,0,0,100.05,3,1.001\n");
   finished_case(folder / "c", "0,1e-4,0,0,0,0,0,0,1\n0.5,1e-4,1,2,0,0,110,3,1.001\n");
-  const batch::ReportOutcome outcome = batch::write_report(study, folder);
+  const batch::ReportOutcome outcome = batch::write_report(study, folder, batch::report_script());
   EXPECT_TRUE(outcome.table_problem.empty()) << outcome.table_problem;  // the plots need cases.json: not this test's
   const std::string summary = read_text(folder / "summary.md");
   EXPECT_NE(summary.find("- b absorbs more energy than a: 100 against 100 N mm (+0.05 %), within the runs' energy balance errors "

@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <set>
 
 #include <toml++/toml.h>
 
-#ifndef TWOSCALE_JOINT_DATABASE_DIR
-#error "TWOSCALE_JOINT_DATABASE_DIR (the installed data folder) must be defined by the build"
+#include "installation/locate.hpp"
+
+#ifndef TWOSCALE_JOINT_DATABASE_BUILD_TREE
+#error "TWOSCALE_JOINT_DATABASE_BUILD_TREE (the data files in the source tree) must be defined by the build"
+#endif
+#ifndef TWOSCALE_JOINT_DATABASE_INSTALLED
+#error "TWOSCALE_JOINT_DATABASE_INSTALLED (the data files' folder in the installed data folder) must be defined by the build"
 #endif
 
 namespace database {
@@ -248,14 +252,19 @@ JointDatabase JointDatabase::load(const std::filesystem::path& folder, std::vect
     problems.push_back({folder.string(), 0, "", "cannot read the folder: " + ec.message()});
     return db;
   }
+  if (files.empty()) {
+    problems.push_back({folder.string(), 0, "", "no *.toml file: not a joint database"});
+    return db;
+  }
   std::sort(files.begin(), files.end());
   for (const auto& file : files) FileReader(file.string(), problems).read(db.entries_);
   return db;
 }
 
 std::filesystem::path JointDatabase::default_folder() {
-  if (const char* env = std::getenv("TWOSCALE_JOINT_DATABASE"); env && *env) return env;
-  return TWOSCALE_JOINT_DATABASE_DIR;
+  return installation::locate({"the joint database", "a folder of *.toml files", "TWOSCALE_JOINT_DATABASE", TWOSCALE_JOINT_DATABASE_INSTALLED,
+                               TWOSCALE_JOINT_DATABASE_BUILD_TREE,
+                               [](const std::filesystem::path& folder) { return installation::folder_has_files_ending(folder, ".toml"); }});
 }
 
 const JointEntry* JointDatabase::find(JointFamily family, std::string_view size) const {

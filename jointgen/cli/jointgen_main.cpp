@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
   CLI::App app{"jointgen: bolts, flow-drill screws and spot welds from the joint database, in a shell deck"};
   app.set_version_flag("--version", std::string("jointgen ") + project::version() + " (commit " + project::commit() + ")");
   app.require_subcommand(1);
-  std::string folder = database::JointDatabase::default_folder().string(), name;
+  std::string folder, name;  // folder: empty until a command needs the database (none given: the installed one)
   auto* db = app.add_subcommand("database", "the joint database");
   db->require_subcommand(1);
   db->add_option("--folder", folder, "folder of the data files (default: the installed database)");
@@ -226,6 +226,7 @@ int main(int argc, char** argv) {
   }
   auto dispatch = [&]() -> int {
     if (remove->parsed()) return remove_joint(target, id);
+    if (folder.empty()) folder = database::JointDatabase::default_folder().string();  // none found: throws, exit 2 below
     std::vector<database::DatabaseProblem> problems;
     const database::JointDatabase joints = database::JointDatabase::load(folder, problems);
     for (const auto& p : problems) std::cerr << p.to_string() << '\n';
@@ -275,7 +276,7 @@ int main(int argc, char** argv) {
   };
   try {
     return dispatch();
-  } catch (const std::exception& e) {  // OUT in a folder that cannot be written: nothing is replaced
+  } catch (const std::exception& e) {  // OUT in a folder that cannot be written (nothing is replaced), no joint database
     std::cerr << "error: " << e.what() << '\n';
     return kInputError;
   }

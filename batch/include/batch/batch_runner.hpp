@@ -33,7 +33,8 @@ struct BatchOptions {
 int run_batch(const BatchOptions& options, std::ostream& messages, bool terminal);
 
 /// Writes the report of the study in `folder` again from its cases' results. Returns 0, 1 when a
-/// part of it could not be written (the message says which), 2 when `folder` holds no study.
+/// part of it could not be written (the message says which), 2 when `folder` holds no study or
+/// the plot script is not found (report_script(); nothing written).
 int run_report(const std::filesystem::path& folder, std::ostream& messages, const std::string& program = {});
 
 }  // namespace batch

@@ -61,7 +61,4 @@ class ChildProcess {
 /// The last `n` non-blank lines of a log, each after `indent`, joined by newlines.
 [[nodiscard]] std::string last_lines(const std::filesystem::path& log, std::size_t n, const std::string& indent);
 
-/// The folder of the running executable (/proc/self/exe's), where the project's other commands are.
-std::filesystem::path executable_folder();
-
 }  // namespace batch

@@ -22,8 +22,14 @@ struct ReportOutcome {
   [[nodiscard]] bool ok() const { return table_problem.empty() && plot_problem.empty(); }
 };
 
-/// Writes the tables, then runs report.py on `folder` (which must hold cases.json). `program`
-/// (the tool, its version and commit; empty: none) is named in summary.md.
-ReportOutcome write_report(const Study& study, const std::filesystem::path& folder, const std::string& program = {});
+/// The plot script: TWOSCALE_REPORT_SCRIPT when set, else the installed one
+/// (<prefix>/share/twoscale/report.py), else batch/report.py for the build tree's executables.
+/// Throws installation::NotFound naming the places looked in.
+[[nodiscard]] std::filesystem::path report_script();
+
+/// Writes the tables, then runs `plot_script` (report_script()) on `folder` (which must hold
+/// cases.json). `program` (the tool, its version and commit; empty: none) is named in summary.md.
+ReportOutcome write_report(const Study& study, const std::filesystem::path& folder, const std::filesystem::path& plot_script,
+                           const std::string& program = {});
 
 }  // namespace batch

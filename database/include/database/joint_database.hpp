@@ -101,7 +101,9 @@ class JointDatabase {
   /// Reads every *.toml file of `folder` (in name order). An entry with a problem is left out
   /// and the problem reported; the database holds the rest.
   static JointDatabase load(const std::filesystem::path& folder, std::vector<DatabaseProblem>& problems);
-  /// The folder of the installed data files (TWOSCALE_JOINT_DATABASE in the environment wins).
+  /// The folder of the data files: TWOSCALE_JOINT_DATABASE when set, else the installed one
+  /// (<prefix>/share/twoscale/joint_database), else the source tree's for the build tree's
+  /// executables. Throws installation::NotFound naming the places looked in.
   static std::filesystem::path default_folder();
 
   [[nodiscard]] const std::vector<JointEntry>& entries() const { return entries_; }

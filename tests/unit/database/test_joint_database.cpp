@@ -156,3 +156,13 @@ TEST(JointDatabase, APreloadBelongsToABoltInContact) {
   EXPECT_EQ(read.entries().front().attachment.preload, 10000.0);
   EXPECT_EQ(read.entries().front().attachment.preload_time, 0.03);
 }
+
+// A folder without a data file is no joint database: a problem naming it, not an empty database.
+TEST(JointDatabase, AFolderWithoutDataFilesIsAProblem) {
+  keyword::testing::TempDir dir;
+  dir.write("README.md", "not a data file\n");
+  std::vector<DatabaseProblem> problems;
+  const JointDatabase db = JointDatabase::load(dir.path(), problems);
+  EXPECT_EQ(all(problems), dir.path().string() + ":0: error: no *.toml file: not a joint database\n");
+  EXPECT_TRUE(db.entries().empty());
+}

@@ -27,3 +27,12 @@ add_test(NAME jointgen_database_show
 add_test(NAME jointgen_database_unknown
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:jointgen>|database|show|bolt-M7" -DEXPECT=2
                  "-DOUTPUT_HAS=error: no joint 'bolt-M7'" -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)
+# TWOSCALE_JOINT_DATABASE is the only place looked in when set: an empty folder is an error that
+# names it (exit 2), even though the source tree's database is there (it listed nothing, exit 0).
+set(empty_database ${CMAKE_CURRENT_BINARY_DIR}/empty_database)
+file(MAKE_DIRECTORY ${empty_database})
+add_test(NAME jointgen_database_variable_empty
+         COMMAND ${CMAKE_COMMAND} -E env TWOSCALE_JOINT_DATABASE=${empty_database}
+                 ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:jointgen>|database|list" -DEXPECT=2
+                 "-DOUTPUT_HAS=  ${empty_database} (TWOSCALE_JOINT_DATABASE)"
+                 -P ${CMAKE_SOURCE_DIR}/tests/decks/cli_exit_code.cmake)

@@ -1,0 +1,8 @@
+# The installed tools, in a prefix moved after `cmake --install` (install_relocated.cmake): they
+# find their data beside themselves, TWOSCALE_JOINT_DATABASE overrides, and without the data they
+# say where they looked (exit 2).
+add_test(NAME install_relocated
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_BINARY_DIR}/install-test
+                 -DLAP_JOINT=${CMAKE_SOURCE_DIR}/tests/verification/decks/lap_joint.k -DGOLDEN=${CMAKE_SOURCE_DIR}/tests/golden
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_relocated.cmake)
+set_tests_properties(install_relocated PROPERTIES LABELS fast TIMEOUT 180)
