@@ -37,3 +37,5 @@ add_subdirectory(solver)
 add_subdirectory(batch)
 add_subdirectory(tests)
 add_subdirectory(examples)
+
+include(Packaging)
