@@ -7,7 +7,7 @@
 //
 // Exit codes of run: 0 normal termination, 2 input error, 3 numerical failure, 1 anything else.
 // batch: 0 every case finished, 1 some failed, 2 input error (nothing run), 130 interrupted;
-// report: 0 written, 1 some part not written, 2 DIR holds no study (batch/README.md).
+// report: 0 written, 1 some part not written, 2 DIR holds no study or report.py is not found (batch/README.md).
 
 #include <cmath>
 #include <filesystem>
