@@ -2,4 +2,4 @@
 add_executable(installation_unit_tests test_locate.cpp)
 target_link_libraries(installation_unit_tests PRIVATE installation keyword GTest::gtest_main)
 gtest_discover_tests(installation_unit_tests)
-set_property(DIRECTORY APPEND PROPERTY LABELS fast)
+set_property(DIRECTORY APPEND PROPERTY LABELS fast sanitize)
