@@ -85,3 +85,7 @@ file(WRITE ${OUT}/ids.csv ",bolt,M6,22,15,0.5\n1,screw,M5,45,15,0.5\n")
 run_jointgen(0 import ${OUT}/lap_plates.k ${OUT}/ids.csv --folder ${GOLDEN}/database --resolution coarse -o ${OUT}/ids.k)
 file(READ ${OUT}/ids.connections.csv report)
 expect_match("${report}" "\n2,bolt,M6,22,15,0.5,1;2,realized,[^\n]*\n1,screw,M5,45,15,0.5,1;2,realized," "ids reserved for later rows")
+# A joint where the input deck (jointgen's own master deck) already has one: refused as the
+# overlap it is (it passed, and the solver ran two coincident meso domains); beside it, it fits.
+run_jointgen(1 add-bolt ${OUT}/ids.k --at 22,15,0.5 --type M6 --folder ${GOLDEN}/database --resolution coarse -o ${OUT}/twice.k)
+expect_match("${output}" "overlaps the deck's meso domain 2's" "a bolt where the deck has one")

@@ -84,8 +84,9 @@ class Assembly {
     Point centre;
     double radius;
     std::int64_t id;
+    bool in_deck = false;  ///< a meso domain the input deck already has
   };
-  std::vector<Placed> placed_;  ///< the patches realised so far
+  std::vector<Placed> placed_;  ///< the input deck's meso domains and the patches realised so far
   bool written_ = false;
 };
 
