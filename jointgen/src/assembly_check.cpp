@@ -1,12 +1,16 @@
 #include "jointgen/assembly_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
-#include <unordered_set>
 #include <sstream>
+#include <unordered_set>
+
+#include <fmt/format.h>
 
 #include "jointgen/assembly.hpp"
 #include "jointgen/connection_report.hpp"
+#include "jointgen/deck_domains.hpp"
 #include "jointgen/flange_search.hpp"
 #include "jointgen/shell_surface.hpp"
 #include "keyword/reader.hpp"
@@ -56,6 +60,17 @@ CheckResult check_assembly(const fs::path& out, const database::JointDatabase& j
     if (d.severity == keyword::Severity::error) result.input_errors.push_back(keyword::to_string(d));
   if (!result.input_errors.empty()) return result;
   duplicates(deck.mesh().nodes.id, "node", result.problems);
+  const std::vector<DomainInDeck> placed = domains_in_deck(deck);
+  for (std::size_t a = 0; a < placed.size(); ++a)
+    for (std::size_t b = a + 1; b < placed.size(); ++b) {
+      const Point& p = placed[a].centre;
+      const Point& q = placed[b].centre;
+      const double d = std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+      if (d < placed[a].radius + placed[b].radius)
+        result.problems.push_back("meso domains " + std::to_string(placed[a].id) + " and " + std::to_string(placed[b].id) + " overlap (" +
+                                  fmt::format("{:.3g}", d) + " mm apart, their joints reach " +
+                                  fmt::format("{:.3g} and {:.3g}", placed[a].radius, placed[b].radius) + " mm)");
+    }
   std::vector<std::int64_t> elements = deck.mesh().shells.id;
   elements.insert(elements.end(), deck.mesh().solids.id.begin(), deck.mesh().solids.id.end());
   duplicates(std::move(elements), "element", result.problems);

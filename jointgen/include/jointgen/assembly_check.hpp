@@ -2,7 +2,8 @@
 // `jointgen check OUT`: re-verifies a deck jointgen wrote, as it stands now. Reads OUT with every
 // include (keyword errors are input errors) and its report, and checks that
 //  - OUT is the master deck its report describes (not edited since, no include missing);
-//  - no node or element id is defined twice across the user's deck and the joints;
+//  - no node or element id is defined twice across the user's deck and the joints, and no two
+//    meso domains overlap (deck_domains.hpp);
 //  - every realized joint's file is there, its meso domain is in the deck and so are the first
 //    and last of its recorded node and solid ids;
 //  - the flange search, run again on the user's deck as it is now (with the tolerance and angle

@@ -1,5 +1,6 @@
 # jointgen's geometry: flange search on hand-made sheets and on a deck's shells; the joint's rings meshed by gmsh.
-add_executable(jointgen_unit_tests test_flange_search.cpp test_ring_mesh.cpp test_connection_file.cpp test_assembly.cpp)
+add_executable(jointgen_unit_tests test_flange_search.cpp test_ring_mesh.cpp test_connection_file.cpp test_assembly.cpp
+  test_deck_domains.cpp)
 target_link_libraries(jointgen_unit_tests PRIVATE jointgen_geometry fmt::fmt GTest::gtest_main)
 target_compile_definitions(jointgen_unit_tests PRIVATE COUPON_DECK="${CMAKE_SOURCE_DIR}/examples/tension_coupon/two_scale.k"
                            XMCF_SUITE="${CMAKE_SOURCE_DIR}/../shared/connections/xmcf")
