@@ -2,7 +2,7 @@
 *TITLE
 lap shear coupon: two 1 mm sheets for one joint
 *CONTROL_TERMINATION
-       0.2
+       0.4
 *CONTROL_SHELL
         20         0        -1         1
 *CONTROL_TWOSCALE

@@ -24,8 +24,9 @@ Usage: make_coupons.py COUPON > COUPON.k   (COUPON: lap_shear, cross_tension or 
 import sys
 
 H, T, SPEED, RAMP = 2.0, 1.0, 10.0, 0.05
-# Termination times: each coupon runs well past the failure of all three joint families.
-END = {"lap_shear": 0.2, "cross_tension": 0.6, "coach_peel": 0.6}
+# Termination times: each coupon runs well past the failure of all three joint families (lap
+# shear to 7.5 mm of separation: the single joint's bolt, the same lap, fails by 5.4 mm at coarse).
+END = {"lap_shear": 0.4, "cross_tension": 0.6, "coach_peel": 0.6}
 
 
 def line(a, b):
