@@ -286,7 +286,7 @@ void Domain::advance_rigid_bodies(double t_half, double t_next, double dt_averag
       if (contact.rigid_body() != static_cast<int>(r)) continue;
       force += contact.body_force(), torque += contact.body_moment();
       for (const auto& [part, f, m] : contact.body_load_by_part()) {
-        auto it = std::find_if(load.by_part.begin(), load.by_part.end(), [&](const auto& e) { return std::get<0>(e) == part; });
+        auto it = std::find_if(load.by_part.begin(), load.by_part.end(), [id = part](const auto& e) { return std::get<0>(e) == id; });  // clang < 16 cannot capture a binding by reference
         if (it == load.by_part.end()) load.by_part.emplace_back(part, Vec3::Zero(), Vec3::Zero()), it = load.by_part.end() - 1;
         std::get<1>(*it) += f, std::get<2>(*it) += m;
       }
