@@ -1,9 +1,12 @@
 # libFuzzer targets: only with -DTWOSCALE_FUZZ=ON and clang, in a build folder of their own:
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DTWOSCALE_FUZZ=ON \
 #       -DTWOSCALE_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
-#   ninja -C build-fuzz fuzz_reader && ctest --test-dir build-fuzz -R fuzz_reader
-# The keyword sources are compiled a second time, instrumented (fuzzer-no-link + ASan + UBSan),
-# into keyword_fuzz; the rest of the project is built as usual.
+#   ninja -C build-fuzz fuzz_reader fuzz_model && ctest --test-dir build-fuzz -R '^fuzz_'
+# fuzz_reader: the keyword reader and writer (seeds in corpus/). fuzz_model: the reader, the model
+# builder and the two-scale system's set-up, what `twoscale run` does before the first cycle
+# (seeds in corpus_model/). The keyword and solver sources are compiled a second time,
+# instrumented (fuzzer-no-link + ASan + UBSan), into keyword_fuzz and solver_fuzz; the rest of
+# the project is built as usual.
 if(NOT TWOSCALE_FUZZ)
   return()
 endif()
@@ -15,56 +18,75 @@ endif()
 set(TWOSCALE_FUZZ_SANITIZERS address,undefined)
 set(_fuzz_common_flags -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
-# The keyword library again, from its own source list, so the instrumentation stays out of it.
-get_target_property(_keyword_dir keyword SOURCE_DIR)
-get_target_property(_keyword_sources keyword SOURCES)
-set(_keyword_fuzz_sources)
-foreach(_source IN LISTS _keyword_sources)
-  if(IS_ABSOLUTE "${_source}")
-    list(APPEND _keyword_fuzz_sources "${_source}")
-  else()
-    list(APPEND _keyword_fuzz_sources "${_keyword_dir}/${_source}")
-  endif()
-endforeach()
-add_library(keyword_fuzz STATIC ${_keyword_fuzz_sources})
-target_include_directories(keyword_fuzz PUBLIC ${_keyword_dir}/include PRIVATE ${_keyword_dir}/src)
-target_compile_features(keyword_fuzz PUBLIC cxx_std_20)
-get_target_property(_keyword_links keyword LINK_LIBRARIES)
-if(_keyword_links)
-  target_link_libraries(keyword_fuzz PUBLIC ${_keyword_links})
-endif()
-target_compile_options(keyword_fuzz PRIVATE -fsanitize=fuzzer-no-link,${TWOSCALE_FUZZ_SANITIZERS}
-                                            ${_fuzz_common_flags})
+# <target>_fuzz: the target again, from its own source list, include directories, definitions and
+# libraries, compiled instrumented, so the instrumentation stays out of the target itself. A
+# library it links that has an instrumented copy already (keyword -> keyword_fuzz) is replaced by
+# that copy, so the coverage libFuzzer sees reaches through it.
+function(twoscale_fuzz_library target)
+  get_target_property(_dir ${target} SOURCE_DIR)
+  get_target_property(_sources ${target} SOURCES)
+  list(TRANSFORM _sources PREPEND "${_dir}/" REGEX "^[^/]")
+  set(_copy ${target}_fuzz)
+  add_library(${_copy} STATIC ${_sources})
+  foreach(_property INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_DEFINITIONS
+                    INTERFACE_COMPILE_DEFINITIONS INTERFACE_COMPILE_FEATURES LINK_LIBRARIES)
+    get_target_property(_value ${target} ${_property})
+    if(NOT _value)
+      continue()
+    endif()
+    if(_property STREQUAL "LINK_LIBRARIES")
+      foreach(_library IN LISTS _value)
+        if(TARGET ${_library}_fuzz)
+          set(_library ${_library}_fuzz)
+        endif()
+        target_link_libraries(${_copy} PUBLIC ${_library})
+      endforeach()
+    else()
+      set_property(TARGET ${_copy} PROPERTY ${_property} ${_value})
+    endif()
+  endforeach()
+  target_compile_options(${_copy} PRIVATE -fsanitize=fuzzer-no-link,${TWOSCALE_FUZZ_SANITIZERS}
+                                          ${_fuzz_common_flags})
+endfunction()
 
-add_executable(fuzz_reader fuzz_reader.cpp)
-target_link_libraries(fuzz_reader PRIVATE keyword_fuzz)
-target_compile_options(fuzz_reader PRIVATE -fsanitize=fuzzer,${TWOSCALE_FUZZ_SANITIZERS} ${_fuzz_common_flags})
-target_link_options(fuzz_reader PRIVATE -fsanitize=fuzzer,${TWOSCALE_FUZZ_SANITIZERS})
+twoscale_fuzz_library(keyword)
+twoscale_fuzz_library(solver)
 
-# libFuzzer adds what it finds to its first corpus folder: run on a copy in the build tree so the
-# seed corpus in the source tree is never written to. Crashes go to artifacts/ in the build tree.
-set(_fuzz_corpus_run ${CMAKE_CURRENT_BINARY_DIR}/corpus)
-set(_fuzz_artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
-file(MAKE_DIRECTORY ${_fuzz_artifacts})
 set(_fuzz_environment "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1"
                       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 
-add_test(NAME fuzz_reader_corpus_copy
-         COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${_fuzz_corpus_run})
-set_tests_properties(fuzz_reader_corpus_copy PROPERTIES LABELS slow FIXTURES_SETUP fuzz_reader_corpus)
+# A fuzzer <name> from <name>.cpp linking <library>, with its seed corpus in <corpus>/ and three
+# tests: <name>_60s (label slow) fuzzes for a minute, <name>_seeds (fast) runs every seed once.
+# libFuzzer adds what it finds to its first corpus folder: <name>_60s runs on a copy in the build
+# tree so the seed corpus in the source tree is never written to. Crashes go to artifacts/<name>/.
+function(twoscale_fuzzer name library corpus)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${library})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,${TWOSCALE_FUZZ_SANITIZERS} ${_fuzz_common_flags})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,${TWOSCALE_FUZZ_SANITIZERS})
 
-add_test(NAME fuzz_reader_60s
-         COMMAND fuzz_reader -max_total_time=60 -timeout=10 -rss_limit_mb=2048
-                 -dict=${CMAKE_CURRENT_SOURCE_DIR}/keyword.dict -artifact_prefix=${_fuzz_artifacts}/
-                 -print_final_stats=1 ${_fuzz_corpus_run}
-         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(fuzz_reader_60s PROPERTIES LABELS slow FIXTURES_REQUIRED fuzz_reader_corpus TIMEOUT 300
-                                                ENVIRONMENT "${_fuzz_environment}")
+  set(_run_corpus ${CMAKE_CURRENT_BINARY_DIR}/${corpus})
+  set(_artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
+  file(MAKE_DIRECTORY ${_artifacts})
+  add_test(NAME ${name}_corpus_copy
+           COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/${corpus} ${_run_corpus})
+  set_tests_properties(${name}_corpus_copy PROPERTIES LABELS slow FIXTURES_SETUP ${name}_corpus)
 
-# Every seed once (files, not a folder: nothing is written): quick regression check of the corpus.
-file(GLOB _fuzz_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
-if(_fuzz_seeds)
-  add_test(NAME fuzz_reader_seeds COMMAND fuzz_reader -timeout=10 ${_fuzz_seeds}
+  add_test(NAME ${name}_60s
+           COMMAND ${name} -max_total_time=60 -timeout=10 -rss_limit_mb=2048
+                   -dict=${CMAKE_CURRENT_SOURCE_DIR}/keyword.dict -artifact_prefix=${_artifacts}/
+                   -print_final_stats=1 ${_run_corpus}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(fuzz_reader_seeds PROPERTIES LABELS fast TIMEOUT 120 ENVIRONMENT "${_fuzz_environment}")
-endif()
+  set_tests_properties(${name}_60s PROPERTIES LABELS slow FIXTURES_REQUIRED ${name}_corpus TIMEOUT 300
+                                              ENVIRONMENT "${_fuzz_environment}")
+
+  # Files, not a folder: nothing is written; a quick regression check of the corpus.
+  file(GLOB _seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${corpus}/*)
+  if(_seeds)
+    add_test(NAME ${name}_seeds COMMAND ${name} -timeout=10 ${_seeds} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${name}_seeds PROPERTIES LABELS fast TIMEOUT 120 ENVIRONMENT "${_fuzz_environment}")
+  endif()
+endfunction()
+
+twoscale_fuzzer(fuzz_reader keyword_fuzz corpus)
+twoscale_fuzzer(fuzz_model solver_fuzz corpus_model)

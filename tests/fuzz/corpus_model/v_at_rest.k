@@ -1,0 +1,46 @@
+*KEYWORD
+*TITLE
+single shell element at rest for a very long time: a run to be interrupted
+*CONTROL_TERMINATION
+     1.0e9
+*CONTROL_SHELL
+$#  wrpang     esort     irnxx    istupd
+      20.0         0        -1         1
+*CONTROL_TIMESTEP
+       0.0       0.9
+*DATABASE_BINARY_D3PLOT
+     1.0e8
+*DATABASE_GLSTAT
+     1.0e8
+*DATABASE_BNDOUT
+     1.0e8
+*DATABASE_HISTORY_NODE
+         2
+*DATABASE_NODOUT
+     1.0e8
+*NODE
+       1             0.0             0.0             0.0
+       2            10.0             0.0             0.0
+       3            10.0            10.0             0.0
+       4             0.0            10.0             0.0
+*ELEMENT_SHELL
+       1       1       1       2       3       4
+*PART
+plate
+         1         1         1
+*SECTION_SHELL
+         1         2    0.8333         5
+       1.0       1.0       1.0       1.0
+*MAT_PLASTIC_KINEMATIC
+         1   7.85e-3  210000.0       0.3     200.0    2000.0       0.0
+*SET_NODE_LIST
+         1
+         1         4
+*SET_NODE_LIST
+         2
+         2         3
+*BOUNDARY_SPC_SET
+         1         0         1         0         1         1         1         1
+*BOUNDARY_SPC_NODE
+         1         0         0         1         0
+*END
