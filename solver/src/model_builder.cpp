@@ -30,6 +30,17 @@ bool structural(const std::string& name) {
          name == "DEFINE_TRANSFORMATION_TITLE";
 }
 
+// A keyword without the cards its values start with: the reader accepts "*MAT_ELASTIC" followed at
+// once by the next keyword, and every reader below takes the first card after the option cards as
+// given. A keyword of repeated cards may have none of them, not the cards before them.
+bool lacks_cards(const KeywordBlock& b) {
+  if (!b.resolved.schema || b.table != keyword::MeshTable::none) return false;
+  const keyword::KeywordSchema& schema = *b.resolved.schema;
+  std::size_t needed = schema.repeats() ? static_cast<std::size_t>(schema.repeat_from) : 1;
+  for (const auto* option : b.resolved.options) needed += option->cards.size();
+  return b.cards.size() < needed;
+}
+
 }  // namespace
 
 Model Builder::run() {
@@ -39,6 +50,9 @@ Model Builder::run() {
   resolve_yield_curves();
   shells();
   solids();
+  // A corner that names no node is reported and stands in as node index 0; without any node
+  // there is no index 0, and everything below walks the elements' nodes.
+  if (model_.n_nodes() == 0 && (model_.n_shells() > 0 || model_.n_solids() > 0)) return std::move(model_);
   for (const KeywordBlock& b : deck_.blocks()) second_pass(b);  // parts, loads, controls, output
   link_parts();
   link_rigid_bodies();
@@ -75,7 +89,7 @@ void Builder::error(const KeywordBlock& b, const CardRecord& c, const char* fiel
 
 // --- first pass: what others refer to -------------------------------------------------------
 void Builder::first_pass(const KeywordBlock& b) {
-  if (!b.resolved.schema) return;
+  if (!b.resolved.schema || lacks_cards(b)) return;  // the second pass names a keyword without cards
   const std::string& base = b.resolved.schema->name;
   if (base == "SET_NODE_LIST") node_set(b);
   else if (base == "SET_PART_LIST") part_set(b);
@@ -94,6 +108,11 @@ void Builder::first_pass(const KeywordBlock& b) {
 // --- second pass ----------------------------------------------------------------------------
 void Builder::second_pass(const KeywordBlock& b) {
   if (structural(b.name) || b.table != keyword::MeshTable::none) return;
+  if (lacks_cards(b)) {
+    if (ignorable(b.name)) diagnostics_.warning(at(b), label(b), "", "has none of its cards: ignored (output or tuning only)");
+    else diagnostics_.error(at(b), label(b), "", "has none of its cards: its first card is missing, so there is nothing to read");
+    return;
+  }
   const std::string base = b.resolved.schema ? b.resolved.schema->name : std::string();
   if (base == "PART") parts(b);
   else if (base == "BOUNDARY_SPC_NODE" || base == "BOUNDARY_SPC_SET") spc(b);

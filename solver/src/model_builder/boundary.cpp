@@ -61,8 +61,12 @@ void Builder::prescribed(const KeywordBlock& b) {
 }
 
 void Builder::initial_velocity(const KeywordBlock& b) {
-  const CardRecord& head = b.cards.at(0);
-  const CardRecord& values = b.cards.at(1);
+  const CardRecord& head = b.cards.front();
+  if (b.cards.size() < 2) {
+    error(b, head, "vx", "card 2 (the velocities) is missing");
+    return;
+  }
+  const CardRecord& values = b.cards[1];
   if (head.integer("nsidex") != 0 || head.integer("boxid") != 0 || head.integer("icid") != 0)
     error(b, head, "nsidex", "exempted sets, boxes and local systems are not supported");
   const Vec3 v(values.real("vx"), values.real("vy"), values.real("vz"));

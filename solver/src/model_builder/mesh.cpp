@@ -75,11 +75,12 @@ void Builder::solids() {
       const int n = corner_node(keyword::MeshTable::solids, e, k);
       missing |= n < 0;
       model_.solid_nodes[e][k] = n >= 0 ? n : 0;
-      x[k] = model_.position[static_cast<std::size_t>(model_.solid_nodes[e][k])];
+      if (n >= 0) x[k] = model_.position[static_cast<std::size_t>(n)];  // a deck without nodes has no node 0 either
     }
+    if (missing) continue;  // named by corner_node
     // A volume that is not positive is a mass that is not either: the run would start with a
     // negative total mass and end in a collapsed step. Said here, where the user can fix it.
-    if (const double volume = hex_volume(x); !missing && !(volume > 0.0))
+    if (const double volume = hex_volume(x); !(volume > 0.0))
       diagnostics_.error(block_of(keyword::MeshTable::solids, e), "*ELEMENT_SOLID", "n1",
                          "solid " + std::to_string(s.id[e]) + " has volume " + std::to_string(volume) +
                              (volume < 0.0 ? ": it is inverted (N5-N8 on the wrong side of N1-N4, or the corners out of order)"

@@ -292,3 +292,58 @@ TEST(ModelBuilder, AShellWithoutAreaAndAnInvertedSolidAreInputErrors) {
   EXPECT_EQ(good.find("has no area"), std::string::npos) << good;
   EXPECT_EQ(good.find("has volume"), std::string::npos) << good;
 }
+
+// A keyword followed at once by the next one reads without errors, and has no card for the
+// builder to read: it is an input error naming the keyword (an empty *CONTACT_..., *MAT_... or
+// *CONTROL_... read past the end of its cards; found by fuzz_model). A keyword of repeated cards
+// may have none (*BOUNDARY_SPC_NODE); an output request without cards is ignored with a warning;
+// *INITIAL_VELOCITY without its velocity card is named at its field.
+TEST(ModelBuilder, AKeywordWithoutItsCardsIsAnInputError) {
+  const std::string material = "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n";
+  for (const char* name : {"CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", "CONTACT_AUTOMATIC_SINGLE_SURFACE", "CONTROL_TIMESTEP",
+                           "CONTROL_TWOSCALE", "MAT_RIGID", "SECTION_SHELL_TITLE", "SET_NODE_LIST", "DEFINE_CURVE", "HOURGLASS",
+                           "INITIAL_VELOCITY", "TWOSCALE_MESO_DOMAIN", "TWOSCALE_FASTENER_CONTACT"}) {
+    const Built b = build(kShell + material + "*" + name + "\n");
+    const std::string e = errors(b.diagnostics);
+    EXPECT_EQ(b.diagnostics.n_errors(), 1u) << name << "\n" << e;
+    EXPECT_NE(e.find(std::string("*") + name + ": has none of its cards"), std::string::npos) << e;
+  }
+  const Built spc = build(kShell + material + "*BOUNDARY_SPC_NODE\n");
+  EXPECT_FALSE(spc.diagnostics.has_errors()) << errors(spc.diagnostics);
+  const Built glstat = build(kShell + material + "*DATABASE_GLSTAT\n");
+  EXPECT_FALSE(glstat.diagnostics.has_errors()) << errors(glstat.diagnostics);
+  EXPECT_EQ(glstat.diagnostics.n_warnings(), 1u) << errors(glstat.diagnostics);
+  const Built velocity = build(kShell + material + "*INITIAL_VELOCITY\n         0\n");
+  EXPECT_NE(errors(velocity.diagnostics).find("*INITIAL_VELOCITY vx: card 2 (the velocities) is missing"), std::string::npos)
+      << errors(velocity.diagnostics);
+}
+
+// A hexahedron in a deck without *NODE is named at each of its corners; its volume is not taken
+// and nothing else is checked against the nodes it does not have (it read the coordinates of node
+// index 0, and the meso domains' node owners at index 0, which such a deck does not have; found
+// by fuzz_model).
+TEST(ModelBuilder, ASolidWithoutNodesIsNamedAndNotMeasured) {
+  const std::string text = "*KEYWORD\n*CONTROL_TERMINATION\n       1.0\n"
+                           "*ELEMENT_SOLID\n       1       1     101     102     103     104     105     106     107     108\n"
+                           "*PART\nblock\n         1         1         1\n*SECTION_SOLID\n         1         1\n"
+                           "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n"
+                           "*SET_PART_LIST\n         1\n         1\n*TWOSCALE_MESO_DOMAIN\n         1         1\n*END\n";
+  keyword::Diagnostics read;
+  const keyword::Deck deck = keyword::read_deck_text(text, "/tmp/model.k", read);
+  ASSERT_FALSE(read.has_errors());
+  keyword::Diagnostics diagnostics;
+  (void)build_model(deck, diagnostics);
+  const std::string e = errors(diagnostics);
+  EXPECT_EQ(diagnostics.n_errors(), 8u) << e;
+  EXPECT_NE(e.find("*ELEMENT_SOLID n8: solid 1: node 108 does not exist"), std::string::npos) << e;
+  EXPECT_EQ(e.find("has volume"), std::string::npos) << e;
+}
+
+// A shell part in a meso domain in a deck without any material: the part is named as not a solid
+// part (the check read the rigid flag of material 0, which such a deck does not have; found by
+// fuzz_model).
+TEST(ModelBuilder, AMesoDomainOfAPartWithoutMaterialIsNamed) {
+  const Built b = build(kShell + "*SET_PART_LIST\n         1\n         1\n*TWOSCALE_MESO_DOMAIN\n         1         1\n");
+  const std::string e = errors(b.diagnostics);
+  EXPECT_NE(e.find("*TWOSCALE_MESO_DOMAIN psid: part 1 is not a solid part"), std::string::npos) << e;
+}
