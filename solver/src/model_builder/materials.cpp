@@ -3,6 +3,7 @@
 // resolved once every curve is read) and *MAT_RIGID with its global constraints.
 
 #include <algorithm>
+#include <sstream>
 #include <variant>
 
 #include "builder.hpp"
@@ -80,11 +81,15 @@ std::uint8_t Builder::rigid_constraints(const KeywordBlock& b) {
   const double cmo = c.real("cmo");
   if (cmo == 0.0) return 0;
   if (cmo != 1.0) {
-    error(b, c, "cmo", "CMO=" + std::to_string(static_cast<int>(cmo)) + ": only global constraints (CMO=1) are supported");
+    std::ostringstream shown;  // as given: a cast to int is undefined beyond its range
+    shown << cmo;
+    error(b, c, "cmo", "CMO=" + shown.str() + ": only global constraints (CMO=1) are supported");
     return 0;
   }
   static const std::uint8_t translations[8] = {0, 1, 2, 4, 3, 6, 5, 7};
-  const auto con1 = static_cast<int>(c.real("con1")), con2 = static_cast<int>(c.real("con2"));
+  // The codes are real fields: checked as reals, cast once known to be in range (-1: not a code).
+  auto code = [](double value) { return value >= 0.0 && value < 8.0 ? static_cast<int>(value) : -1; };
+  const int con1 = code(c.real("con1")), con2 = code(c.real("con2"));
   if (con1 < 0 || con1 > 7) error(b, c, "con1", "CON1 must be 0..7");
   if (con2 < 0 || con2 > 7) error(b, c, "con2", "CON2 must be 0..7");
   const std::uint8_t fixed_translations = con1 >= 0 && con1 <= 7 ? translations[con1] : 0;

@@ -347,3 +347,17 @@ TEST(ModelBuilder, AMesoDomainOfAPartWithoutMaterialIsNamed) {
   const std::string e = errors(b.diagnostics);
   EXPECT_NE(e.find("*TWOSCALE_MESO_DOMAIN psid: part 1 is not a solid part"), std::string::npos) << e;
 }
+
+// *MAT_RIGID CON1, CON2 and CMO are real fields: a value beyond the range of int is named like
+// any other code that is not one (it was cast to int first, which is undefined; found by
+// fuzz_model).
+TEST(ModelBuilder, RigidConstraintCodesBeyondIntAreNamed) {
+  const std::string part = "*ELEMENT_SHELL\n       1       1       1       2       3       4\n"
+                           "*PART\nplate\n         1         1         1\n*SECTION_SHELL\n         1         2\n       1.0\n";
+  const Built codes = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n       1.0    8.9e30      -1e30\n");
+  const std::string e = errors(codes.diagnostics);
+  EXPECT_NE(e.find("CON1 must be 0..7"), std::string::npos) << e;
+  EXPECT_NE(e.find("CON2 must be 0..7"), std::string::npos) << e;
+  const Built cmo = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n    1.0e30\n");
+  EXPECT_NE(errors(cmo.diagnostics).find("CMO=1e+30: only global constraints"), std::string::npos) << errors(cmo.diagnostics);
+}
