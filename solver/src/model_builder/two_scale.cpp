@@ -68,6 +68,8 @@ void Builder::link_two_scale() {
       const bool rigid = part.material >= 0 && model_.material_rigid[static_cast<std::size_t>(part.material)];  // -1: named by link_parts
       if (part.solid_section < 0 && !rigid)
         error(b, c, "psid", name + " is not a solid part: a meso domain holds hexahedra, SPG particles and rigid parts");
+      else if (owner == static_cast<int>(model_.meso_domains.size()))
+        continue;  // listed twice in this domain's own set: still one part of it
       else if (owner >= 0)
         error(b, c, "psid", name + " is already in meso domain " + std::to_string(model_.meso_domains[static_cast<std::size_t>(owner)].id));
       else

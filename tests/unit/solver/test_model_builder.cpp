@@ -361,3 +361,14 @@ TEST(ModelBuilder, RigidConstraintCodesBeyondIntAreNamed) {
   const Built cmo = build(part + "*MAT_RIGID\n         1   7.85e-3  210000.0       0.3\n    1.0e30\n");
   EXPECT_NE(errors(cmo.diagnostics).find("CMO=1e+30: only global constraints"), std::string::npos) << errors(cmo.diagnostics);
 }
+
+// A meso domain whose part set lists its part twice holds it once (the second listing read the
+// domain being built, not yet in the model's list, as the part's other domain; found by fuzz_model).
+TEST(ModelBuilder, APartListedTwiceInItsMesoDomainsSetIsInItOnce) {
+  const Built b = build(kSolidOfPart1 + "*PART\nblock\n         1         1         1\n*SECTION_SOLID\n         1         1\n" +
+                        "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n" +
+                        "*SET_PART_LIST\n         1\n         1         1\n*TWOSCALE_MESO_DOMAIN\n         1         1\n");
+  ASSERT_FALSE(b.diagnostics.has_errors()) << errors(b.diagnostics);
+  ASSERT_EQ(b.model.meso_domains.size(), 1u);
+  EXPECT_EQ(b.model.meso_domains[0].parts, (std::vector<int>{0}));
+}
