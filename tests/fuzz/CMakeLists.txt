@@ -7,6 +7,12 @@
 # (seeds in corpus_model/). The keyword and solver sources are compiled a second time,
 # instrumented (fuzzer-no-link + ASan + UBSan), into keyword_fuzz and solver_fuzz; the rest of
 # the project is built as usual.
+# fuzz_model as measured (clang 14, one worker at nice 19 on a 2-core machine, -timeout=10
+# -rss_limit_mb=2048): six runs found six inputs that read outside a vector or cast a real beyond
+# int in the model builder, each fixed with a ModelBuilder test; the run after the last fix went
+# 10 minutes, 1,099,930 executions (1,830/s), 9,613 coverage edges, without a finding.
+# corpus_model/ is the 14 seeds plus what the runs grew, merged by edges alone
+# (-merge=1 -use_counters=0: 712 inputs, 0.7 MB).
 if(NOT TWOSCALE_FUZZ)
   return()
 endif()
