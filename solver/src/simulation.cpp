@@ -415,10 +415,10 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
       }
     }
     const GlobalState g = system.global();
-    // The histories' time is the state's (t^n, one step behind the fields'): the last step's row
-    // would otherwise be left out.
     // An interrupt ends the run here, after this state's histories: they end where the run did.
     const int signal = options.interrupts ? options.interrupts->take() : 0;
+    // The histories' time is the state's (t^n, one step behind the fields'): the last step's row
+    // would otherwise be left out.
     const bool last = (model.end_time > 0 && system.time() >= model.end_time * (1.0 - 1e-12)) ||
                       (model.end_cycle > 0 && system.cycle() >= model.end_cycle) || signal != 0;
     if (initial_energy < 0.0) initial_energy = g.kinetic + g.internal;
