@@ -40,6 +40,13 @@ Deck read_main(const TempDir& dir, const std::string& main, Diagnostics& d) {
   return read_deck(dir.write("main.k", main).string(), d);
 }
 
+// kOneNode's node (1, 2, 3) included through *DEFINE_TRANSFORMATION 1 made of `steps`.
+Deck read_one_node_moved(const std::string& steps, Diagnostics& d) {
+  TempDir dir;
+  dir.write("mesh.k", kOneNode);
+  return read_main(dir, define_transformation(1, steps) + include_transform({.file = "mesh.k", .tranid = 1}), d);
+}
+
 // The coordinates of the node with id `id`, or NaNs.
 std::array<double, 3> node(const Deck& deck, std::int64_t id) {
   const NodeArrays& n = deck.mesh().nodes;
@@ -58,32 +65,23 @@ bool has_message(const Diagnostics& d, Severity severity, const std::string& key
 }
 
 TEST(IncludeTransform, TranslatesThenScalesInTheOrderListed) {
-  TempDir dir;
-  dir.write("mesh.k", kOneNode);
   Diagnostics d;
-  const Deck deck = read_main(dir, "*KEYWORD\n" + define_transformation(1, "TRANSL,10.0,0.0,0.0\nSCALE,2.0,2.0,2.0\n") +
-                                        include_transform({.file = "mesh.k", .tranid = 1}) + "*END\n", d);
+  const Deck deck = read_one_node_moved("TRANSL,10.0,0.0,0.0\nSCALE,2.0,2.0,2.0\n", d);
   ASSERT_FALSE(d.has_errors()) << all_messages(d);
   // (1,2,3) + (10,0,0) = (11,2,3), times 2 = (22,4,6); scaling first would give (12,4,6).
   EXPECT_EQ(node(deck, 1), (std::array<double, 3>{22.0, 4.0, 6.0}));
 }
 
 TEST(IncludeTransform, ScaleBlankFactorsAreOne) {
-  TempDir dir;
-  dir.write("mesh.k", kOneNode);
   Diagnostics d;
-  const Deck deck = read_main(dir, "*KEYWORD\n" + define_transformation(1, "SCALE,,3.0\n") +
-                                        include_transform({.file = "mesh.k", .tranid = 1}) + "*END\n", d);
+  const Deck deck = read_one_node_moved("SCALE,,3.0\n", d);
   ASSERT_FALSE(d.has_errors()) << all_messages(d);
   EXPECT_EQ(node(deck, 1), (std::array<double, 3>{1.0, 6.0, 3.0}));
 }
 
 TEST(IncludeTransform, RotatesNinetyDegreesAboutZ) {
-  TempDir dir;
-  dir.write("mesh.k", kOneNode);
   Diagnostics d;
-  const Deck deck = read_main(dir, "*KEYWORD\n" + define_transformation(1, "ROTATE,0.0,0.0,1.0,0.0,0.0,0.0,90.0\n") +
-                                        include_transform({.file = "mesh.k", .tranid = 1}) + "*END\n", d);
+  const Deck deck = read_one_node_moved("ROTATE,0.0,0.0,1.0,0.0,0.0,0.0,90.0\n", d);
   ASSERT_FALSE(d.has_errors()) << all_messages(d);
   // Right-handed about +z: (x, y) -> (-y, x); z stays.
   const auto p = node(deck, 1);
@@ -107,12 +105,9 @@ TEST(IncludeTransform, RotatesAboutAnAxisThroughAPoint) {
 }
 
 TEST(IncludeTransform, RotatesAboutTheAxisOfTwoPoints) {
-  TempDir dir;
-  dir.write("mesh.k", kOneNode);
   Diagnostics d;
   // POINT 7 at (0,0,0) and POINT 8 at (0,0,5): the +z axis; -90 degrees: (x, y) -> (y, -x).
-  const Deck deck = read_main(dir, define_transformation(1, "POINT,7.0,0.0,0.0,0.0\nPOINT,8.0,0.0,0.0,5.0\nROTATE,7.0,8.0,-90.0\n") +
-                                        include_transform({.file = "mesh.k", .tranid = 1}), d);
+  const Deck deck = read_one_node_moved("POINT,7.0,0.0,0.0,0.0\nPOINT,8.0,0.0,0.0,5.0\nROTATE,7.0,8.0,-90.0\n", d);
   ASSERT_FALSE(d.has_errors()) << all_messages(d);
   const auto p = node(deck, 1);
   EXPECT_NEAR(p[0], 2.0, 1e-12);
@@ -261,22 +256,16 @@ TEST(IncludeTransform, MissingTranidIsAnErrorAtItsField) {
 }
 
 TEST(IncludeTransform, UnsupportedOptionIsNamed) {
-  TempDir dir;
-  dir.write("mesh.k", kOneNode);
   Diagnostics d;
-  read_main(dir, define_transformation(1, "TRANSL,1.0\nMIRROR,0.0,0.0,0.0,1.0,0.0,0.0\n") +
-                     include_transform({.file = "mesh.k", .tranid = 1}), d);
+  (void)read_one_node_moved("TRANSL,1.0\nMIRROR,0.0,0.0,0.0,1.0,0.0,0.0\n", d);
   EXPECT_EQ(d.n_errors(), 1u) << all_messages(d);
   EXPECT_TRUE(has_message(d, Severity::error, "*DEFINE_TRANSFORMATION", "option", "MIRROR is not supported", 4))
       << all_messages(d);
 }
 
 TEST(IncludeTransform, DegenerateRotationIsAnError) {
-  TempDir dir;
-  dir.write("mesh.k", kOneNode);
   Diagnostics d;
-  read_main(dir, define_transformation(1, "ROTATE,0.0,0.0,0.0,1.0,0.0,0.0,90.0\n") +
-                     include_transform({.file = "mesh.k", .tranid = 1}), d);
+  (void)read_one_node_moved("ROTATE,0.0,0.0,0.0,1.0,0.0,0.0,90.0\n", d);
   EXPECT_TRUE(has_message(d, Severity::error, "*DEFINE_TRANSFORMATION", "a1", "axis direction A1-A3 is zero"))
       << all_messages(d);
 }
