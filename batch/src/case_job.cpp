@@ -142,7 +142,9 @@ void CaseJob::start() {
 void CaseJob::start_run() {
   std::vector<std::string> arguments{"run", (folder_ / "joined.k").string(), "-o", (folder_ / "results").string()};
   if (definition_.end_time) arguments.insert(arguments.end(), {"--end-time", fmt::format("{}", *definition_.end_time)});
-  arguments.push_back("--quiet");
+  // The case's results folder is the batch's own: what is in it is an earlier run of this case,
+  // even one written before runs kept a manifest.
+  arguments.insert(arguments.end(), {"--quiet", "--overwrite"});
   try {
     stage_ = "run";
     run_started_ = std::chrono::steady_clock::now();
