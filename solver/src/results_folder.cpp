@@ -12,8 +12,8 @@ namespace solver {
 namespace fs = std::filesystem;
 
 bool is_run_output(const std::string& name) {
-  static constexpr std::array<const char*, 9> fixed{"messages.log", "glstat.csv", "nodout.csv", "bndout.csv", "domains.csv",
-                                                    "jntforc.csv",  "fields.h5",  "fields.xdmf", kManifestName};
+  static constexpr std::array<const char*, 7> fixed{run_file::messages, run_file::glstat,  run_file::nodout, run_file::bndout,
+                                                    run_file::domains,  run_file::jntforc, kManifestName};
   if (std::find(fixed.begin(), fixed.end(), name) != fixed.end()) return true;
   static const std::regex fields(R"(\.?fields(_meso_[0-9]+)?\.(h5|xdmf)(\.tmp)?)");
   return std::regex_match(name, fields);

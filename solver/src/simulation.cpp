@@ -285,11 +285,11 @@ void write_end_log(std::FILE* log, const Model& model, const TwoScaleSystem& sys
 // The files the run writes into its folder (on every rank), as run_simulation() and
 // serve_meso() open them: the manifest's list.
 std::vector<std::string> output_files(const Model& model, const TwoScaleSystem& system) {
-  std::vector<std::string> names{"messages.log"};
-  if (model.output.glstat > 0 && system.n_meso() > 0) names.insert(names.end(), {"domains.csv", "jntforc.csv"});
-  if (model.output.glstat > 0) names.emplace_back("glstat.csv");
-  if (model.output.nodout > 0 && !model.output.history_nodes.empty()) names.emplace_back("nodout.csv");
-  if (model.output.bndout > 0) names.emplace_back("bndout.csv");
+  std::vector<std::string> names{run_file::messages};
+  if (model.output.glstat > 0 && system.n_meso() > 0) names.insert(names.end(), {run_file::domains, run_file::jntforc});
+  if (model.output.glstat > 0) names.emplace_back(run_file::glstat);
+  if (model.output.nodout > 0 && !model.output.history_nodes.empty()) names.emplace_back(run_file::nodout);
+  if (model.output.bndout > 0) names.emplace_back(run_file::bndout);
   if (model.output.d3plot > 0) {
     names.insert(names.end(), {"fields.h5", "fields.xdmf"});
     for (const MesoDomainStatistics& d : system.statistics())
@@ -341,8 +341,8 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
   } catch (const std::exception& e) {
     return {RunStatus::output_failure, e.what(), 0, 0.0, 0.0};
   }
-  File log(std::fopen((std::filesystem::path(folder) / "messages.log").c_str(), "w"));
-  if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/messages.log", 0, 0.0, 0.0};
+  File log(std::fopen((std::filesystem::path(folder) / run_file::messages).c_str(), "w"));
+  if (!log) return {RunStatus::output_failure, "cannot write " + folder + "/" + run_file::messages, 0, 0.0, 0.0};
   if (!options.program.empty()) std::fprintf(log.get(), "%s\n", options.program.c_str());
   write_summary(log.get(), model, system);
   if (!options.warnings.empty()) {
@@ -353,21 +353,21 @@ RunResult run_simulation(const Model& model, const RunOptions& options, std::ost
 
   File glstat, nodout, bndout, domains, jntforc;
   if (model.output.glstat > 0 && system.n_meso() > 0) {
-    domains = open_csv(folder, "domains.csv", "time,domain,rank,substep,substeps,substeps_last_window,wall_seconds");
-    jntforc = open_csv(folder, "jntforc.csv", "time,joint,fx,fy,fz,mx,my,mz,broken_bonds");
+    domains = open_csv(folder, run_file::domains, "time,domain,rank,substep,substeps,substeps_last_window,wall_seconds");
+    jntforc = open_csv(folder, run_file::jntforc, "time,joint,fx,fy,fz,mx,my,mz,broken_bonds");
   }
   if (model.output.glstat > 0)
-    glstat = open_csv(folder, "glstat.csv",
+    glstat = open_csv(folder, run_file::glstat,
                       "time,dt,kinetic,internal,hourglass,contact,external_work,total,energy_ratio,added_mass,"
                       "momentum_x,momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,broken_bonds");
   if (model.output.nodout > 0 && !model.output.history_nodes.empty()) {
-    nodout = open_csv(folder, "nodout.csv", "time,node,x,y,z,dx,dy,dz,vx,vy,vz");
+    nodout = open_csv(folder, run_file::nodout, "time,node,x,y,z,dx,dy,dz,vx,vy,vz");
     const auto elsewhere = std::count_if(model.output.history_nodes.begin(), model.output.history_nodes.end(),
                                          [&](int n) { return !system.holds(n); });
     if (elsewhere > 0)
       std::fprintf(log.get(), "  nodout.csv leaves out %lld history nodes of meso domains on other ranks\n", static_cast<long long>(elsewhere));
   }
-  if (model.output.bndout > 0) bndout = open_csv(folder, "bndout.csv", "time,kind,set,fx,fy,fz,mx,my,mz");
+  if (model.output.bndout > 0) bndout = open_csv(folder, run_file::bndout, "time,kind,set,fx,fy,fz,mx,my,mz");
   Schedule glstat_at{model.output.glstat}, nodout_at{model.output.nodout}, bndout_at{model.output.bndout};
   Schedule fields_at{model.output.d3plot};
   std::unique_ptr<Fields> fields;

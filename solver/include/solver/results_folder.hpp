@@ -18,6 +18,13 @@ namespace solver {
 /// The manifest's file name, inside the results folder.
 inline constexpr const char* kManifestName = "manifest.txt";
 
+/// The names of the files a run writes (solver/README.md says what each holds); besides them the
+/// field output: fields.h5 / .xdmf and, per meso domain, fields_meso_<id>.h5 / .xdmf.
+namespace run_file {
+inline constexpr const char *messages = "messages.log", *glstat = "glstat.csv", *nodout = "nodout.csv", *bndout = "bndout.csv",
+                            *domains = "domains.csv", *jntforc = "jntforc.csv";
+}
+
 /// Whether `name` (a file name, no folder) is one a run writes: messages.log, the histories
 /// (glstat.csv, nodout.csv, bndout.csv, domains.csv, jntforc.csv), the fields (fields.h5,
 /// fields.xdmf, fields_meso_<id>.h5 / .xdmf, their temporary twins) or the manifest.
