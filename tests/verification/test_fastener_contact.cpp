@@ -251,13 +251,8 @@ TEST(FastenerContact, AnEdgeRadiusThatDoesNotFitIsNamed) {
     fastener.insert(fastener.size() - 1, field(edge));  // RE at the end of the shape card, the last line
     const std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block(Vec3(1.5, -0.5, -0.5), Vec3::Zero()) + fastener +
                              "*END\n";
-    keyword::Diagnostics diagnostics;
-    const keyword::Deck parsed = keyword::read_deck_text(deck, "/tmp/fastener_edge.k", diagnostics);
-    ASSERT_FALSE(diagnostics.has_errors());
-    (void)build_model(parsed, diagnostics);
     std::string fields;
-    for (const auto& d : diagnostics.all())
-      if (d.severity == keyword::Severity::error) fields += d.field + " ";
+    for (const keyword::Diagnostic& d : test_support::build_errors(deck)) fields += d.field + " ";
     EXPECT_EQ(fields, "re ") << "edge radius " << edge;
   }
 }

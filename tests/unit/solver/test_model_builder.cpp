@@ -16,12 +16,8 @@ struct Built {
   keyword::Diagnostics diagnostics;
 };
 
-Built build(const std::string& body) {
-  const std::string text = "*KEYWORD\n*CONTROL_TERMINATION\n       1.0\n"
-                           "*NODE\n       1             0.0             0.0             0.0\n"
-                           "       2             1.0             0.0             0.0\n"
-                           "       3             1.0             1.0             0.0\n"
-                           "       4             0.0             1.0             0.0\n" + body + "*END\n";
+// A whole deck's text (it must read without errors).
+Built build_deck(const std::string& text) {
   keyword::Diagnostics read;
   const keyword::Deck deck = keyword::read_deck_text(text, "/tmp/model.k", read);
   EXPECT_FALSE(read.has_errors());
@@ -30,14 +26,25 @@ Built build(const std::string& body) {
   return b;
 }
 
+// `body` after a termination card and four nodes (1-4: the unit square at z = 0).
+Built build(const std::string& body) {
+  return build_deck("*KEYWORD\n*CONTROL_TERMINATION\n       1.0\n"
+                    "*NODE\n       1             0.0             0.0             0.0\n"
+                    "       2             1.0             0.0             0.0\n"
+                    "       3             1.0             1.0             0.0\n"
+                    "       4             0.0             1.0             0.0\n" + body + "*END\n");
+}
+
 const std::string kShell = "*ELEMENT_SHELL\n       1       1       1       2       3       4\n*PART\np\n         1         1         1\n"
                            "*SECTION_SHELL\n         1         2       1.0         3\n       1.0\n";
 
-// A hexahedron of part 1 on the four nodes of build() and four above them: a deck needs an element.
-const std::string kSolidOfPart1 =
+// Nodes 5-8: build()'s square one unit above itself.
+const std::string kUpperNodes =
     "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
-    "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n"
-    "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n";
+    "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n";
+
+// A hexahedron of part 1 on the four nodes of build() and the four above them: a deck needs an element.
+const std::string kSolidOfPart1 = kUpperNodes + "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n";
 
 std::string errors(const keyword::Diagnostics& d) {
   std::string s;
@@ -227,9 +234,7 @@ TEST(ModelBuilder, SpgInputThatCannotRunIsNamedAtItsField) {
 // scaling with meso domains are each named at their keyword and field.
 TEST(ModelBuilder, TwoScaleKeywordsAreChecked) {
   const std::string hexahedron =
-      "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
-      "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n"
-      "*ELEMENT_SOLID\n       1       2       1       2       3       4       5       6       7       8\n"
+      kUpperNodes + "*ELEMENT_SOLID\n       1       2       1       2       3       4       5       6       7       8\n"
       "*PART\nblock\n         2         2         1\n*SECTION_SOLID\n         2         1\n"
       "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n"
       "*SET_PART_LIST\n         1\n         2\n*SET_PART_LIST\n         2\n         1\n";
@@ -279,9 +284,7 @@ TEST(ModelBuilder, AnElementIdUsedTwiceIsAnError) {
 TEST(ModelBuilder, AShellWithoutAreaAndAnInvertedSolidAreInputErrors) {
   const std::string line_nodes = "*NODE\n      11             0.0             0.0             2.0\n      12             1.0             0.0             2.0\n"
                                  "      13             2.0             0.0             2.0\n      14             3.0             0.0             2.0\n";
-  const Built b = build(kShell + line_nodes + "*ELEMENT_SHELL\n       2       1      11      12      13      14\n" +
-                        "*NODE\n       5             0.0             0.0             1.0\n       6             1.0             0.0             1.0\n"
-                        "       7             1.0             1.0             1.0\n       8             0.0             1.0             1.0\n"
+  const Built b = build(kShell + line_nodes + "*ELEMENT_SHELL\n       2       1      11      12      13      14\n" + kUpperNodes +
                         "*ELEMENT_SOLID\n       1       1       5       6       7       8       1       2       3       4\n");
   const std::string e = errors(b.diagnostics);
   EXPECT_NE(e.find("*ELEMENT_SHELL n1: shell 2 has no area: its corners lie on a line or at one point"), std::string::npos) << e;
@@ -328,13 +331,9 @@ TEST(ModelBuilder, ASolidWithoutNodesIsNamedAndNotMeasured) {
                            "*PART\nblock\n         1         1         1\n*SECTION_SOLID\n         1         1\n"
                            "*MAT_ELASTIC\n         1   7.85e-3  210000.0       0.3\n"
                            "*SET_PART_LIST\n         1\n         1\n*TWOSCALE_MESO_DOMAIN\n         1         1\n*END\n";
-  keyword::Diagnostics read;
-  const keyword::Deck deck = keyword::read_deck_text(text, "/tmp/model.k", read);
-  ASSERT_FALSE(read.has_errors());
-  keyword::Diagnostics diagnostics;
-  (void)build_model(deck, diagnostics);
-  const std::string e = errors(diagnostics);
-  EXPECT_EQ(diagnostics.n_errors(), 8u) << e;
+  const Built b = build_deck(text);
+  const std::string e = errors(b.diagnostics);
+  EXPECT_EQ(b.diagnostics.n_errors(), 8u) << e;
   EXPECT_NE(e.find("*ELEMENT_SOLID n8: solid 1: node 108 does not exist"), std::string::npos) << e;
   EXPECT_EQ(e.find("has volume"), std::string::npos) << e;
 }
