@@ -30,6 +30,7 @@ include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(installation)
+add_subdirectory(process)
 add_subdirectory(keyword)
 add_subdirectory(database)
 add_subdirectory(jointgen)

@@ -17,7 +17,7 @@ add_library(batch
   src/batch_runner.cpp
 )
 target_include_directories(batch PUBLIC include)
-target_link_libraries(batch PUBLIC installation PRIVATE keyword tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(batch PUBLIC installation PRIVATE process keyword tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_features(batch PUBLIC cxx_std_20)
 # The plots are drawn by report.py with Debian's python3 (it has matplotlib and numpy; another
 # python3 first on PATH may not): the build tree's twoscale runs it where it is in the source

@@ -10,6 +10,6 @@ target_include_directories(jointgen_geometry PUBLIC include)
 target_link_libraries(jointgen_geometry PUBLIC keyword database PRIVATE CGAL::CGAL gmsh::gmsh LibXml2::LibXml2 fmt::fmt nlohmann_json::nlohmann_json)
 
 add_executable(jointgen cli/jointgen_main.cpp)
-target_link_libraries(jointgen PRIVATE database jointgen_geometry keyword CLI11::CLI11 project_version)
+target_link_libraries(jointgen PRIVATE database jointgen_geometry keyword process CLI11::CLI11 project_version)
 set_target_properties(jointgen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS jointgen)

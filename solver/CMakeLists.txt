@@ -14,7 +14,6 @@ add_library(solver
   src/two_scale_model.cpp
   src/shell_coupling.cpp
   src/two_scale_system.cpp
-  src/interrupt_watch.cpp
   src/meso_exchange.cpp
   src/neighbour_search.cpp
   src/rigid_body.cpp
@@ -32,7 +31,7 @@ add_library(solver
   src/spg_particles.cpp
 )
 target_include_directories(solver PUBLIC include)
-target_link_libraries(solver PUBLIC keyword Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(solver PUBLIC keyword process Eigen3::Eigen OpenMP::OpenMP_CXX)
 # HDF5 (the Open MPI build, used serially here) is private: only field_output.cpp includes it.
 target_include_directories(solver PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(solver PRIVATE ${HDF5_DEFINITIONS})

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +14,8 @@
 #include <stdexcept>
 #include <thread>
 #include <utility>
+
+#include "process/parent_watch.hpp"
 
 extern char** environ;
 
@@ -46,13 +47,6 @@ struct SpawnSettings {
 
 }  // namespace
 
-void stop_with_parent() {
-  const char* parent = std::getenv(kParentPidVariable);
-  if (!parent) return;
-  prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (getppid() != static_cast<pid_t>(std::atoll(parent))) raise(SIGTERM);  // it died before the prctl
-}
-
 std::string ExitStatus::to_string() const {
   if (signal != 0) return "signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
   return "exit " + std::to_string(code);
@@ -70,7 +64,7 @@ ChildProcess ChildProcess::start(const std::filesystem::path& program, const std
   std::vector<std::string> args{program.string()};
   args.insert(args.end(), arguments.begin(), arguments.end());
   std::map<std::string, std::string> set = environment;
-  set[kParentPidVariable] = std::to_string(getpid());  // the child may stop with us (stop_with_parent)
+  set[process::kParentPidVariable] = std::to_string(getpid());  // the child may stop with us (process::stop_with_parent)
   std::vector<std::string> variables;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string v(*e);

@@ -10,7 +10,10 @@
 //
 // Exit codes: 0 every connection realized (check: everything holds), 1 some were not (the rest
 // is written and the report says why; check: something no longer holds), 2 input errors (bad
-// deck, data file, connection file, options, an OUT that cannot be written), nothing written.
+// deck, data file, connection file, options, an OUT that cannot be written), nothing written;
+// 130 / 143 stopped by SIGINT / SIGTERM while realising (nothing written: OUT and the joints
+// folder as they were). Under a batch (process::kParentPidVariable set) a batch that dies takes
+// jointgen with it.
 
 #include <algorithm>
 #include <array>
@@ -32,6 +35,8 @@
 #include "jointgen/connection_file.hpp"
 #include "keyword/deck_files.hpp"
 #include "keyword/reader.hpp"
+#include "process/interrupt_watch.hpp"
+#include "process/parent_watch.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -93,9 +98,10 @@ struct Placement {  // what every command that realises joints is told
 };
 
 // Reads the deck, realises `connections` (and records `unsupported`), writes OUT; prints one line
-// per connection and a summary.
+// per connection and a summary. A SIGINT or SIGTERM taken between two connections stops it with
+// nothing written (the assembly's staging folder goes with it).
 int realise(const Placement& p, const database::JointDatabase& joints, const std::vector<jointgen::Connection>& connections,
-            const std::vector<jointgen::UnsupportedConnection>& unsupported) {
+            const std::vector<jointgen::UnsupportedConnection>& unsupported, const process::InterruptWatch& interrupts) {
   if (fs::is_directory(p.out)) {
     std::cerr << "error: -o " << p.out << " is a folder\n";
     return kInputError;
@@ -127,7 +133,14 @@ int realise(const Placement& p, const database::JointDatabase& joints, const std
     if (c.id != 0) asked_ids.push_back(c.id);
   assembly.reserve(asked_ids);
   std::size_t realized = 0;
+  std::size_t done = 0;
   for (const jointgen::Connection& c : connections) {
+    if (const int signal = interrupts.take(); signal != 0) {
+      std::cerr << "interrupted: " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << " after " << done << " of " << connections.size()
+                << " connections: nothing written\n";
+      return 128 + signal;
+    }
+    ++done;
     const jointgen::ConnectionRecord& r = assembly.add(c);
     realized += r.status == "realized";
     if (r.status != "realized")
@@ -190,6 +203,7 @@ int check(const std::string& out, const database::JointDatabase& joints) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  process::InterruptWatch interrupts;  // before gmsh starts any thread: every thread inherits the mask
   CLI::App app{"jointgen: bolts, flow-drill screws and spot welds from the joint database, in a shell deck"};
   app.set_version_flag("--version", std::string("jointgen ") + project::version() + " (commit " + project::commit() + ")");
   app.require_subcommand(1);
@@ -239,6 +253,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
+  const bool realises = import->parsed() || std::any_of(adders.begin(), adders.end(), [](const auto& a) { return a.first->parsed(); });
+  if (!realises) interrupts.release();  // the other commands are short, or rewrite in place: a signal ends them as it would
+  process::stop_with_parent();           // under a batch: a batch killed takes jointgen with it
   auto dispatch = [&]() -> int {
     if (remove->parsed()) return remove_joint(target, id);
     if (folder.empty()) folder = database::JointDatabase::default_folder().string();  // none found: throws, exit 2 below
@@ -265,13 +282,13 @@ int main(int argc, char** argv) {
         return kInputError;
       }
       c.at = *position, c.source = "--at " + at;
-      return realise(place, joints, {c}, {});
+      return realise(place, joints, {c}, {}, interrupts);
     }
     if (import->parsed()) {
       const jointgen::ConnectionFile file = jointgen::read_connections(connections_file);
       for (const std::string& e : file.errors) std::cerr << e << '\n';
       if (!file.errors.empty()) return kInputError;
-      return realise(place, joints, file.connections, file.unsupported);
+      return realise(place, joints, file.connections, file.unsupported, interrupts);
     }
     if (check_command->parsed()) return check(target, joints);
     if (list->parsed()) {

@@ -25,11 +25,11 @@
 
 #include "project_version.hpp"
 #include "batch/batch_runner.hpp"
-#include "batch/child_process.hpp"
 
 #include "keyword/deck_files.hpp"
 #include "keyword/reader.hpp"
-#include "solver/interrupt_watch.hpp"
+#include "process/interrupt_watch.hpp"
+#include "process/parent_watch.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/results_folder.hpp"
 #include "solver/simulation.hpp"
@@ -84,7 +84,7 @@ std::string input_among_results(const keyword::Deck& deck, const std::string& fo
 
 int main(int argc, char** argv) {
   // Before MPI and OpenMP start threads: every thread inherits the blocked interrupts.
-  solver::InterruptWatch interrupts;
+  process::InterruptWatch interrupts;
   const solver::MesoExchange exchange(&argc, &argv);  // MPI, when mpirun started this process
   const bool speaks = exchange.rank() == 0;
   CLI::App app{"twoscale: explicit two-scale crash solver for jointed shell structures"};
@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
   if (batch_command->parsed()) return batch::run_batch(batch_options, std::cerr, isatty(STDERR_FILENO) != 0);
   if (report_command->parsed()) return batch::run_report(report_folder, std::cerr, program);
 
-  batch::stop_with_parent();  // under a batch: a batch killed takes its runs with it
+  process::stop_with_parent();  // under a batch: a batch killed takes its runs with it
   if (threads > 0) omp_set_num_threads(threads);
   keyword::Diagnostics diagnostics;
   keyword::ReadOptions read_options;

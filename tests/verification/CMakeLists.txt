@@ -114,6 +114,11 @@ add_test(NAME jointgen_import_remove_check
                  -DXMCF=${CMAKE_SOURCE_DIR}/../shared/connections/xmcf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/jointgen_import
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_import.cmake)
 set_tests_properties(jointgen_import_remove_check PROPERTIES LABELS fast)
+# jointgen stopped by SIGINT, and by its parent (a batch) killed outright: nothing left behind.
+add_test(NAME jointgen_interrupted
+         COMMAND ${DEBIAN_PYTHON3_FOR_DECKS} ${CMAKE_CURRENT_SOURCE_DIR}/jointgen_interrupt_test.py $<TARGET_FILE:jointgen>
+                 ${CMAKE_CURRENT_BINARY_DIR}/jointgen_interrupted)
+set_tests_properties(jointgen_interrupted PROPERTIES LABELS fast TIMEOUT 120)
 
 verification_tests(spg_kernel_verification_tests test_spg_kernels.cpp)
 

@@ -6,7 +6,9 @@
 // it too).
 //
 // Ownership: a ChildProcess owns its child: destroying one that still runs stops it (SIGTERM, then
-// SIGKILL after 10 s), so that no child outlives its owner unreaped. Not copyable, movable.
+// SIGKILL after 10 s), so that no child outlives its owner unreaped; the child's environment
+// names its parent (process::kParentPidVariable), so that one that calls process::stop_with_parent
+// stops when its owner is killed outright. Not copyable, movable.
 
 #include <sys/types.h>
 
@@ -57,14 +59,6 @@ class ChildProcess {
   pid_t pid_ = -1;
   std::optional<ExitStatus> status_;
 };
-
-/// The variable a ChildProcess sets in its child's environment to the parent's pid.
-inline constexpr const char* kParentPidVariable = "TWOSCALE_PARENT_PID";
-
-/// For a program a ChildProcess may start (`twoscale run` under a batch): when kParentPidVariable
-/// names its parent, the kernel sends it SIGTERM when that parent dies, however it dies (a batch
-/// killed with SIGKILL cannot stop its children itself); a parent already gone sends it at once.
-void stop_with_parent();
 
 /// The last `n` non-blank lines of a log, each after `indent`, joined by newlines.
 [[nodiscard]] std::string last_lines(const std::filesystem::path& log, std::size_t n, const std::string& indent);

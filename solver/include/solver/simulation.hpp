@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/interrupt_watch.hpp"
+#include "process/interrupt_watch.hpp"
 #include "solver/meso_exchange.hpp"
 #include "solver/model.hpp"
 
@@ -19,7 +19,7 @@ struct RunOptions {
   std::vector<std::string> warnings;  ///< from reading and building the model, repeated in messages.log
   const MesoExchange* exchange = nullptr;  ///< MPI ranks (borrowed); null or inactive: one process
   std::string program;  ///< the tool, its version and commit: messages.log's first line (empty: none)
-  const InterruptWatch* interrupts = nullptr;  ///< SIGINT / SIGTERM taken each cycle (borrowed); null: none
+  const process::InterruptWatch* interrupts = nullptr;  ///< SIGINT / SIGTERM taken each cycle (borrowed); null: none
 };
 
 enum class RunStatus { normal, numerical_failure, output_failure, input_error, interrupted };

@@ -41,7 +41,9 @@ TEST(IncludeTransformModel, ShellMeshIncludedTwiceOnceTransformed) {
                               "*DEFINE_TRANSFORMATION\n1\nTRANSL,5.0,0.0,0.0\n"
                               "*INCLUDE_TRANSFORM\nplate.k\n10,10,10,10,0,0,0\n10\n3.0,1.0,2.0\n1\n*END\n");
   keyword::Diagnostics read;
-  const keyword::Deck deck = keyword::read_deck(main.string(), read, {.keep_mesh_text = false});
+  keyword::ReadOptions options;
+  options.keep_mesh_text = false;
+  const keyword::Deck deck = keyword::read_deck(main.string(), read, options);
   ASSERT_FALSE(read.has_errors()) << all_messages(read);
   keyword::Diagnostics built;
   const solver::Model model = solver::build_model(deck, built);

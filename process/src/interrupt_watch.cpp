@@ -1,10 +1,10 @@
-#include "solver/interrupt_watch.hpp"
+#include "process/interrupt_watch.hpp"
 
 #include <ctime>
 
 #include <pthread.h>
 
-namespace solver {
+namespace process {
 
 InterruptWatch::InterruptWatch() {
   sigemptyset(&watched_);
@@ -24,4 +24,4 @@ void InterruptWatch::release() {
   pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
 }
 
-}  // namespace solver
+}  // namespace process

@@ -1,15 +1,17 @@
 #pragma once
 // SIGINT and SIGTERM as requests to stop a run cleanly rather than kill it: blocked for the
 // process from construction (made before any thread starts, so that every thread inherits the
-// mask and none is killed by them), then taken at the time loop's pace. The run writes its last
-// state, says on stderr and in messages.log which signal stopped it and when, and exits with
-// 128 + the signal, as a shell reports a process that a signal ended.
+// mask and none is killed by them), then taken at the work's own pace. A tool that polls stops
+// at a clean point (a run writes its last state; jointgen writes nothing), says which signal
+// stopped it and when, and exits with 128 + the signal, as a shell reports a process that a
+// signal ended.
 //
-// Ownership: one per process, owned by the command line; the time loop borrows it.
+// Ownership: one per process, owned by the command line; what polls it (the solver's time loop,
+// jointgen's loop over the connections) borrows it.
 
 #include <csignal>
 
-namespace solver {
+namespace process {
 
 class InterruptWatch {
  public:
@@ -28,4 +30,4 @@ class InterruptWatch {
   sigset_t watched_{}, previous_{};
 };
 
-}  // namespace solver
+}  // namespace process
