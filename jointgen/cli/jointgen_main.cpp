@@ -95,6 +95,7 @@ std::string overwritten_input(const keyword::Deck& deck, const fs::path& out) {
 struct Placement {  // what every command that realises joints is told
   std::string deck, out, resolution = "medium", folder;
   double tolerance = 5.0;
+  bool shared_meshes = false;
 };
 
 // Reads the deck, realises `connections` (and records `unsupported`), writes OUT; prints one line
@@ -124,7 +125,7 @@ int realise(const Placement& p, const database::JointDatabase& joints, const std
     return kInputError;
   }
   jointgen::AssemblyOptions options;
-  options.resolution = *resolution, options.tolerance = p.tolerance;
+  options.resolution = *resolution, options.tolerance = p.tolerance, options.shared_meshes = p.shared_meshes;
   std::vector<std::string> problems;
   jointgen::Assembly assembly(deck, p.deck, joints, options, p.out, problems);
   for (const std::string& problem : problems) std::cerr << p.deck << ": warning: " << problem << " (not a flange)\n";
@@ -155,8 +156,10 @@ int realise(const Placement& p, const database::JointDatabase& joints, const std
   }
   assembly.write();
   const std::size_t asked = connections.size() + unsupported.size();
-  std::printf("%zu of %zu connections realized (%zu meshes made, %zu reused); written to %s, report %s\n", realized, asked,
-              assembly.meshes().meshed(), assembly.meshes().reused(), p.out.c_str(), jointgen::report_csv_path(p.out).string().c_str());
+  std::printf("%zu of %zu connections realized (%zu meshes made, %zu reused", realized, asked, assembly.meshes().meshed(),
+              assembly.meshes().reused());
+  if (p.shared_meshes) std::printf("; %zu mesh files shared", assembly.mesh_files());
+  std::printf("); written to %s, report %s\n", p.out.c_str(), jointgen::report_csv_path(p.out).string().c_str());
   return realized == asked ? 0 : kSomeNotRealized;
 }
 
@@ -179,14 +182,18 @@ int remove_joint(const std::string& out, std::int64_t id) {
     std::cerr << "error: the report names " << file << " for joint " << id << ", not a file in " << joints << '\n';
     return kInputError;
   }
+  const std::string mesh = it->mesh;
   report.records.erase(it);
-  // The report and OUT under temporary names first, then renamed; the joint's file last.
+  const bool mesh_unused = !mesh.empty() && std::none_of(report.records.begin(), report.records.end(), [&](const auto& r) { return r.mesh == mesh; });
+  // The report and OUT under temporary names first, then renamed; the joint's file last (and the
+  // shared mesh it included, when no other joint does).
   const fs::path csv = jointgen::report_csv_path(out), json = jointgen::report_json_path(out);
   jointgen::write_report_csv(report, csv.string() + ".tmp");
   jointgen::write_report_json(report, json.string() + ".tmp");
   jointgen::write_all_or_nothing({{out, jointgen::master_deck(report)}});
   fs::rename(csv.string() + ".tmp", csv), fs::rename(json.string() + ".tmp", json);
   fs::remove(file);
+  if (mesh_unused) fs::remove(fs::path(out).parent_path() / mesh);
   std::printf("joint %lld removed from %s (%zu realized remain)\n", static_cast<long long>(id), out.c_str(), report.count("realized"));
   return 0;
 }
@@ -220,6 +227,8 @@ int main(int argc, char** argv) {
     c->add_option("--tolerance", place.tolerance, "how far along the axis the sheets are looked for (mm)")->check(CLI::PositiveNumber);
     c->add_option("--resolution", place.resolution, "coarse, medium or fine particle spacing");
     c->add_option("--folder", folder, "folder of the joint database");
+    c->add_flag("--shared-meshes", place.shared_meshes,
+                "write each distinct joint mesh once and every joint as an *INCLUDE_TRANSFORM of it (small output for many identical joints)");
   };
   std::string at, type, normal, connections_file;
   std::int64_t id = 0;

@@ -12,6 +12,8 @@
 #include "jointgen/fastener_joint.hpp"
 #include "jointgen/shell_surface.hpp"
 #include "jointgen/weld_joint.hpp"
+#include "joint_writer.hpp"
+#include "mesh_library.hpp"
 
 namespace jointgen {
 namespace fs = std::filesystem;
@@ -53,6 +55,7 @@ FreeIds free_ids(const keyword::Deck& deck, std::vector<std::int64_t>& domains) 
       if (name.starts_with("SECTION_")) take("secid", f.section);
       if (name.starts_with("MAT_")) take("mid", f.material);
       if (name.starts_with("SET_")) take("sid", f.set);
+      if (name == "DEFINE_TRANSFORMATION") take("tranid", f.transformation);
       if (name == "TWOSCALE_MESO_DOMAIN" && take("did", f.domain)) domains.push_back(c.integer("did"));
     }
   }
@@ -80,7 +83,10 @@ Assembly::Assembly(const keyword::Deck& deck, const fs::path& deck_path, const d
   staging_ = out_.parent_path() / (out_.stem().string() + ".joints.tmp");
   fs::remove_all(staging_);
   fs::create_directories(staging_);
+  if (options_.shared_meshes) library_ = std::make_unique<MeshLibrary>(staging_);
 }
+
+std::size_t Assembly::mesh_files() const { return library_ ? library_->written() : 0; }
 
 Assembly::~Assembly() {
   std::error_code ignored;
@@ -145,6 +151,15 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   }
   if (ids.node - 1 > kLargestId || ids.element - 1 > kLargestId)
     return fail(fmt::format("its node or element ids pass {}, the most *NODE and *ELEMENT_SOLID's 8 columns hold", kLargestId));
+  std::string text = "*KEYWORD\n";
+  if (library_) {
+    const std::string& mesh = library_->file_for(joint.mesh);
+    text += mesh_instance(mesh, joint.frame, joint.first, ids.transformation++);
+    r.mesh = out_.stem().string() + ".joints/" + mesh;
+  } else {
+    append_mesh(joint.mesh, joint.frame, joint.first, text);
+  }
+  text.append(joint.keywords).append("*END\n");
   free_ = ids;
   free_.domain = std::max(free_.domain, r.id + 1);
   placed_.push_back({centre, entry->patch.solid_radius, r.id});
@@ -153,7 +168,7 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   r.include = out_.stem().string() + ".joints/joint_" + std::to_string(r.id) + ".k";
   r.first_node = joint.first.node, r.last_node = ids.node - 1, r.first_element = joint.first.element, r.last_element = ids.element - 1;
   std::ofstream file(staging_ / ("joint_" + std::to_string(r.id) + ".k"));
-  file << "*KEYWORD\n" << joint.keywords << "*END\n";
+  file << text;
   if (!file) throw std::runtime_error("cannot write the joint file in " + staging_.string());
   return r;
 }
@@ -168,6 +183,12 @@ std::string master_deck(const ConnectionReport& report) {
   std::string text = fmt::format("*KEYWORD\n$ written by jointgen: {} connections realized, {} failed, {} unsupported (see the connections report)\n",
                                  report.count("realized"), report.count("failed"), report.count("unsupported"));
   text += "$ the user's deck, untouched\n*INCLUDE\n" + report.deck + "\n";
+  // Joints that include a shared mesh name it beside themselves: the folder is where it is found.
+  for (const ConnectionRecord& r : report.records)
+    if (r.status == "realized" && !r.mesh.empty()) {
+      text += "$ the joints' shared meshes\n*INCLUDE_PATH_RELATIVE\n" + fs::path(r.mesh).parent_path().generic_string() + "\n";
+      break;
+    }
   for (const ConnectionRecord& r : report.records)
     if (r.status == "realized") text += fmt::format("$ {} {} {}\n*INCLUDE\n{}\n", r.type, r.size, r.id, r.include);
   return text + "*END\n";

@@ -58,6 +58,7 @@ void write_report_json(const ConnectionReport& report, const std::filesystem::pa
     c["status"] = r.status, c["detail"] = r.detail, c["source"] = r.source, c["label"] = r.label;
     if (r.status == "realized") {
       c["include"] = r.include, c["axis"] = r.axis;
+      if (!r.mesh.empty()) c["mesh"] = r.mesh;
       c["nodes"] = {r.first_node, r.last_node}, c["elements"] = {r.first_element, r.last_element};
     }
     j["connections"].push_back(std::move(c));
@@ -83,6 +84,7 @@ ConnectionReport read_report_json(const std::filesystem::path& file) {
       r.source = c.value("source", ""), r.label = c.value("label", "");
       if (r.status == "realized") {
         r.include = c.at("include").get<std::string>(), r.axis = c.at("axis").get<std::array<double, 3>>();
+        r.mesh = c.value("mesh", "");
         const auto nodes = c.at("nodes").get<std::array<std::int64_t, 2>>(), elements = c.at("elements").get<std::array<std::int64_t, 2>>();
         r.first_node = nodes[0], r.last_node = nodes[1], r.first_element = elements[0], r.last_element = elements[1];
       }

@@ -25,7 +25,6 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
   const JointFrame frame = JointFrame::of_layers(layers);
   const double hole = 0.5 * f.hole_diameter, head = 0.5 * f.head_diameter;
   JointWriter w(ids);
-  std::string nodes, elements;
   const std::string title = entry.name() + " joint " + std::to_string(id);
   w.comment(title + " (" + entry.description + ")");
   const std::int64_t spg_section = w.spg_section(entry.spg, entry.spg.fs), solid_section = w.solid_section();
@@ -53,7 +52,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     const RingMesh& rings = meshes.disc({{inner, patch.spg_radius, patch.solid_radius}, false, layer.thickness, spacing, patch.spg_radius});
     // The sheet's mid-surface lies at its distance along the axis from the first one's.
     const double z = layer.distance - layers.front().distance;
-    const std::vector<std::int64_t> id_of = w.place(rings, frame, z, {spg_part, solid_part}, nodes, elements);
+    const std::vector<std::int64_t> id_of = w.place(rings, z, {spg_part, solid_part});
     // What holds the sheet (see the header), and the outer band coupled to its shells.
     const double tol = 1e-6 * patch.solid_radius, half = 0.5 * layer.thickness;
     std::vector<std::int64_t> band;
@@ -84,11 +83,11 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
     const double end = nut_face + (screw ? shank_radius : f.nut_height);
     const double coarse = std::max(spacing, 0.25 * shank_radius);
     const RingMesh& shank = meshes.disc({{0.4 * shank_radius, 0.7 * shank_radius, shank_radius}, false, end - start, coarse, 0.7 * shank_radius});
-    w.place(shank, frame, 0.5 * (start + end), {fastener_part, fastener_part}, nodes, elements);
+    w.place(shank, 0.5 * (start + end), {fastener_part, fastener_part});
   } else {
     // The rigid shank through all sheets, from the first sheet's outer face to the last's.
     const RingMesh& shank = meshes.disc({{0.4 * hole, 0.7 * hole, hole}, false, nut_face - head_face, spacing, 0.7 * hole});
-    w.place(shank, frame, 0.5 * (head_face + nut_face), {fastener_part, fastener_part}, nodes, elements);
+    w.place(shank, 0.5 * (head_face + nut_face), {fastener_part, fastener_part});
   }
   w.part(fastener_part, title + ", rigid " + std::string(database::to_string(entry.family)), solid_section, rigid_material);
   // A rigid fastener: its density gives the mass; E and nu only a contact stiffness.
@@ -115,7 +114,7 @@ JointKeywords realise_fastener(const database::JointEntry& entry, const std::vec
            nut_face, entry.attachment.head_contact ? f.edge_radius : 0.0);
   }
   w.sheet_contacts(sheet_parts, entry.attachment.friction);
-  w.finish(id, meso_parts, bands, nodes, elements, joint);
+  w.finish(id, meso_parts, bands, frame, joint);
   return joint;
 }
 

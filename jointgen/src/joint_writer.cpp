@@ -46,17 +46,35 @@ JointFrame JointFrame::of_layers(const std::vector<FlangeLayer>& layers) {
   return about(layers.front().point, axis);
 }
 
-void JointWriter::finish(std::int64_t id, const std::vector<std::int64_t>& meso_parts, const std::vector<Band>& bands, const std::string& nodes,
-                         const std::string& elements, JointKeywords& joint) {
+void JointWriter::finish(std::int64_t id, const std::vector<std::int64_t>& meso_parts, const std::vector<Band>& bands, const JointFrame& frame,
+                         JointKeywords& joint) {
   meso_domain(id, meso_parts);
   for (std::size_t k = 0; k < bands.size(); ++k) {
     coupling(100 * id + static_cast<std::int64_t>(k) + 1, id, bands[k].first, bands[k].second);
     joint.coupling_points += bands[k].second.size();
   }
-  joint.keywords.reserve(nodes.size() + elements.size() + text_.size() + 32);
-  joint.keywords.append("*NODE\n").append(nodes).append("*ELEMENT_SOLID\n").append(elements).append(text_);
-  joint.nodes = static_cast<std::size_t>(ids_.node - joint.first.node);
-  joint.hexahedra = static_cast<std::size_t>(ids_.element - joint.first.element);
+  joint.keywords = std::move(text_);
+  joint.nodes = mesh_.nodes.size(), joint.hexahedra = mesh_.hexahedra.size();
+  joint.mesh = std::move(mesh_);
+  joint.frame = frame;
+}
+
+void append_mesh(const LocalMesh& mesh, const JointFrame& frame, const FreeIds& first, std::string& out) {
+  out.reserve(out.size() + 16 + 57 * mesh.nodes.size() + 81 * mesh.hexahedra.size());
+  out += "*NODE\n";
+  for (std::size_t k = 0; k < mesh.nodes.size(); ++k) {
+    column(out, first.node + static_cast<std::int64_t>(k), 8);
+    for (double c : frame.place(mesh.nodes[k])) column(out, c, 16);
+    out += '\n';
+  }
+  out += "*ELEMENT_SOLID\n";
+  for (std::size_t e = 0; e < mesh.hexahedra.size(); ++e) {
+    const LocalMesh::Hexahedron& h = mesh.hexahedra[e];
+    column(out, first.element + static_cast<std::int64_t>(e), 8);
+    column(out, first.part + h.part - 1, 8);
+    for (std::int64_t n : h.nodes) column(out, first.node + n - 1, 8);
+    out += '\n';
+  }
 }
 
 void JointWriter::id_list(const std::vector<std::int64_t>& list) {
@@ -132,32 +150,28 @@ void JointWriter::coupling(std::int64_t cid, std::int64_t did, std::int64_t host
   card("{:10d}{:10d}{:10d}{:10d}{:10.4g}{:10d}{:10d}", cid, did, host_set, band_set, 0.0, 1, 1);
 }
 
-std::int64_t JointWriter::node(const Vec& x, std::string& nodes) {
-  const std::int64_t id = ids_.node++;
-  column(nodes, id, 8);
-  for (double c : x) column(nodes, c, 16);
-  nodes += '\n';
-  return id;
+std::int64_t JointWriter::node(const Vec& local) {
+  mesh_.nodes.push_back(local);
+  return ids_.node++;
 }
 
-void JointWriter::hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n, std::string& elements) {
-  column(elements, ids_.element++, 8);
-  column(elements, part, 8);
-  for (std::int64_t node : n) column(elements, node, 8);
-  elements += '\n';
+void JointWriter::hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n) {
+  LocalMesh::Hexahedron& h = mesh_.hexahedra.emplace_back();
+  h.part = part - first_.part + 1;
+  for (std::size_t k = 0; k < 8; ++k) h.nodes[k] = n[k] - first_.node + 1;
+  ++ids_.element;
 }
 
-std::vector<std::int64_t> JointWriter::place(const RingMesh& mesh, const JointFrame& frame, double z, const std::vector<std::int64_t>& part_of_ring,
-                                             std::string& nodes, std::string& elements) {
+std::vector<std::int64_t> JointWriter::place(const RingMesh& mesh, double z, const std::vector<std::int64_t>& part_of_ring) {
   std::vector<std::int64_t> id(mesh.nodes.size());
   for (std::size_t k = 0; k < mesh.nodes.size(); ++k) {
     const auto& p = mesh.nodes[k];
-    id[k] = node(frame.place({p[0], p[1], p[2] + z}), nodes);
+    id[k] = node({p[0], p[1], p[2] + z});
   }
   for (std::size_t e = 0; e < mesh.hexahedra.size(); ++e) {
     std::array<std::int64_t, 8> n;
     for (std::size_t k = 0; k < 8; ++k) n[k] = id[static_cast<std::size_t>(mesh.hexahedra[e][k])];
-    hexahedron(part_of_ring.at(static_cast<std::size_t>(mesh.ring[e])), n, elements);
+    hexahedron(part_of_ring.at(static_cast<std::size_t>(mesh.ring[e])), n);
   }
   return id;
 }

@@ -1,8 +1,10 @@
 #pragma once
-// Writing one joint's keywords: cards in fixed columns, id lists eight to a card, and ring meshes
-// placed in the joint's frame with ids taken from the deck's free ranges. Private to jointgen.
+// Writing one joint's keywords: cards in fixed columns, id lists eight to a card, and its mesh
+// (ring meshes and single nodes and hexahedra, in the joint's frame) with ids taken from the
+// deck's free ranges. Private to jointgen.
 //
-// Units: the deck's. Ownership: the writer owns the text it builds; take it with text().
+// Units: the deck's. Ownership: the writer owns the text and the mesh it builds until finish()
+// hands them to the joint.
 
 #include <array>
 #include <cstdint>
@@ -19,25 +21,10 @@
 
 namespace jointgen {
 
-using Vec = std::array<double, 3>;
-
-/// A joint's local frame: origin on the axis, u and v across it, `axis` along it (orthonormal).
-struct JointFrame {
-  Vec origin{}, u{}, v{}, axis{};
-  [[nodiscard]] Vec place(const std::array<double, 3>& local) const {
-    Vec x;
-    for (std::size_t k = 0; k < 3; ++k) x[k] = origin[k] + local[0] * u[k] + local[1] * v[k] + local[2] * axis[k];
-    return x;
-  }
-  /// Frame about `axis` (any length > 0) at `origin`, u and v chosen deterministically.
-  static JointFrame about(const Vec& origin, const Vec& axis);
-  /// A joint's frame: at the first layer's point, about the mean of the layers' normals.
-  static JointFrame of_layers(const std::vector<FlangeLayer>& layers);
-};
-
 class JointWriter {
  public:
-  explicit JointWriter(FreeIds& ids) : ids_(ids) {}
+  /// Takes the joint's ids from `ids` (advanced as they are taken).
+  explicit JointWriter(FreeIds& ids) : ids_(ids), first_(ids) {}
 
   void keyword(std::string_view name) { fmt::format_to(std::back_inserter(text_), "*{}\n", name); }
   void comment(std::string_view line) { fmt::format_to(std::back_inserter(text_), "$ {}\n", line); }
@@ -71,28 +58,32 @@ class JointWriter {
   void coupling(std::int64_t cid, std::int64_t did, std::int64_t host_part, const std::vector<std::int64_t>& band);
 
   /// The end of every joint: its meso domain `id` of `meso_parts`, one coupling per sheet (ids
-  /// 100 id + 1, + 2, ...; `bands` holds each sheet's host part and coupled nodes), and `joint`'s
-  /// text (the nodes, the hexahedra, the rest) and counts.
+  /// 100 id + 1, + 2, ...; `bands` holds each sheet's host part and coupled nodes); hands the text,
+  /// the mesh (placed by `frame`) and the counts to `joint`.
   using Band = std::pair<std::int64_t, std::vector<std::int64_t>>;
-  void finish(std::int64_t id, const std::vector<std::int64_t>& meso_parts, const std::vector<Band>& bands, const std::string& nodes,
-              const std::string& elements, JointKeywords& joint);
+  void finish(std::int64_t id, const std::vector<std::int64_t>& meso_parts, const std::vector<Band>& bands, const JointFrame& frame,
+              JointKeywords& joint);
 
-  /// Nodes and hexahedra of `mesh` placed by `frame` (local z along its axis, shifted by `z`): the
-  /// elements of ring k go to part_of_ring[k]. Returns the node ids by mesh index. The nodes go to
-  /// `nodes`, the elements to `elements` (keyword text without the keyword line).
-  std::vector<std::int64_t> place(const RingMesh& mesh, const JointFrame& frame, double z, const std::vector<std::int64_t>& part_of_ring,
-                                  std::string& nodes, std::string& elements);
-  /// Nodes at given positions (global), written to `nodes`; returns their ids.
-  std::int64_t node(const Vec& x, std::string& nodes);
-  /// One hexahedron of part `part` on node ids `n`, written to `elements`.
-  void hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n, std::string& elements);
+  /// The nodes and hexahedra of `mesh` in the joint's frame (local z along its axis, shifted by
+  /// `z`): the elements of ring k go to part_of_ring[k]. Returns the node ids by mesh index.
+  std::vector<std::int64_t> place(const RingMesh& mesh, double z, const std::vector<std::int64_t>& part_of_ring);
+  /// A node at `local` in the joint's frame; returns its id.
+  std::int64_t node(const Vec& local);
+  /// One hexahedron of part `part` (one of the joint's) on node ids `n` (the joint's).
+  void hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n);
 
   [[nodiscard]] FreeIds& ids() { return ids_; }
   [[nodiscard]] std::string& text() { return text_; }
 
  private:
   FreeIds& ids_;
+  const FreeIds first_;  // where the joint's ids start: its mesh numbers from there
   std::string text_;
+  LocalMesh mesh_;
 };
+
+/// `*NODE` and `*ELEMENT_SOLID` of `mesh` placed by `frame`, its ids from `first` on (fixed
+/// columns: I8 + 3E16 nodes, I8 hexahedra), appended to `out`.
+void append_mesh(const LocalMesh& mesh, const JointFrame& frame, const FreeIds& first, std::string& out);
 
 }  // namespace jointgen

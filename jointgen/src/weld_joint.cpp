@@ -31,7 +31,6 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   joint.first = ids;
   const JointFrame frame = JointFrame::of_layers(layers);
   JointWriter w(ids);
-  std::string nodes, elements;
   const std::string title = entry.name() + " joint " + std::to_string(id);
   w.comment(title + " (" + entry.description + ")");
   const std::int64_t spg_section = w.spg_section(entry.spg, entry.spg.fs);
@@ -77,7 +76,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
         if (fused == first_top.end()) throw std::runtime_error("weld: the sheets' nugget meshes do not match in the plane");
         id_of[n] = fused->second;
       } else {
-        id_of[n] = w.node(frame.place({p[0], p[1], p[2] + z}), nodes);
+        id_of[n] = w.node({p[0], p[1], p[2] + z});
       }
       if (k == 0 && core && p[2] > half - tol) first_top[in_plane(p)] = id_of[n];
     }
@@ -86,7 +85,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
     for (std::size_t e = 0; e < disc.hexahedra.size(); ++e) {
       std::array<std::int64_t, 8> n;
       for (std::size_t c = 0; c < 8; ++c) n[c] = id_of[static_cast<std::size_t>(disc.hexahedra[e][c])];
-      w.hexahedron(part_of_ring[static_cast<std::size_t>(disc.ring[e])], n, elements);
+      w.hexahedron(part_of_ring[static_cast<std::size_t>(disc.ring[e])], n);
       const auto& hex = disc.hexahedra[e];
       if (k == 0 && disc.ring[e] == 0 && disc.nodes[static_cast<std::size_t>(hex[4])][2] > half - tol)
         top_quads.push_back({in_plane(disc.nodes[static_cast<std::size_t>(hex[4])]), in_plane(disc.nodes[static_cast<std::size_t>(hex[5])]),
@@ -105,10 +104,9 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
         if (l == bridge_layers) above = second_bottom;
         else
           for (const auto& [key, unused] : first_top)
-            above[key] = w.node(frame.place({key.first * 1e-6, key.second * 1e-6, z_from + (z_to - z_from) * static_cast<double>(l) / bridge_layers}), nodes);
+            above[key] = w.node({key.first * 1e-6, key.second * 1e-6, z_from + (z_to - z_from) * static_cast<double>(l) / bridge_layers});
         for (const auto& q : top_quads)
-          w.hexahedron(nugget_part, {below.at(q[0]), below.at(q[1]), below.at(q[2]), below.at(q[3]), above.at(q[0]), above.at(q[1]), above.at(q[2]), above.at(q[3])},
-                       elements);
+          w.hexahedron(nugget_part, {below.at(q[0]), below.at(q[1]), below.at(q[2]), below.at(q[3]), above.at(q[0]), above.at(q[1]), above.at(q[2]), above.at(q[3])});
         below = std::move(above);
       }
     }
@@ -120,7 +118,7 @@ JointKeywords realise_weld(const database::JointEntry& entry, const std::vector<
   // The sheets outside the nugget touch each other (pressed together beside a weld in shear,
   // apart in peel).
   w.sheet_contacts(sheet_parts, entry.attachment.friction);
-  w.finish(id, meso_parts, bands, nodes, elements, joint);
+  w.finish(id, meso_parts, bands, frame, joint);
   return joint;
 }
 

@@ -97,10 +97,13 @@ void advise_huge_pages(const std::vector<T>& v) {
 #endif
 }
 
+// Room for `extra` more rows, growing by half at least: a deck of a thousand included tables
+// (one per joint) would otherwise copy its arrays once per table (145 s for 1,000 bolts' 7
+// million nodes instead of seconds).
 template <class T>
 void reserve_rows(std::vector<T>& v, std::size_t extra) {
   if (v.capacity() >= v.size() + extra) return;
-  v.reserve(v.size() + extra);
+  v.reserve(std::max(v.size() + extra, v.capacity() + v.capacity() / 2));
   advise_huge_pages(v);
 }
 

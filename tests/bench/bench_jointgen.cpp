@@ -4,13 +4,16 @@
 // (2.5 mm quads, 1 mm sheets, mid-surfaces 1 mm apart: 200,000 by default, two 316 x 316 grids)
 // and realises --bolts M6 bolts on a 24 mm grid over the overlap (1,000 by default) at
 // --resolution (coarse by default), through the same path as `jointgen import`: read the deck,
-// build the flange search, realise each bolt, write OUT. Prints the time of each phase, the cost
-// per bolt, the meshes made and reused, the bytes written and the peak resident memory (VmHWM),
-// and checks that every bolt was realised with its two sheets (exit 1 otherwise).
+// build the flange search, realise each bolt, write OUT; with --shared-meshes each distinct joint
+// mesh is written once and every bolt includes it through *INCLUDE_TRANSFORM. Then reads OUT back
+// as the solver does (every include followed, transformed, no mesh text kept). Prints the time of
+// each phase, the cost per bolt, the meshes made and reused, the bytes written and the peak
+// resident memory (VmHWM), and checks that every bolt was realised with its two sheets and that
+// the deck read back holds their nodes (exit 1 otherwise).
 //
-//   bench_jointgen [--shells N] [--bolts B] [--resolution coarse|medium|fine] [--dir DIR] [--keep-files]
+//   bench_jointgen [--shells N] [--bolts B] [--resolution coarse|medium|fine] [--shared-meshes] [--dir DIR] [--keep-files]
 //
-// The ctest `bench_jointgen_smoke` runs 2,000 shells and 4 bolts so that the checks run on every push.
+// The ctests `bench_jointgen_smoke(_shared)` run 2,000 shells and 4 bolts so that the checks run on every push.
 
 #include <chrono>
 #include <cmath>
@@ -76,7 +79,7 @@ int main(int argc, char** argv) {
   long shells = 200000, bolts = 1000;
   std::string resolution_name = "coarse";
   fs::path dir;
-  bool keep = false;
+  bool keep = false, shared = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     const char* next = a + 1 < argc ? argv[a + 1] : nullptr;
@@ -85,8 +88,10 @@ int main(int argc, char** argv) {
     else if (arg == "--resolution" && next) resolution_name = argv[++a];
     else if (arg == "--dir" && next) dir = argv[++a];
     else if (arg == "--keep-files") keep = true;
+    else if (arg == "--shared-meshes") shared = true;
     else {
-      std::fprintf(stderr, "usage: bench_jointgen [--shells N] [--bolts B] [--resolution coarse|medium|fine] [--dir DIR] [--keep-files]\n");
+      std::fprintf(stderr, "usage: bench_jointgen [--shells N] [--bolts B] [--resolution coarse|medium|fine] [--shared-meshes] [--dir DIR] "
+                           "[--keep-files]\n");
       return 2;
     }
   }
@@ -111,6 +116,7 @@ int main(int argc, char** argv) {
   const auto t1 = Clock::now();
   jointgen::AssemblyOptions options;
   options.resolution = *resolution;
+  options.shared_meshes = shared;
   std::vector<std::string> shell_problems;
   jointgen::Assembly assembly(deck, deck_file, joints, options, out, shell_problems);
   const double search = seconds_since(t1);
@@ -129,12 +135,25 @@ int main(int argc, char** argv) {
   assembly.write();
   const double write = seconds_since(t3), total = seconds_since(t0);
   const std::uintmax_t bytes = bytes_under(out) + bytes_under(dir / "bolted.joints");
-  std::printf("bench_jointgen: %zu shells, %ld M6 bolts (%s, %g mm), %ld realized\n", deck.mesh().shells.id.size(), bolts, resolution_name.c_str(),
-              joints.find(database::JointFamily::bolt, "M6")->spacing_at(*resolution), realized);
+  const long peak = peak_resident_kib();  // before the read back, which holds the whole model
+  const auto t4 = Clock::now();
+  keyword::Diagnostics read_back_diagnostics;
+  keyword::ReadOptions as_the_solver;
+  as_the_solver.keep_mesh_text = false;
+  const keyword::Deck joined = keyword::read_deck(out, read_back_diagnostics, as_the_solver);
+  const double read_back = seconds_since(t4);
+  const std::size_t joint_nodes = joined.mesh().nodes.id.size() - deck.mesh().nodes.id.size();
+  const bool read_ok = !read_back_diagnostics.has_errors() && joined.mesh().solids.id.size() > 0;
+  std::printf("bench_jointgen: %zu shells, %ld M6 bolts (%s, %g mm%s), %ld realized\n", deck.mesh().shells.id.size(), bolts, resolution_name.c_str(),
+              joints.find(database::JointFamily::bolt, "M6")->spacing_at(*resolution), shared ? ", shared meshes" : "", realized);
   std::printf("  read deck %.3f s, flange search set-up %.3f s, realise %.3f s (%.2f ms per bolt), write %.3f s; total %.3f s\n", read, search, realise,
               1e3 * realise / static_cast<double>(bolts), write, total);
-  std::printf("  gmsh meshes made %zu, reused %zu; written %.1f MB; peak resident memory %.0f MB\n", assembly.meshes().meshed(),
-              assembly.meshes().reused(), static_cast<double>(bytes) / 1e6, static_cast<double>(peak_resident_kib()) / 1024.0);
+  std::printf("  gmsh meshes made %zu, reused %zu; mesh files %zu; written %.1f MB; peak resident memory %.0f MB\n", assembly.meshes().meshed(),
+              assembly.meshes().reused(), assembly.mesh_files(), static_cast<double>(bytes) / 1e6, static_cast<double>(peak) / 1024.0);
+  std::printf("  read back as the solver reads it: %.3f s, %zu joint nodes, %zu solids%s\n", read_back, joint_nodes, joined.mesh().solids.id.size(),
+              read_ok ? "" : " (ERRORS)");
+  for (const auto& d : read_back_diagnostics.all())
+    if (d.severity == keyword::Severity::error) std::fprintf(stderr, "%s\n", keyword::to_string(d).c_str());
   if (!keep) fs::remove_all(dir);
-  return realized == bolts ? 0 : 1;
+  return realized == bolts && read_ok ? 0 : 1;
 }

@@ -7,10 +7,19 @@
 # sits in a 6.6 mm hole on its 6.0 mm shank: by 0.03 ms the pulled edge has moved 0.3 mm, less
 # than the sheets must slide before the shank bears on both holes, so the bolt carries nothing
 # yet; the joint force is the sheets' friction on each other only (24 N measured, where the weld
-# carries 5.5 kN then; the bolt itself 0.04 N): below 100 N. `jointgen check` passes on each deck written. A bolt
+# carries 5.5 kN then; the bolt itself 0.04 N): below 100 N. `jointgen check` passes on each deck written;
+# the bolt written with a shared mesh runs as the bolt written in full (below). A bolt
 # where one sheet only lies is not realized (exit 1): the deck is written without it and the
 # report says why.
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/GeneratedIsCurrent.cmake)
+# Field `column` (0-based) of the last line of CSV file `csv` that matches `regex`, into `out`.
+function(last_field csv regex column out)
+  file(STRINGS ${csv} lines REGEX "${regex}")
+  list(GET lines -1 last)
+  string(REPLACE "," ";" last "${last}")
+  list(GET last ${column} value)
+  set(${out} ${value} PARENT_SCOPE)
+endfunction()
 file(MAKE_DIRECTORY ${OUT})
 require_generated(${PYTHON} ${DECKS}/make_lap_joint.py "" ${OUT}/lap_joint.k ${DECKS}/lap_joint.k)
 foreach(joint "bolt;M6;bolted" "weld;6;welded" "screw;M6;screwed")
@@ -38,14 +47,9 @@ foreach(joint "bolt;M6;bolted" "weld;6;welded" "screw;M6;screwed")
     message(FATAL_ERROR "the ${name} deck's run lacks its couplings:\n${log}")
   endif()
   file(STRINGS ${OUT}/run_${name}/jntforc.csv forces)
-  file(STRINGS ${OUT}/run_${name}/bndout.csv reactions REGEX ",spc,")
   list(GET forces 0 header)
-  list(GET forces -1 last_joint)
-  list(GET reactions -1 last_spc)
-  string(REPLACE "," ";" last_joint "${last_joint}")
-  string(REPLACE "," ";" last_spc "${last_spc}")
-  list(GET last_joint 2 joint_fx)
-  list(GET last_spc 3 spc_fx)
+  last_field(${OUT}/run_${name}/jntforc.csv "." 2 joint_fx)
+  last_field(${OUT}/run_${name}/bndout.csv ",spc," 3 spc_fx)
   if(NOT header STREQUAL "time,joint,fx,fy,fz,mx,my,mz,broken_bonds")
     message(FATAL_ERROR "${name}: jntforc.csv: header '${header}'")
   endif()
@@ -65,6 +69,26 @@ foreach(joint "bolt;M6;bolted" "weld;6;welded" "screw;M6;screwed")
     message(FATAL_ERROR "${name}: joint force ${joint_fx} N against the held edge's ${spc_fx} N: more than 30 % apart")
   endif()
 endforeach()
+# The bolted deck again with --shared-meshes (its meshes in bolted_shared.joints/mesh_1.k, read
+# through *INCLUDE_TRANSFORM): the same run. Its nodes differ from the bolted deck's by the
+# rounding of their columns (1e-7 mm in 0.5 mm particles), which 0.03 ms of loading does not grow
+# to 0.1 % of the joint force (3e-7 measured).
+execute_process(COMMAND ${JOINTGEN} add-bolt ${DECKS}/lap_joint.k --at 30,12,0.5 --type M6 --resolution coarse --shared-meshes -o ${OUT}/bolted_shared.k
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "1 mesh files shared" OR NOT EXISTS ${OUT}/bolted_shared.joints/mesh_1.k)
+  message(FATAL_ERROR "jointgen add-bolt --shared-meshes: exit ${rc}\n${out}${err}")
+endif()
+execute_process(COMMAND ${TWOSCALE} run ${OUT}/bolted_shared.k -o ${OUT}/run_bolted_shared --end-time 0.03 --quiet RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "twoscale run of the bolted deck with a shared mesh: exit ${rc}")
+endif()
+last_field(${OUT}/run_bolted/jntforc.csv "." 2 full_fx)
+last_field(${OUT}/run_bolted_shared/jntforc.csv "." 2 shared_fx)
+execute_process(COMMAND ${PYTHON} -c "import sys; a, b = ${full_fx}, ${shared_fx}; sys.exit(0 if abs(a - b) <= 1e-3 * abs(a) else 1)"
+                RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "the bolt with a shared mesh carries ${shared_fx} N, written in full ${full_fx} N: more than 0.1 % apart")
+endif()
 execute_process(COMMAND ${JOINTGEN} add-bolt ${DECKS}/lap_joint.k --at 5,12,0.5 --type M6 -o ${OUT}/refused.k
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(READ ${OUT}/refused.connections.csv report)

@@ -6,7 +6,8 @@
 #    connection unsupported (exit 1); an invalid file: exit 2, its file:line named, nothing written;
 #  - a CSV import of the golden lap plates (exit 0), then `remove --id 2`: the master deck and the
 #    report lose joint 2, its file goes, `check` passes on the two left; a joint that is not there
-#    is an input error; a master deck edited by hand fails `check` (exit 1).
+#    is an input error; a master deck edited by hand fails `check` (exit 1); with --shared-meshes
+#    the removed joint's mesh file goes too and `check` passes.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${PYTHON} ${GOLDEN}/make_decks.py ${OUT} --xmcf-plates RESULT_VARIABLE rc)
@@ -49,6 +50,24 @@ endif()
 run_jointgen(0 check ${OUT}/lap.k --folder ${GOLDEN}/database)
 expect_match("${output}" "2 joints checked, 0 problems" "check after remove")
 run_jointgen(2 remove ${OUT}/lap.k --id 2)
+# The same with shared meshes: joint 2's mesh file goes with it (no other joint includes it), the
+# others' stay; check passes.
+run_jointgen(0 import ${OUT}/lap_plates.k ${OUT}/lap_plates.csv --folder ${GOLDEN}/database --resolution coarse --shared-meshes -o ${OUT}/lap_shared.k)
+expect_match("${output}" "3 mesh files shared" "import --shared-meshes")
+file(READ ${OUT}/lap_shared.joints/joint_2.k joint)
+string(REGEX MATCH "\\*INCLUDE_TRANSFORM\n(mesh_[0-9]+.k)" found "${joint}")
+set(mesh_2 ${CMAKE_MATCH_1})
+if(NOT mesh_2 OR NOT EXISTS ${OUT}/lap_shared.joints/${mesh_2})
+  message(FATAL_ERROR "joint 2 written with --shared-meshes includes no mesh file:\n${joint}")
+endif()
+run_jointgen(0 remove ${OUT}/lap_shared.k --id 2)
+file(GLOB meshes_left ${OUT}/lap_shared.joints/mesh_*.k)
+list(LENGTH meshes_left meshes_left)
+if(EXISTS ${OUT}/lap_shared.joints/${mesh_2} OR NOT meshes_left EQUAL 2)
+  message(FATAL_ERROR "remove --id 2 with shared meshes: ${mesh_2} should be gone and two mesh files left (${meshes_left})")
+endif()
+run_jointgen(0 check ${OUT}/lap_shared.k --folder ${GOLDEN}/database)
+expect_match("${output}" "2 joints checked, 0 problems" "check after remove, shared meshes")
 file(APPEND ${OUT}/lap.k "$ edited by hand\n")
 run_jointgen(1 check ${OUT}/lap.k --folder ${GOLDEN}/database)
 expect_match("${output}" "not the master deck its report describes" "check of an edited deck")

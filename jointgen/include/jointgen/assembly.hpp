@@ -6,7 +6,14 @@
 //   OUT                      *INCLUDE of the user's deck (untouched), then one *INCLUDE per joint
 //   <stem>.joints/joint_N.k  joint N's nodes, solids, parts, sections, materials, fastener,
 //                            attachments, meso domain and couplings
+//   <stem>.joints/mesh_K.k   with shared_meshes: each distinct joint mesh once, in its own frame;
+//                            joint_N.k then holds, instead of its nodes and solids, a
+//                            *DEFINE_TRANSFORMATION and an *INCLUDE_TRANSFORM of its mesh file,
+//                            and OUT an *INCLUDE_PATH_RELATIVE of the joints folder (mesh_library.hpp)
 //   <stem>.connections.csv   the report (connection_report.hpp), and its JSON twin
+//
+// The two layouts give the same model: the same ids, the nodes where they were to within the
+// rounding of their columns.
 //
 // Each joint's file is written as it is realised, into a temporary folder beside OUT; write()
 // renames it into place and writes OUT and the report last: nothing half-written, and an
@@ -33,10 +40,15 @@
 
 namespace jointgen {
 
+class MeshLibrary;
+
 struct AssemblyOptions {
   database::Resolution resolution = database::Resolution::medium;
   double tolerance = 5.0;  ///< mm along the axis within which sheets are collected
   double angle = 15.0;     ///< degrees a sheet's normal may deviate from the axis
+  /// Each distinct joint mesh written once, the joints as transformed includes of it (small files
+  /// for a deck of many identical joints); off: every joint's file holds its own nodes and solids.
+  bool shared_meshes = false;
   /// Sizes for connections that name none (xMCF diameter 0): the paper's M6 bolt and screw, a 6 mm weld.
   std::map<database::JointFamily, std::string> default_size{
       {database::JointFamily::bolt, "M6"}, {database::JointFamily::screw, "M6"}, {database::JointFamily::weld, "6"}};
@@ -69,12 +81,15 @@ class Assembly {
 
   [[nodiscard]] const std::vector<ConnectionRecord>& records() const { return records_; }
   [[nodiscard]] const MeshCache& meshes() const { return meshes_; }
+  /// Mesh files written (shared_meshes; 0 otherwise).
+  [[nodiscard]] std::size_t mesh_files() const;
 
  private:
   const database::JointDatabase& joints_;
   AssemblyOptions options_;
   std::filesystem::path deck_path_, out_, staging_;
   std::unique_ptr<FlangeSearch> search_;
+  std::unique_ptr<MeshLibrary> library_;  // with shared_meshes only
   std::map<std::int64_t, std::int64_t> material_of_part_;
   FreeIds free_;
   std::vector<std::int64_t> taken_domains_, reserved_;
@@ -90,7 +105,8 @@ class Assembly {
   bool written_ = false;
 };
 
-/// The master deck of a report: *INCLUDE of its deck and of every realized joint, in order.
+/// The master deck of a report: *INCLUDE of its deck and of every realized joint, in order (and
+/// the joints folder as an include path, when the joints include shared meshes).
 std::string master_deck(const ConnectionReport& report);
 
 /// Writes `files` (path -> text) and then renames them into place, `out` last; on a failure

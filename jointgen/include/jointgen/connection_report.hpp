@@ -23,6 +23,7 @@ struct ConnectionRecord {
   std::vector<std::int64_t> layers; ///< the shell parts of the sheets joined, along the axis
   std::string status, detail;
   std::string include;              ///< the joint's keyword file, relative to OUT's folder (realized only)
+  std::string mesh;                 ///< the shared mesh file it includes, relative to OUT's folder (shared meshes only)
   std::string source, label;        ///< where it was asked for (file:line, or the command line) and its own name there
   std::int64_t first_node = 0, last_node = 0, first_element = 0, last_element = 0;  ///< its id ranges (realized only)
 };

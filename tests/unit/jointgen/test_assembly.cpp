@@ -25,14 +25,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Two 1 mm sheets of `size` x `size` mm in 2 mm shells, part 1 at z = 0 and part 2 at z = z2.
-void write_plates(const fs::path& file, double z2, double size = 24.0) {
+using Point3 = std::array<double, 3>;
+Point3 unmoved(const Point3& p) { return p; }
+
+// Two 1 mm sheets of `size` x `size` mm in 2 mm shells, part 1 at z = 0 and part 2 at z = z2,
+// each node at move(its position).
+void write_plates(const fs::path& file, double z2, double size = 24.0, const std::function<Point3(const Point3&)>& move = unmoved) {
   std::ofstream f(file);
   const int n = static_cast<int>(std::lround(size / 2.0));
   f << "*KEYWORD\n*NODE\n";
   for (int s = 0; s < 2; ++s)
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) f << fmt::format("{:8d}{:16.8g}{:16.8g}{:16.8g}\n", 1 + s * 10000 + j * (n + 1) + i, 2.0 * i, 2.0 * j, s * z2);
+      for (int i = 0; i <= n; ++i) {
+        const Point3 x = move({2.0 * i, 2.0 * j, s * z2});
+        f << fmt::format("{:8d}{:16.10g}{:16.10g}{:16.10g}\n", 1 + s * 10000 + j * (n + 1) + i, x[0], x[1], x[2]);
+      }
   f << "*ELEMENT_SHELL\n";
   for (int s = 0; s < 2; ++s)
     for (int j = 0; j < n; ++j)
@@ -75,11 +82,12 @@ keyword::Deck read(const fs::path& file) {
 
 // Realises `connections` in `deck_file`, writes `out`, returns the records.
 std::vector<ConnectionRecord> realise(const fs::path& deck_file, const fs::path& out, const std::vector<Connection>& connections,
-                                      std::size_t* meshed = nullptr, std::size_t* reused = nullptr) {
+                                      std::size_t* meshed = nullptr, std::size_t* reused = nullptr, bool shared_meshes = false) {
   const keyword::Deck deck = read(deck_file);
   std::vector<std::string> problems;
   AssemblyOptions options;
   options.resolution = database::Resolution::coarse;
+  options.shared_meshes = shared_meshes;
   Assembly assembly(deck, deck_file, joint_database(), options, out, problems);
   for (const Connection& c : connections) assembly.add(c);
   assembly.write();
@@ -267,4 +275,77 @@ TEST(Assembly, CheckFindsADeckThatMovedSince) {
   CheckResult moved = check_assembly(w.dir / "out.k", joint_database());
   ASSERT_EQ(moved.problems.size(), 1u);
   EXPECT_NE(moved.problems[0].find("bolt M6 1"), std::string::npos) << moved.problems[0];
+}
+
+// Shared meshes give the same model as joints written in full: in plates tilted off every axis
+// (the joints' frames a general rotation), two M6 bolts, a screw and a weld written both ways
+// and read back through *INCLUDE_TRANSFORM. The same node and solid ids, the same connectivity
+// and parts (exactly), every node within 2e-6 mm (the 1e-6 mm within which two meshes are one,
+// MeshLibrary::kSameNode: the bolts' sheets, found in a deck of 10 digits, differ by round-off;
+// plus the layouts' rounding of their coordinates, 1e-7 mm at these 70 mm), the same other
+// keywords; one mesh file for the two bolts, and `check` finds nothing wrong with either.
+TEST(Assembly, SharedMeshesGiveTheSameModelAsJointsWrittenInFull) {
+  Workspace w;
+  // 35 degrees about (1, 2, 2) / 3, through (5, -3, 7).
+  const double angle = 35.0 * 3.14159265358979323846 / 180.0, c = std::cos(angle), sn = std::sin(angle);
+  const Point3 a{1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0};
+  auto tilt = [&](const Point3& p) {
+    const double dot = a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
+    const Point3 cross{a[1] * p[2] - a[2] * p[1], a[2] * p[0] - a[0] * p[2], a[0] * p[1] - a[1] * p[0]};
+    Point3 x;
+    for (std::size_t k = 0; k < 3; ++k) x[k] = p[k] * c + cross[k] * sn + a[k] * dot * (1.0 - c) + Point3{5.0, -3.0, 7.0}[k];
+    return x;
+  };
+  write_plates(w.dir / "plates.k", 1.0, 48.0, tilt);
+  auto joint = [&](database::JointFamily family, const char* size, double x, double y) {
+    const Point3 p = tilt({x, y, 0.5});
+    return at(family, size, p[0], p[1], p[2]);
+  };
+  const std::vector<Connection> joints{joint(database::JointFamily::bolt, "M6", 12.0, 12.0), joint(database::JointFamily::screw, "M5", 36.0, 12.0),
+                                       joint(database::JointFamily::weld, "6", 12.0, 36.0), joint(database::JointFamily::bolt, "M6", 36.0, 36.0)};
+  const auto full = realise(w.dir / "plates.k", w.dir / "full.k", joints);
+  const auto shared = realise(w.dir / "plates.k", w.dir / "shared.k", joints, nullptr, nullptr, true);
+  for (const auto& r : full) ASSERT_EQ(r.status, "realized") << r.detail;
+  for (const auto& r : shared) ASSERT_EQ(r.status, "realized") << r.detail;
+  EXPECT_EQ(shared[0].mesh, shared[3].mesh) << "the two bolts share their mesh";
+  std::set<std::string> files;
+  for (const auto& r : shared) files.insert(r.mesh);
+  EXPECT_EQ(files.size(), 3u);
+  EXPECT_TRUE(full[0].mesh.empty());
+
+  const keyword::Deck a_deck = read(w.dir / "full.k"), b_deck = read(w.dir / "shared.k");
+  const auto& am = a_deck.mesh();
+  const auto& bm = b_deck.mesh();
+  ASSERT_EQ(am.nodes.id.size(), bm.nodes.id.size());
+  std::map<std::int64_t, std::size_t> b_node;
+  for (std::size_t n = 0; n < bm.nodes.id.size(); ++n) b_node[bm.nodes.id[n]] = n;
+  double worst = 0.0;
+  for (std::size_t n = 0; n < am.nodes.id.size(); ++n) {
+    const auto it = b_node.find(am.nodes.id[n]);
+    ASSERT_NE(it, b_node.end()) << "node " << am.nodes.id[n];
+    for (std::size_t k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(am.nodes.xyz[3 * n + k] - bm.nodes.xyz[3 * it->second + k]));
+  }
+  EXPECT_LT(worst, 2e-6);
+  ASSERT_EQ(am.solids.id.size(), bm.solids.id.size());
+  std::map<std::int64_t, std::pair<std::int64_t, std::vector<std::int64_t>>> a_solid, b_solid;
+  for (std::size_t e = 0; e < am.solids.id.size(); ++e)
+    a_solid[am.solids.id[e]] = {am.solids.part[e], {am.solids.nodes.begin() + 8 * e, am.solids.nodes.begin() + 8 * e + 8}};
+  for (std::size_t e = 0; e < bm.solids.id.size(); ++e)
+    b_solid[bm.solids.id[e]] = {bm.solids.part[e], {bm.solids.nodes.begin() + 8 * e, bm.solids.nodes.begin() + 8 * e + 8}};
+  EXPECT_TRUE(a_solid == b_solid);
+  auto keywords = [](const keyword::Deck& d) {
+    std::multiset<std::string> names;
+    for (const keyword::KeywordBlock& b : d.blocks())
+      if (b.name != "DEFINE_TRANSFORMATION" && b.name != "INCLUDE_TRANSFORM" && b.name != "INCLUDE_PATH_RELATIVE" && b.name != "NODE" &&
+          b.name != "ELEMENT_SOLID" && b.name != "KEYWORD" && b.name != "END" && b.name != "INCLUDE")
+        names.insert(b.name);
+    return names;
+  };
+  EXPECT_TRUE(keywords(a_deck) == keywords(b_deck));
+  for (const char* out : {"full.k", "shared.k"}) {
+    const CheckResult checked = check_assembly(w.dir / out, joint_database());
+    EXPECT_TRUE(checked.input_errors.empty()) << out << ": " << checked.input_errors.front();
+    EXPECT_TRUE(checked.problems.empty()) << out << ": " << checked.problems.front();
+    EXPECT_EQ(checked.joints_checked, 4u);
+  }
 }
