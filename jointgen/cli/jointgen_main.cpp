@@ -2,7 +2,7 @@
 //
 //   jointgen database list | show NAME [--folder DIR]
 //   jointgen add-bolt DECK --at X,Y,Z --type M6 [--id N] [--parts P1,P2] [--normal NX,NY,NZ]
-//            [--tolerance MM] [--resolution coarse|medium|fine] -o OUT
+//            [--tolerance MM] [--resolution coarse|medium|fine] [--shared-meshes] -o OUT
 //   jointgen add-screw ... | add-weld ... (--type 6: the nugget diameter)
 //   jointgen import DECK CONNECTIONS -o OUT      (xMCF 3.x or CSV id,type,size,x,y,z[,parts])
 //   jointgen remove OUT --id N                   (OUT as jointgen wrote it; rewritten in place)
