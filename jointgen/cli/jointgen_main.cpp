@@ -263,7 +263,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kInputError;
   }
   const bool realises = import->parsed() || std::any_of(adders.begin(), adders.end(), [](const auto& a) { return a.first->parsed(); });
-  if (!realises) interrupts.release();  // the other commands are short, or rewrite in place: a signal ends them as it would
+  // remove rewrites OUT and its report in place: a signal waits till it is done (milliseconds), so
+  // that they never disagree; database and check write nothing: a signal ends them as it would.
+  if (!realises && !remove->parsed()) interrupts.release();
   process::stop_with_parent();           // under a batch: a batch killed takes jointgen with it
   auto dispatch = [&]() -> int {
     if (remove->parsed()) return remove_joint(target, id);
