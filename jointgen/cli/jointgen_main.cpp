@@ -184,7 +184,10 @@ int remove_joint(const std::string& out, std::int64_t id) {
   }
   const std::string mesh = it->mesh;
   report.records.erase(it);
-  const bool mesh_unused = !mesh.empty() && std::none_of(report.records.begin(), report.records.end(), [&](const auto& r) { return r.mesh == mesh; });
+  // Its shared mesh goes too when no other joint includes it (and only from the joints folder).
+  const fs::path mesh_file = (fs::path(out).parent_path() / mesh).lexically_normal();
+  const bool mesh_unused = !mesh.empty() && mesh_file.parent_path() == joints.lexically_normal() &&
+                           std::none_of(report.records.begin(), report.records.end(), [&](const auto& r) { return r.mesh == mesh; });
   // The report and OUT under temporary names first, then renamed; the joint's file last (and the
   // shared mesh it included, when no other joint does).
   const fs::path csv = jointgen::report_csv_path(out), json = jointgen::report_json_path(out);
@@ -193,7 +196,7 @@ int remove_joint(const std::string& out, std::int64_t id) {
   jointgen::write_all_or_nothing({{out, jointgen::master_deck(report)}});
   fs::rename(csv.string() + ".tmp", csv), fs::rename(json.string() + ".tmp", json);
   fs::remove(file);
-  if (mesh_unused) fs::remove(fs::path(out).parent_path() / mesh);
+  if (mesh_unused) fs::remove(mesh_file);
   std::printf("joint %lld removed from %s (%zu realized remain)\n", static_cast<long long>(id), out.c_str(), report.count("realized"));
   return 0;
 }
