@@ -68,9 +68,10 @@ EXPECTED = {
 # Where a joint fails well before its coupon deck's end, its run stops sooner: a torn joint runs
 # at a shorter step (its torn particles held at half the first by the decks' MSFAC, or less where
 # elements beside them set it), so the rest of the deck's time would cost more than the whole
-# failure. Measured: the welds' lap shear has failed (force below a tenth of its peak) by 0.08 ms,
-# the screw's cross tension by 0.44 ms.
-END_TIME = {("weld", "lap_shear"): 0.1, ("weld-3", "lap_shear"): 0.1, ("screw", "cross_tension"): 0.47}
+# failure. Measured: with the particles' mode control the 3 mm weld's lap shear has failed (force
+# below a tenth of its peak) by 0.12 ms and the 5 mm weld's has not by 0.1 ms (before the control
+# both had by 0.08 ms); the screw's cross tension by 0.44 ms.
+END_TIME = {("weld", "lap_shear"): 0.2, ("weld-3", "lap_shear"): 0.2, ("screw", "cross_tension"): 0.47}
 
 
 def separation(t):
