@@ -86,7 +86,7 @@ std::string overwritten_input(const keyword::Deck& deck, const fs::path& out) {
   for (const fs::path& written : {out, jointgen::report_csv_path(out), jointgen::report_json_path(out)})
     if (const std::string read = keyword::deck_file_at(deck, written); !read.empty())
       return written.string() + " is " + (read == deck.files().front().path ? "the input deck" : "a file the deck includes (" + read + ")");
-  const fs::path joints = out.parent_path() / (out.stem().string() + ".joints");
+  const fs::path joints = jointgen::joints_folder(out);
   if (const std::vector<std::string> inside = keyword::deck_files_under(deck, joints); !inside.empty())
     return "the deck includes " + inside.front() + ", in " + joints.string() + ", which is written anew";
   return {};
@@ -176,7 +176,7 @@ int remove_joint(const std::string& out, std::int64_t id) {
     std::cerr << "error: " << out << " holds no realized joint " << id << '\n';
     return kInputError;
   }
-  const fs::path joints = fs::path(out).parent_path() / (fs::path(out).stem().string() + ".joints");
+  const fs::path joints = jointgen::joints_folder(out);
   const fs::path file = (fs::path(out).parent_path() / it->include).lexically_normal();
   if (file.parent_path() != joints.lexically_normal()) {
     std::cerr << "error: the report names " << file << " for joint " << id << ", not a file in " << joints << '\n';

@@ -80,7 +80,7 @@ Assembly::Assembly(const keyword::Deck& deck, const fs::path& deck_path, const d
         if (c.schema().field_index("pid") >= 0) material_of_part_[c.integer("pid")] = c.integer("mid");
   free_ = free_ids(deck, taken_domains_);
   for (const DomainInDeck& d : domains_in_deck(deck)) placed_.push_back({d.centre, d.radius, d.id, true});
-  staging_ = out_.parent_path() / (out_.stem().string() + ".joints.tmp");
+  staging_ = joints_folder(out_).string() + ".tmp";
   fs::remove_all(staging_);
   fs::create_directories(staging_);
   if (options_.shared_meshes) library_ = std::make_unique<MeshLibrary>(staging_);
@@ -155,7 +155,7 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   if (library_) {
     const std::string& mesh = library_->file_for(joint.mesh);
     text += mesh_instance(mesh, joint.frame, joint.first, ids.transformation++);
-    r.mesh = out_.stem().string() + ".joints/" + mesh;
+    r.mesh = joints_folder(out_).filename().string() + "/" + mesh;
   } else {
     append_mesh(joint.mesh, joint.frame, joint.first, text);
   }
@@ -165,7 +165,7 @@ const ConnectionRecord& Assembly::add(const Connection& c) {
   placed_.push_back({centre, entry->patch.solid_radius, r.id});
   r.status = "realized";
   r.detail += fmt::format("{} nodes, {} hexahedra, {} coupling points", joint.nodes, joint.hexahedra, joint.coupling_points);
-  r.include = out_.stem().string() + ".joints/joint_" + std::to_string(r.id) + ".k";
+  r.include = joints_folder(out_).filename().string() + "/joint_" + std::to_string(r.id) + ".k";
   r.first_node = joint.first.node, r.last_node = ids.node - 1, r.first_element = joint.first.element, r.last_element = ids.element - 1;
   std::ofstream file(staging_ / ("joint_" + std::to_string(r.id) + ".k"));
   file << text;
@@ -234,7 +234,7 @@ void Assembly::write() {
     for (const fs::path& p : {fs::path(csv.string() + ".tmp"), fs::path(json.string() + ".tmp"), fs::path(master)}) fs::remove(p, ignored);
     throw;
   }
-  const fs::path joints = out_.parent_path() / (out_.stem().string() + ".joints"), old = joints.string() + ".old";
+  const fs::path joints = joints_folder(out_), old = joints.string() + ".old";
   fs::remove_all(old);
   if (fs::exists(joints)) fs::rename(joints, old);
   fs::rename(staging_, joints);

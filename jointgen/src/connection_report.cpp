@@ -33,6 +33,7 @@ std::size_t ConnectionReport::count(const std::string& status) const {
 
 std::filesystem::path report_csv_path(const std::filesystem::path& out) { return beside(out, ".connections.csv"); }
 std::filesystem::path report_json_path(const std::filesystem::path& out) { return beside(out, ".connections.json"); }
+std::filesystem::path joints_folder(const std::filesystem::path& out) { return beside(out, ".joints"); }
 
 void write_report_csv(const ConnectionReport& report, const std::filesystem::path& file) {
   std::ofstream f(file);

@@ -72,8 +72,6 @@ class JointWriter {
   /// One hexahedron of part `part` (one of the joint's) on node ids `n` (the joint's).
   void hexahedron(std::int64_t part, const std::array<std::int64_t, 8>& n);
 
-  [[nodiscard]] FreeIds& ids() { return ids_; }
-  [[nodiscard]] std::string& text() { return text_; }
 
  private:
   FreeIds& ids_;

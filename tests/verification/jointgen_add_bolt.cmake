@@ -71,8 +71,9 @@ foreach(joint "bolt;M6;bolted" "weld;6;welded" "screw;M6;screwed")
 endforeach()
 # The bolted deck again with --shared-meshes (its meshes in bolted_shared.joints/mesh_1.k, read
 # through *INCLUDE_TRANSFORM): the same run. Its nodes differ from the bolted deck's by the
-# rounding of their columns (1e-7 mm in 0.5 mm particles), which 0.03 ms of loading does not grow
-# to 0.1 % of the joint force (3e-7 measured).
+# rounding of their columns (1e-7 mm in 0.5 mm particles, 2e-7 of the spacing); 0.03 ms of
+# loading with no bond broken and the clearance still open has nothing that would amplify that a
+# hundredfold, so the joint forces agree within 1e-4 (3e-7 measured).
 execute_process(COMMAND ${JOINTGEN} add-bolt ${DECKS}/lap_joint.k --at 30,12,0.5 --type M6 --resolution coarse --shared-meshes -o ${OUT}/bolted_shared.k
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "1 mesh files shared" OR NOT EXISTS ${OUT}/bolted_shared.joints/mesh_1.k)
@@ -84,10 +85,10 @@ if(NOT rc EQUAL 0)
 endif()
 last_field(${OUT}/run_bolted/jntforc.csv "." 2 full_fx)
 last_field(${OUT}/run_bolted_shared/jntforc.csv "." 2 shared_fx)
-execute_process(COMMAND ${PYTHON} -c "import sys; a, b = ${full_fx}, ${shared_fx}; sys.exit(0 if abs(a - b) <= 1e-3 * abs(a) else 1)"
+execute_process(COMMAND ${PYTHON} -c "import sys; a, b = ${full_fx}, ${shared_fx}; sys.exit(0 if abs(a - b) <= 1e-4 * abs(a) else 1)"
                 RESULT_VARIABLE same)
 if(NOT same EQUAL 0)
-  message(FATAL_ERROR "the bolt with a shared mesh carries ${shared_fx} N, written in full ${full_fx} N: more than 0.1 % apart")
+  message(FATAL_ERROR "the bolt with a shared mesh carries ${shared_fx} N, written in full ${full_fx} N: more than 1e-4 apart")
 endif()
 execute_process(COMMAND ${JOINTGEN} add-bolt ${DECKS}/lap_joint.k --at 5,12,0.5 --type M6 -o ${OUT}/refused.k
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -39,6 +39,8 @@ struct ConnectionReport {
 /// `<stem>.connections.csv` and `.json` beside `out`.
 std::filesystem::path report_csv_path(const std::filesystem::path& out);
 std::filesystem::path report_json_path(const std::filesystem::path& out);
+/// `<stem>.joints` beside `out`: the folder of the joints' files (and their shared meshes).
+std::filesystem::path joints_folder(const std::filesystem::path& out);
 
 /// Writes the two files at the given paths. Throws std::runtime_error when a file cannot be written.
 void write_report_csv(const ConnectionReport& report, const std::filesystem::path& file);

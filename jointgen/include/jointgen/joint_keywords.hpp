@@ -53,7 +53,6 @@ struct LocalMesh {
   };
   std::vector<Vec> nodes;  ///< in the joint's frame
   std::vector<Hexahedron> hexahedra;
-  bool operator==(const LocalMesh&) const = default;
 };
 
 struct JointKeywords {
