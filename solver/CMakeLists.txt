@@ -28,6 +28,7 @@ add_library(solver
   src/solid_hex.cpp
   src/spg_kernel.cpp
   src/spg_mode_control.cpp
+  src/spg_moment_restoration.cpp
   src/spg_particles.cpp
 )
 target_include_directories(solver PUBLIC include)

@@ -749,7 +749,7 @@ std::optional<NumericalFailure> Domain::step(double dt) {
     x_[n] += dt * v_[n];
     rotation_increment_[n] = dt * w_[n];
   }
-  if (particles) particles_->update_kernel(x_);
+  if (particles) particles_->update_kernel(x_, dt);
   dt_previous_ = dt;
   time_ += dt;
   ++cycle_;

@@ -192,12 +192,19 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
 
 void SpgParticles::build_kernel(std::span<const Vec3> x) {
   const std::size_t n = size();
-  // The total deformation gradient carried through the update: the old kernel's increment to x.
   if (kernel_.size() == n) {
+    // The total deformation gradient carried through the update: the old kernel's increment to x.
     for (std::size_t p = 0; p < n; ++p) scratch_u_[p] = x[p] - reference_[p];
     kernel_.deformation_gradient(scratch_u_, f_);
     for (std::size_t p = 0; p < n; ++p) total_at_update_[p] = f_[p] * total_at_update_[p];
+    // The path restarts at the positions: the moment it led them by goes back as a spin.
+    std::vector<unsigned char> receives(n);
+    for (std::size_t p = 0; p < n; ++p) receives[p] = constrained_[p] == 0 ? 1 : 0;
+    const MomentRestoration restored = restore_dropped_moment(kernel_.neighbours(), x, path_, mass_, receives, v_hat_);
+    restoration_.kinetic_energy += restored.kinetic_energy;
+    restoration_.unrestored += restored.unrestored;
   }
+  path_.assign(x.begin(), x.end());
   // The Lagrangian kernel: the neighbours of the start, weights phi(d / a_J) V_J of their
   // initial distance d; zero for a broken pair, which drops it.
   const NeighbourLists& candidates = bonds_;
@@ -367,10 +374,10 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   return result;
 }
 
-void SpgParticles::update_kernel(std::span<const Vec3> x) {
+void SpgParticles::update_kernel(std::span<const Vec3> x, double dt) {
   const std::size_t n = size();
   if (n == 0) return;
-  for (std::size_t p = 0; p < n; ++p) scratch_x_[p] = x[static_cast<std::size_t>(node_[p])];
+  for (std::size_t p = 0; p < n; ++p) scratch_x_[p] = x[static_cast<std::size_t>(node_[p])], path_[p] += dt * v_hat_[p];
   // Bonds can break only once a particle's plastic strain reaches FS, or with a stretch limit.
   const bool broke = (largest_plastic_strain_ >= smallest_failure_strain_ || smallest_stretch_ < 1e9) && break_bonds(scratch_x_);
   if (!broke && !kernel_due_) return;

@@ -95,38 +95,51 @@ std::string free_flying_block(int smstep, double fs, const Vec3& spin, double no
 }  // namespace
 
 TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) {
-  // Random velocities of up to 10 mm/ms per component, plus a drift and a spin about the centre.
-  // Without the low-energy mode control (QM 0): this test holds the kernel updates' bound. With
-  // the control (QM 0.1) the random particle-scale velocities load its springs and the angular
-  // momentum drifts by 1.03e-4 of the scale, just past the bound: open (the springs' own forces
-  // keep it to round-off, tests/unit/solver/test_spg_mode_control.cpp).
+  // Random velocities of up to 10 mm/ms per component, plus a drift and a spin about the centre,
+  // with the low-energy mode control at its default QM (its springs are loaded by the random
+  // particle-scale motion). The angular momentum conserved is sum m x^ x v^ about the unsmoothed
+  // path (next test), which a kernel update restarts at the positions: right after an update it
+  // is sum m x x v^, what totals() measures. At the start it is sum m x x v for the initial
+  // velocities (the first path is x^1 = x^0 + dt v^1/2, and the first forces have no moment
+  // about x^0).
   Model model = build(free_flying_block(15, 0.005, Vec3(0.0, 0.0, 2.0), 10.0, 2024u));
-  for (SolidSection& section : model.solid_sections) section.hourglass.qm = 0.0;
   Domain domain(model);
   ASSERT_EQ(domain.particles().size(), 343u);
-  ASSERT_FALSE(domain.step(domain.stable_time_step()).has_value());
   const Totals start = totals(domain);
-  const double initial_energy = domain.global().kinetic;
-  for (int step = 1; step < 2000; ++step) {
+  double initial_energy = 0.0;
+  for (std::size_t p = 0; p < domain.particles().size(); ++p)
+    initial_energy += 0.5 * domain.masses()[static_cast<std::size_t>(domain.particles().nodes()[p])] *
+                      domain.particles().momentum_velocity(p).squaredNorm();
+  auto step = [&] {
     const auto failure = domain.step(domain.stable_time_step());
-    ASSERT_FALSE(failure.has_value()) << failure->message;
-  }
+    EXPECT_FALSE(failure.has_value()) << failure->message;
+    return !failure.has_value();
+  };
+  for (int k = 0; k < 2000; ++k) ASSERT_TRUE(step());
+  // On to the end of a step with a kernel update (SMSTEP 15 at most), where the path is at the
+  // positions.
+  const std::int64_t updates = domain.particles().kernel_updates();
+  for (int k = 0; k < 15 && domain.particles().kernel_updates() == updates; ++k) ASSERT_TRUE(step());
+  ASSERT_NE(domain.particles().kernel_updates(), updates);
   const Totals end = totals(domain);
   // Linear momentum: the internal forces sum to zero and the increment adds exactly their sum
-  // (SpgKernel), so only round-off of the sums is left.
+  // (SpgKernel); the spins add none. Only round-off of the sums is left.
   EXPECT_LT((end.momentum - start.momentum).norm(), 1e-12 * start.scale);
-  // Angular momentum about the positions is not exact: the internal forces have no moment, before
-  // and after the scatter (SpgKernel), but the particles move with the smoothed velocities, so
-  // the moment of the momentum changes by sum m v^ x (v - v^) dt. Between kernel updates that is
-  // the exact conservation about the unsmoothed path (the next test); each update drops the
-  // moment of the particle-scale motion the smoothing took out: 3.0e-5 of sum |x| m |v| here
-  // with random velocities, held to 1e-4 (the seed fixes the velocities, and the sums are the
-  // same for any thread count, so the margin is only for other compilers).
-  EXPECT_LT((end.angular - start.angular).norm(), 1e-4 * start.angular_scale);
-  // Energy: kinetic plus internal (plastic work included) within 1 % of the start (0.04 % measured).
+  // Angular momentum: exact between updates (the next test), given back at each update
+  // (spg_moment_restoration.hpp): round-off of sums of 343 terms over 2,000 steps.
+  EXPECT_LT((end.angular - start.angular).norm(), 1e-12 * start.angular_scale);
+  const MomentRestoration& restoration = domain.particles().moment_restoration();
+  EXPECT_EQ(restoration.unrestored, 0.0);  // every group had receivers about every axis
+  // The spins' kinetic energy is what the dropped moment had taken out of the motion: 1.5e-4 of
+  // the energy here, and the same run without them ends that much further from the balance
+  // (-7.6e-4 against -6.0e-4, with an angular momentum 1.0e-4 of the scale off). Held to a tenth
+  // of the balance's 1 %.
+  EXPECT_LT(std::abs(restoration.kinetic_energy), 1e-3 * initial_energy);
+  // Energy: kinetic plus internal (plastic work and the mode control's springs included) within
+  // 1 % of the start.
   const double energy = domain.global().kinetic + domain.global().internal;
   EXPECT_NEAR(energy / initial_energy, 1.0, 0.01);
-  EXPECT_GT(domain.particles().broken_bonds(), 100u);  // 277 break
+  EXPECT_GT(domain.particles().broken_bonds(), 100u);
   EXPECT_GT(domain.particles().kernel_updates(), 100);
 }
 
@@ -136,12 +149,15 @@ TEST(SpgRun, FreeFlyingBlockKeepsItsMomentumThroughKernelUpdatesAndBrokenBonds) 
 // forces on the unsmoothed velocities are S^T f with f moment-free about x (SpgKernel), so
 // sum x^ x S^T f = sum (S x^) x f = sum x x f = 0, and x^ moves with v^ itself: the moment of the
 // momentum about the unsmoothed path, sum m x^ x v^, is constant to round-off between updates.
-// An update drops the moment of the path's lead over the positions, sum m (x^ - x) x v^, the
-// particle-scale part of the motion that the smoothing takes out of the positions: with a kernel
-// that is never updated nothing is dropped, and the angular momentum is kept through the whole
-// run to round-off; with random velocities, kernel updates and broken bonds, what the updates
-// drop is what the other free-flight test bounds.
-TEST(SpgRun, AngularMomentumIsExactAlongTheUnsmoothedPathBetweenKernelUpdates) {
+// An update restarts the path at the positions and gives back, as a rigid spin of the
+// unsmoothed velocities, the moment of the path's lead over them, sum m (x^ - x) x v^ (the
+// particle-scale part of the motion that the smoothing takes out of the positions): the moment
+// about the path is then the same before and after, and constant through the whole run. With a
+// kernel that is never updated nothing is given back; with random velocities, kernel updates,
+// broken bonds and the mode control's springs, each update gives back its share. In a step that
+// ends with an update the velocities the path moved with are not those seen after the step (the
+// spin came after the positions): the path is then taken at the positions, where it restarts.
+TEST(SpgRun, AngularMomentumIsExactAlongTheUnsmoothedPathThroughKernelUpdates) {
   struct Case {
     int smstep, steps;
     double fs, noise;  // the random part of the initial velocities, mm/ms per component
@@ -163,31 +179,29 @@ TEST(SpgRun, AngularMomentumIsExactAlongTheUnsmoothedPathBetweenKernelUpdates) {
     std::vector<Vec3> path(n);
     for (std::size_t p = 0; p < n; ++p) path[p] = domain.positions()[node(p)];
     const Totals start = totals(domain);
-    Vec3 interval_start = moment(path);
     std::int64_t updates = particles.kernel_updates();
-    double worst_within = 0.0;
+    double worst = 0.0;
     for (int step = 0; step < c.steps; ++step) {
       const double dt = domain.stable_time_step();
       const auto failure = domain.step(dt);
       ASSERT_FALSE(failure.has_value()) << failure->message;
-      for (std::size_t p = 0; p < n; ++p) path[p] += dt * particles.momentum_velocity(p);
-      worst_within = std::max(worst_within, (moment(path) - interval_start).norm());
       if (particles.kernel_updates() != updates) {  // a new reference: the path restarts there
         updates = particles.kernel_updates();
         for (std::size_t p = 0; p < n; ++p) path[p] = domain.positions()[node(p)];
-        interval_start = moment(path);
+      } else {
+        for (std::size_t p = 0; p < n; ++p) path[p] += dt * particles.momentum_velocity(p);
       }
+      worst = std::max(worst, (moment(path) - start.angular).norm());
     }
-    // Round-off of sums of a few hundred terms, relative to sum |x| m |v|.
-    EXPECT_LT(worst_within, 1e-12 * start.angular_scale);
-    const double drift = (moment(path) - start.angular).norm() / start.angular_scale;
+    // Round-off of sums of a few hundred terms over the run, relative to sum |x| m |v|.
+    EXPECT_LT(worst, 1e-12 * start.angular_scale);
     if (c.smstep > c.steps) {
       EXPECT_EQ(particles.kernel_updates(), 1);  // the first kernel's build only
-      EXPECT_LT(drift, 1e-12);
+      EXPECT_EQ(particles.moment_restoration().kinetic_energy, 0.0);
     } else {
       EXPECT_GT(particles.kernel_updates(), 100);
       EXPECT_GT(particles.broken_bonds(), 100u);
-      EXPECT_LT(drift, 1e-4);
+      EXPECT_NE(particles.moment_restoration().kinetic_energy, 0.0);  // the updates did give some back
     }
   }
 }

@@ -16,8 +16,9 @@
 // Angular momentum in the fully discrete cycle: while the operators stay as built, the positions
 // are the smoothing of the unsmoothed path, x = S x^ with x^ += dt v^ from the reference (where
 // S X = X), and sum x^ x S^T f = sum (S x^) x f = 0: sum m x^ x v^ is constant to round-off. A
-// rebuild (a kernel update, a broken bond) restarts the path at the positions and drops the
-// moment of the particle-scale motion the smoothing took out, sum m (x^ - x) x v^.
+// rebuild (a kernel update, a broken bond) restarts the path at the positions, which would drop
+// the moment of the particle-scale motion the smoothing took out, sum m (x^ - x) x v^: the
+// particles give it back as a rigid spin (spg_moment_restoration.hpp).
 //
 // The paper writes the smoothing with mass weights, psi_I(X_J) = m_J phi_I(X_J) / sum_K m_K
 // phi_I(X_K); read with the RK functions for phi, that reproduces constants only, and a squeezed

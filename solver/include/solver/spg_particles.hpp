@@ -12,7 +12,10 @@
 //  - update_kernel(), at t^{n+1}: bonds fail and the kernel is updated when due. It comes after
 //    the step, not within it, so that the step size is always that of the kernel the forces
 //    use: a broken bond can make a neighbourhood one-sided and its particles ten times stiffer,
-//    and one step at the old size then threw them off (energy_ratio 1.13 at separation).
+//    and one step at the old size then threw them off (energy_ratio 1.13 at separation). The
+//    angular momentum the update would drop (the moment of the particle-scale motion the
+//    smoothing took out of the positions) goes back to the unsmoothed velocities as a rigid spin
+//    (spg_moment_restoration.hpp), so that sum m x^ x v^ is kept to round-off through updates.
 //
 // Particles that share their node with other elements (the hexahedra around an SPG zone,
 // shells, a rigid body) are not smoothed (S_IJ = delta_IJ in their row): the other elements'
@@ -68,6 +71,7 @@
 #include "solver/model.hpp"
 #include "solver/spg_kernel.hpp"
 #include "solver/spg_mode_control.hpp"
+#include "solver/spg_moment_restoration.hpp"
 
 namespace solver {
 
@@ -95,7 +99,8 @@ class SpgParticles {
   /// After the positions reached t^{n+1}: breaks the bonds that failed and updates the kernel
   /// when it is due (every SMSTEP cycles, a bond broken, or too large a deformation since the
   /// last update), so that the next stable step is that of the kernel the next forces use.
-  void update_kernel(std::span<const Vec3> x);
+  /// `dt`: the step that brought the positions there (the unsmoothed path advances with it).
+  void update_kernel(std::span<const Vec3> x, double dt);
   /// Unsmoothed velocities to t^{n+1/2} from the nodes' internal-convention forces (M a = -f)
   /// through the scatter; the scattered forces replace the particles' in `node_force`, and the
   /// velocities are written into `v` at the particles' nodes for the constraints to act on.
@@ -137,6 +142,9 @@ class SpgParticles {
   [[nodiscard]] std::int64_t kernel_updates() const { return kernel_updates_; }
   [[nodiscard]] int part(std::size_t p) const { return part_[p]; }
   [[nodiscard]] double mean_neighbours() const;
+  /// What the kernel updates gave back so far: the spins' kinetic energy, and the moment of the
+  /// groups that could not take one (spg_moment_restoration.hpp).
+  [[nodiscard]] const MomentRestoration& moment_restoration() const { return restoration_; }
 
  private:
   void build_kernel(std::span<const Vec3> x);
@@ -159,6 +167,8 @@ class SpgParticles {
   std::vector<unsigned char> shared_;       // the node belongs to other elements too: not smoothed
   std::vector<SolidPointState> state_;
   std::vector<Vec3> v_hat_, v_hat_old_;
+  std::vector<Vec3> path_;  // the unsmoothed path x^ since the last kernel update
+  MomentRestoration restoration_;
   NeighbourLists bonds_;             // Lagrangian: the neighbours of the start
   std::vector<std::uint64_t> broken_;  // broken pairs (min << 32 | max), sorted
   std::vector<std::uint8_t> cracked_;  // per particle: 1 once it has lost a bond
