@@ -1,8 +1,10 @@
-// Every *SECTION_SOLID_SPG KERNEL the solver runs, verified against answers known in closed form
-// through the whole model path (deck text, model builder, domain); the one it cannot run refused:
+// Every *SECTION_SOLID_SPG KERNEL the solver runs, verified against answers known
+// in closed form or by the hexahedra, through the whole model path (deck text, model builder,
+// domain); the one it cannot run refused:
 //  - uniaxial tension of an all-SPG block, lateral contraction free: the end force against the
 //    bilinear answer sigma(eps) A(eps) of its material (2 %);
 //  - a free-flying, spinning block: linear momentum to round-off and kinetic energy kept;
+//  - simple shear to a shear strain of 2 against the hexahedra's uniform answer (2 %);
 //  - KERNEL 1 (Eulerian) an input error at its field (it carried a quarter of the tension
 //    block's force at 1 % strain and softened as it was pulled).
 // KERNEL 0 (updated Lagrangian) and 2 (pseudo-Lagrangian) are one kernel with other SMSTEP
@@ -10,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -157,3 +161,111 @@ TEST(SpgKernelOption, EulerianKernelIsAnInputErrorAtItsField) {
   EXPECT_NE(error.message.find("KERNEL=1 (Eulerian) is not supported"), std::string::npos) << error.message;
 }
 
+
+namespace {
+
+// The simple-shear block: 8 x 8 x 8 mm at 1 mm spacing, its whole surface driven as
+// x = X + gamma Z about the middle (v_x = 10/ms (z - 4), y and z held), steel with a 200 MPa
+// yield and a 2 GPa tangent modulus (kinematic hardening), `section` its part's section card(s).
+struct ShearSample {
+  double gamma;
+  Vec3 stress;         // xz, xx, zz at the centre (the centre particle; the centre elements' mean)
+  double mean_stress;  // there: (xx + yy + zz) / 3
+  double shear_low, shear_high;  // particles: the extremes of xz over the 27 round the centre
+  double deviation;    // particles: the largest distance of an inner one from the affine motion
+};
+constexpr double shear_rate = 10.0;  // 1/ms
+
+std::vector<ShearSample> simple_shear(const std::string& section, bool particles, double end_gamma, int n = 8) {
+  const Block block{n, n, n, 1.0};
+  const int c = n / 2;
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + field(1.0) + "\n" + block.mesh([](int, int, int) { return 1; }) +
+                  test_support::part(1, 1, 1) + section + test_support::steel(1, 200.0, 2000.0);
+  for (int k = 0; k <= block.nz; ++k)
+    for (int j = 0; j <= block.ny; ++j)
+      for (int i = 0; i <= block.nx; ++i) {
+        if (i > 0 && i < block.nx && j > 0 && j < block.ny && k > 0 && k < block.nz) continue;
+        const int n = block.node(i, j, k);
+        d += "*BOUNDARY_PRESCRIBED_MOTION_NODE\n" + ifield(n) + ifield(1) + ifield(0) + ifield(1) + field(shear_rate * (k - c)) + "\n";
+        d += "*BOUNDARY_SPC_NODE\n" + ifield(n) + ifield(0) + ifield(0) + ifield(1) + ifield(1) + "\n";
+      }
+  d += ramp_curve(1e-6) + "*END\n";
+  const Model model = build(d);
+  Domain domain(model);
+  std::vector<ShearSample> samples;
+  double next = 0.25;
+  run_to(domain, end_gamma / shear_rate, [&] {
+    const double gamma = shear_rate * domain.time();
+    if (gamma < next - 1e-9) return;
+    next += 0.25;
+    ShearSample sample{gamma, Vec3::Zero(), 0.0, 1e30, -1e30, 0.0};
+    if (particles) {
+      const SpgParticles& p = domain.particles();
+      auto stress = [&](int i, int j, int k) -> const std::array<double, 6>& {
+        return p.point(static_cast<std::size_t>(p.particle_of(static_cast<std::size_t>(block.node(i, j, k) - 1)))).stress;
+      };
+      const auto& s = stress(c, c, c);
+      sample.stress = Vec3(s[5], s[0], s[2]), sample.mean_stress = (s[0] + s[1] + s[2]) / 3.0;
+      for (int k = c - 1; k <= c + 1; ++k)
+        for (int j = c - 1; j <= c + 1; ++j)
+          for (int i = c - 1; i <= c + 1; ++i)
+            sample.shear_low = std::min(sample.shear_low, stress(i, j, k)[5]), sample.shear_high = std::max(sample.shear_high, stress(i, j, k)[5]);
+      for (int k = 1; k < block.nz; ++k)
+        for (int j = 1; j < block.ny; ++j)
+          for (int i = 1; i < block.nx; ++i) {
+            const Vec3 affine = Vec3(i, j, k) + Vec3(gamma * (k - c), 0.0, 0.0);
+            sample.deviation = std::max(sample.deviation, (domain.positions()[static_cast<std::size_t>(block.node(i, j, k) - 1)] - affine).norm());
+          }
+    } else {
+      for (int k = c - 1; k <= c; ++k)
+        for (int j = c - 1; j <= c; ++j)
+          for (int i = c - 1; i <= c; ++i) {
+            const auto& s = domain.solid_states()[static_cast<std::size_t>((k * block.ny + j) * block.nx + i)].point.stress;
+            sample.stress += Vec3(s[5], s[0], s[2]) / 8.0, sample.mean_stress += (s[0] + s[1] + s[2]) / 24.0;
+          }
+    }
+    samples.push_back(sample);
+  });
+  return samples;
+}
+
+}  // namespace
+
+// Simple shear to a shear strain of 2 (the paper's large-deformation claim for its adaptive
+// Lagrangian kernel): the particles' centre follows the hexahedra's, whose uniform deformation
+// gives the material's own Jaumann answer (with kinematic hardening the shear stress rises to
+// 781 MPa at gamma = 1.5 and falls as the back stress turns with the material, while the normal
+// stresses grow to +-940 MPa), and the inner particles stay on the affine motion. Measured at
+// every quarter of gamma: the shear stress within 0.6 % of the peak, the normal stress
+// difference (xx - zz) / 2 within 0.8 %, the 27 particles round the centre within 0.6 %, the
+// inner particles within 0.0125 mm (1.25 % of the spacing) of the affine motion; all held to
+// 2 % (and 5 % of the spacing). The mean stress, zero in the answer (plastic flow keeps the
+// volume), is the particles' one error here: the driven surface's share of the boundary
+// quadrature that direct nodal integration misses (docs/verification.md) dilates the inside a
+// little, 111 MPa at gamma = 2, and it falls with the spacing over the block's size (at gamma = 1:
+// 63 / 39 / 21 MPa for 4 / 8 / 12 spacings): held to 15 % of the peak shear stress at 8 spacings
+// (14 % measured), and at gamma = 1 to fall by at least 1.4 from 4 spacings to 8 (1.6).
+TEST_P(SpgKernelRun, SimpleShearToAStrainOfTwoFollowsTheHexahedra) {
+  const std::string spg_section = test_support::spg_section(1, 1.5, GetParam(), 0, 1e10);
+  const std::vector<ShearSample> spg = simple_shear(spg_section, true, 2.0);
+  const std::vector<ShearSample> hex = simple_shear("*SECTION_SOLID\n" + ifield(1) + ifield(1) + "\n", false, 2.0);
+  ASSERT_EQ(spg.size(), 8u);
+  ASSERT_EQ(hex.size(), spg.size());
+  double peak = 0.0;
+  for (const ShearSample& h : hex) peak = std::max(peak, std::abs(h.stress.x()));
+  EXPECT_NEAR(peak, 781.0, 5.0);  // the hexahedra's own answer, as measured (a check on the deck)
+  for (std::size_t k = 0; k < spg.size(); ++k) {
+    SCOPED_TRACE("gamma " + std::to_string(spg[k].gamma));
+    const ShearSample &s = spg[k], &h = hex[k];
+    EXPECT_NEAR(s.stress.x(), h.stress.x(), 0.02 * peak);
+    EXPECT_NEAR(s.shear_low, h.stress.x(), 0.02 * peak);
+    EXPECT_NEAR(s.shear_high, h.stress.x(), 0.02 * peak);
+    EXPECT_NEAR(s.stress.y() - s.stress.z(), h.stress.y() - h.stress.z(), 2.0 * 0.02 * peak);
+    EXPECT_LT(std::abs(s.mean_stress), 0.15 * peak);
+    EXPECT_LT(s.deviation, 0.05);
+  }
+  const std::vector<ShearSample> coarse = simple_shear(spg_section, true, 1.0, 4);
+  ASSERT_EQ(coarse.size(), 4u);
+  EXPECT_GT(coarse.back().mean_stress, 1.4 * spg[3].mean_stress);
+  EXPECT_GT(spg[3].mean_stress, 0.0);
+}
