@@ -23,6 +23,7 @@ add_library(solver
   src/surface_contact.cpp
   src/fastener_contact.cpp
   src/domain.cpp
+  src/highest_frequency.cpp
   src/material.cpp
   src/simulation.cpp
   src/solid_hex.cpp
@@ -30,6 +31,7 @@ add_library(solver
   src/spg_mode_control.cpp
   src/spg_moment_restoration.cpp
   src/spg_particles.cpp
+  src/spg_particles_step.cpp
 )
 target_include_directories(solver PUBLIC include)
 target_link_libraries(solver PUBLIC keyword process Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -454,7 +454,17 @@ double Domain::stable_time_step(int* controlling_element) {
   }
   if (controlling_element) *controlling_element = overall.element;
   stable_step_ = model_.time_step_scale * overall.dt;
-  return stable_step_;
+  return after_previous_step(stable_step_);
+}
+
+// The velocities take the forces of this cycle over the mean of the last step and this one
+// (step()): after a fall of the stable step (a kernel update that tears particles off, an
+// element crushed in one cycle) the first kick would be too long for the new frequencies. The
+// step s that keeps s (s + dt_previous) / 2 at the stable step squared is stable for that kick
+// and back at the stable step from the next cycle on.
+double Domain::after_previous_step(double stable) const {
+  if (cycle_ == 0 || !(dt_previous_ > stable)) return stable;
+  return 0.5 * (std::sqrt(dt_previous_ * dt_previous_ + 8.0 * stable * stable) - dt_previous_);
 }
 
 // Element forces in parallel into per-element buffers, then gathered per node in a fixed order;

@@ -55,6 +55,23 @@ void SpgModeControl::rebuild(const NeighbourLists& bonds, std::span<const unsign
   key_.swap(key), last_energy_.swap(last);
 }
 
+void SpgModeControl::add_stiffness_action(std::span<const Vec3> x, std::span<const Mat3> df, std::span<const Vec3> u,
+                                          std::span<Vec3> force, std::span<Mat3> pseudo_stress) const {
+  for (std::size_t k = 0; k < key_.size(); ++k) {
+    const auto i = static_cast<std::size_t>(key_[k] >> 32), j = static_cast<std::size_t>(key_[k] & 0xffffffffu);
+    const Vec3 bond = x[j] - x[i], described = 0.5 * (through_i_[k] + through_j_[k]);
+    const double length = bond.norm(), described_length = described.norm();
+    if (!(length > 0.0) || !(described_length > 0.0)) continue;
+    const Vec3 along = bond / length, n = described / described_length;
+    // The change of q = |x_J - x_I| - |F_IJ (X_J - X_I)|, linear in u (through df = f(u) - I).
+    const double dq = along.dot(u[j] - u[i]) - 0.5 * n.dot(df[i] * through_i_[k] + df[j] * through_j_[k]);
+    const double tension = stiffness_[k] * dq;
+    force[j] += tension * along, force[i] -= tension * along;
+    pseudo_stress[i] -= (0.5 * tension) * n * through_i_[k].transpose();
+    pseudo_stress[j] -= (0.5 * tension) * n * through_j_[k].transpose();
+  }
+}
+
 double SpgModeControl::add_forces(std::span<const Vec3> x, std::span<const Mat3> f, std::span<Vec3> force,
                                   std::span<Mat3> pseudo_stress) {
   double change = 0.0;

@@ -226,15 +226,26 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
   mode_control_.rebuild(kernel_.neighbours(), regular, mode_scale_, initial_, total_at_update_);
   mode_bound_.resize(n);
   kernel_.smoothed_bound(mode_control_.row_bounds(), mode_bound_);
-  // The stiffness bound is linear in the volumes and otherwise a property of the kernel: taken
-  // here, and scaled by the largest volume growth since (stable_time_step()).
+  // The stiffness bound and the estimate are taken here, at f = I; the deformation since
+  // stiffens a particle by its stiffening() (stable_time_step()).
   bound_.resize(n);
   kernel_.stiffness_bound(volume_, bound_);
   bound_volume_ = volume_;
-  volume_growth_ = 1.0;
+  stiffening_.assign(n, 1.0);
+  // The estimate's ratio holds where the lattice is whole; where bonds broke, the one-sided
+  // neighbourhoods' bounds are much closer to their own frequencies than the lattice's are.
+  const NeighbourLists& lists = kernel_.neighbours();
+  std::vector<unsigned char> whole(n);
+  for (std::size_t p = 0; p < n; ++p)
+    whole[p] = initial_bonds_.empty() || static_cast<double>(lists.count(p)) - 1.0 >= initial_bonds_[p] ? 1 : 0;
+  intact_.assign(n, 1);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t k = lists.offset[p]; k < lists.offset[p + 1]; ++k)
+      if (!whole[static_cast<std::size_t>(lists.index[k])]) intact_[p] = 0;
   reference_.assign(x.begin(), x.end());
   steps_since_update_ = 0;
   ++kernel_updates_;
+  estimate_highest_frequency();
 }
 
 bool SpgParticles::break_bonds(std::span<const Vec3> x) {
@@ -321,11 +332,10 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
   }
   kernel_.gradients(scratch_u_, scratch_v_, f_, gradient_);
   struct Sums {
-    double energy = 0.0, deformation = 0.0, strain = 0.0, growth = 0.0;
+    double energy = 0.0, deformation = 0.0, strain = 0.0;
     std::size_t inverted = std::numeric_limits<std::size_t>::max(), failed = inverted;
     Sums& operator+=(const Sums& o) {
       energy += o.energy, deformation = std::max(deformation, o.deformation), strain = std::max(strain, o.strain);
-      growth = std::max(growth, o.growth);
       inverted = std::min(inverted, o.inverted), failed = std::min(failed, o.failed);
       return *this;
     }
@@ -348,7 +358,7 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
     density_[p] *= 1.0 - dt * gradient_[p].trace();  // continuity (Eq. 8), then V = m / rho (Eq. 9)
     volume_[p] = own_mass_[p] / density_[p];
     sum.energy += volume_[p] * work;
-    sum.growth = std::max(sum.growth, volume_[p] / bound_volume_[p]);
+    stiffening_[p] = stiffening(p);
     if (!(density_[p] > 0.0) || !std::isfinite(s.stress[0] + s.stress[1] + s.stress[2] + s.stress[3] + s.stress[4] + s.stress[5]))
       sum.failed = std::min(sum.failed, p);
     sum.strain = std::max(sum.strain, s.plastic_strain);
@@ -358,7 +368,6 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
     result.reason = !(density_[sums.failed] > 0.0) ? "was compressed to a non-positive density" : "produced a non-finite stress";
     return result;
   }
-  volume_growth_ = sums.growth;
   result.internal_energy = sums.energy;
   ++steps_since_update_;
   largest_plastic_strain_ = sums.strain;
@@ -421,57 +430,6 @@ void SpgParticles::smooth(std::span<Vec3> v) {
   for (std::size_t p = 0; p < n; ++p)
     for (int c = 0; c < 3; ++c)
       if (!(constrained_[p] & (1u << c))) v[static_cast<std::size_t>(node_[p])][c] = scratch_v_[p][c];
-}
-
-double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, int* controlling) const {
-  struct Smallest {
-    double dt = std::numeric_limits<double>::infinity();
-    int particle = -1;
-    Smallest& operator+=(const Smallest& o) {
-      if (o.dt < dt) *this = o;
-      return *this;
-    }
-  };
-  const Smallest smallest = block_reduce<Smallest>(size(), [&](std::size_t i, Smallest& m) {
-    // Stiffnesses at a node add: so do the squared frequencies of the particle and of the other
-    // elements at its node (2 / their step).
-    const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
-    const double omega_squared = stiffness(i) / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
-    const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
-    if (step < m.dt) m = {step, static_cast<int>(i)};
-  });
-  if (controlling) *controlling = smallest.particle;
-  return smallest.dt;
-}
-
-double SpgParticles::stiffness(std::size_t i) const {
-  const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
-  const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
-  return modulus * std::max(volume_growth_, 1.0) * bound_[i] + mode_bound_[i];
-}
-
-bool SpgParticles::hold_step(double target, double budget, std::span<const double> step_elsewhere, std::span<double> node_mass,
-                               std::vector<std::pair<int, double>>& added) {
-  added.clear();
-  double used = 0.0;
-  for (std::size_t i = 0; i < size(); ++i) {
-    // A particle held or prescribed in all three directions, or one a rigid body carries, is
-    // moved by its constraint: mass there would not slow it (and a body's mass is its own).
-    if (constrained_[i] == 7u) continue;
-    const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
-    // The squared frequency the particle may have beside the other elements at its node; where
-    // those alone are too fast for the target, mass here would not help.
-    const double room = 4.0 / (target * target) - (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
-    if (!(room > 0.0)) continue;
-    const double needed = stiffness(i) / room - mass_[i];
-    if (!(needed > 0.0)) continue;
-    if (used + needed > budget) return true;  // in particle order, so that the same particles get it on any thread count
-    used += needed;
-    mass_[i] += needed;
-    node_mass[static_cast<std::size_t>(node_[i])] += needed;
-    added.emplace_back(static_cast<int>(i), needed);
-  }
-  return false;
 }
 
 int SpgParticles::intact_bonds(std::size_t p) const { return static_cast<int>(kernel_.neighbours().count(p)) - 1; }

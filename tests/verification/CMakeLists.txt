@@ -85,6 +85,7 @@ verification_tests(taylor_bar_verification_tests test_taylor_bar.cpp)
 
 verification_tests(spg_verification_tests test_spg_verification.cpp)
 verification_tests(spg_mode_verification_tests test_spg_modes.cpp)
+verification_tests(spg_step_verification_tests test_spg_stable_step.cpp)
 
 verification_tests(coupling_verification_tests test_coupling_verification.cpp)
 

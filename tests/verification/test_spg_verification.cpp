@@ -163,7 +163,7 @@ TEST(SpgRun, AngularMomentumIsExactAlongTheUnsmoothedPathThroughKernelUpdates) {
     double fs, noise;  // the random part of the initial velocities, mm/ms per component
   };
   // The first never updates its kernel: its motion stays below the deformation that would.
-  for (const Case c : {Case{1000000, 600, 1e10, 2.0}, Case{15, 1500, 0.005, 10.0}}) {
+  for (const Case c : {Case{1000000, 300, 1e10, 2.0}, Case{15, 1500, 0.005, 10.0}}) {
     SCOPED_TRACE(c.smstep);
     const Model model = build(free_flying_block(c.smstep, c.fs, Vec3(0.5, -1.0, 2.0), c.noise, 7u));
     Domain domain(model);
@@ -563,6 +563,7 @@ namespace {
 
 struct TearResult {
   double first_step = 0.0, smallest_step = 0.0;  // the stable step at the start, and its smallest
+  double smallest_stable_step = 0.0;             // the smallest before the shortening after a fall (Domain::last_stable_step)
   double added_mass = 0.0, mass = 0.0;           // hold_particle_step's, and the plate's
   double worst_energy_ratio = 1.0, peak_force = 0.0;
   std::size_t broken_bonds = 0;
@@ -595,10 +596,11 @@ TearResult tear(double floor, double budget, int pulled_columns = 12, double spe
   if (floor > 0.0) domain.hold_particle_step(floor, budget);
   TearResult r;
   r.mass = domain.total_mass();
-  r.first_step = r.smallest_step = domain.stable_time_step();
+  r.first_step = r.smallest_step = r.smallest_stable_step = domain.stable_time_step();
   while (domain.time() < 0.3 - 1e-12) {
     const double stable = domain.stable_time_step();
     r.smallest_step = std::min(r.smallest_step, stable);
+    r.smallest_stable_step = std::min(r.smallest_stable_step, domain.last_stable_step());
     if (const auto failure = domain.step(std::min(stable, 0.3 - domain.time()))) {
       ADD_FAILURE() << failure->message;
       return r;
@@ -619,23 +621,27 @@ TearResult tear(double floor, double budget, int pulled_columns = 12, double spe
 }  // namespace
 
 // Torn particles set the step: those left with a one-sided neighbourhood have steep gradients
-// and a stiffness bound many times the intact lattice's (the sheet pulled at 10 mm/ms: its step
-// falls to 0.18 of the first without help). Held at half the
-// first step (hold_particle_step, a budget of 5 % of the plate's mass), the torn plate's step
-// never falls below it; the energy balance holds within 1 % (the added mass's kinetic energy
-// counted as work), and the tear is the same: peak force within 2 %, broken bonds within 5 %.
-// With a budget a tenth of what that took, the budget stops the scaling, and no more than it is
-// added. Measured: 1.11 % of the mass added, the same peak (2,185 N without, 2,187 held) and
-// bonds (383), energy ratio 0.9992 without, 0.9990 held.
+// and a stiffness bound many times the intact lattice's, and the Lanczos estimate's sharper step
+// holds only where the lattice is whole (the sheet pulled at 10 mm/ms: its step falls to 0.056
+// of the first without help). Held at 0.3 of the first step (hold_particle_step, a budget of 5 %
+// of the plate's mass; the same step as half of the first step of the row bounds alone), the
+// torn plate's stable step never falls below it; the energy balance holds within 1 % (the added
+// mass's kinetic energy counted as work), and the tear is the same: peak force within 2 %, broken
+// bonds within 5 %. With a budget a tenth of what that took, the budget stops the scaling, and
+// no more than it is added. Measured: 0.93 % of the mass added, the same peak (2,199 N without,
+// 2,201 held) and bonds (383), energy ratio 0.9991 without, 0.9990 held.
 TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
-  const TearResult free = tear(0.0, 0.0, 12, 10.0), held = tear(0.5, 0.05, 12, 10.0);
-  std::printf("[ held step ] without: smallest step %.3g of the first, %zu bonds broken, peak %.1f N, energy ratio %.4f; held at 0.5: "
-              "smallest %.3g, added mass %.3g %% of the plate's, %zu bonds broken, peak %.1f N, energy ratio %.4f\n",
+  const TearResult free = tear(0.0, 0.0, 12, 10.0), held = tear(0.3, 0.05, 12, 10.0);
+  std::printf("[ held step ] without: smallest step %.3g of the first, %zu bonds broken, peak %.1f N, energy ratio %.4f; held at 0.3: "
+              "smallest %.3g (%.3g after a fall), added mass %.3g %% of the plate's, %zu bonds broken, peak %.1f N, energy ratio %.4f\n",
               free.smallest_step / free.first_step, free.broken_bonds, free.peak_force, free.worst_energy_ratio,
-              held.smallest_step / held.first_step, 100.0 * held.added_mass / held.mass, held.broken_bonds, held.peak_force,
+              held.smallest_stable_step / held.first_step, held.smallest_step / held.first_step, 100.0 * held.added_mass / held.mass, held.broken_bonds, held.peak_force,
               held.worst_energy_ratio);
-  EXPECT_LT(free.smallest_step, 0.5 * free.first_step);  // what there is to hold
-  EXPECT_GE(held.smallest_step, 0.5 * held.first_step * (1.0 - 1e-9));
+  EXPECT_LT(free.smallest_step, 0.3 * free.first_step);  // what there is to hold
+  EXPECT_GE(held.smallest_stable_step, 0.3 * held.first_step * (1.0 - 1e-9));
+  // The first step after a fall is shorter (Domain::stable_time_step), by no more than the kick
+  // over the mean of it and a previous step of at most the first needs: s (s + 1) / 2 = 0.3^2.
+  EXPECT_GE(held.smallest_step, 0.5 * (std::sqrt(1.0 + 8.0 * 0.09) - 1.0) * held.first_step * (1.0 - 1e-9));
   EXPECT_GT(held.added_mass, 0.0);
   EXPECT_LE(held.added_mass, 0.05 * held.mass);
   EXPECT_FALSE(held.budget_reached);
@@ -644,10 +650,10 @@ TEST(SpgRun, TornParticlesHoldTheStepWithMassWithinTheBudget) {
   EXPECT_NEAR(held.peak_force, free.peak_force, 0.02 * free.peak_force);
   EXPECT_NEAR(static_cast<double>(held.broken_bonds), static_cast<double>(free.broken_bonds), 0.05 * static_cast<double>(free.broken_bonds));
   const double small = 0.1 * held.added_mass / held.mass;
-  const TearResult capped = tear(0.5, small, 12, 10.0);
+  const TearResult capped = tear(0.3, small, 12, 10.0);
   EXPECT_TRUE(capped.budget_reached);
   EXPECT_LE(capped.added_mass, small * capped.mass * (1.0 + 1e-12));
-  EXPECT_LT(capped.smallest_step, 0.5 * capped.first_step);
+  EXPECT_LT(capped.smallest_step, 0.3 * capped.first_step);
 }
 
 // The held components of a particle are not smoothed, in the smoothing nor in its transpose:

@@ -55,7 +55,11 @@ class Domain {
   /// it (shells numbered first, then solids from n_shells on, then SPG particles from n_shells +
   /// n_solids on). With mass scaling (DT2MS), adds the
   /// mass that keeps every shell at its target step (solids are not mass-scaled yet).
+  /// After a fall of the stable step, the first step is shorter still, so that the kick over the
+  /// mean of the last step and this one is stable (after_previous_step()).
   double stable_time_step(int* controlling_element = nullptr);
+  /// The stable step of the last stable_time_step() before that shortening (TSSFAC included).
+  [[nodiscard]] double last_stable_step() const { return stable_step_; }
   [[nodiscard]] const std::vector<SurfaceContact>& contacts() const { return contacts_; }
   [[nodiscard]] const std::vector<FastenerContact>& fastener_contacts() const { return fastener_contacts_; }
   /// True when every position, velocity, thickness and stress is finite (a frame can be written).
@@ -138,6 +142,8 @@ class Domain {
   [[nodiscard]] const std::vector<Vec3>& angular_velocities() const { return w_; }
 
  private:
+  /// The largest step after the last one that keeps the first kick stable at a stable step `stable`.
+  [[nodiscard]] double after_previous_step(double stable) const;
   void compute_forces(double dt_previous, std::optional<NumericalFailure>& failure);
   void apply_constraints(double t_half, double t_next, double dt_average, double dt);
   void advance_rigid_bodies(double t_half, double t_next, double dt_average, double dt);

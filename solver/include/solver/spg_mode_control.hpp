@@ -65,6 +65,14 @@ class SpgModeControl {
   /// it).
   double add_forces(std::span<const Vec3> x, std::span<const Mat3> f, std::span<Vec3> force, std::span<Mat3> pseudo_stress);
 
+  /// The springs' stiffness at the last rebuild (W's Gauss-Newton Hessian, k dq dq^T) acting on
+  /// displacements `u`, with `df` = f(u) - I their incremental gradients and `x` the positions
+  /// at the rebuild: adds the central forces to `force` and the pseudo-stress to `pseudo_stress`
+  /// as add_forces() does with dq for q. For the step's estimate of the highest frequency.
+  /// Precondition: spans of the particles.
+  void add_stiffness_action(std::span<const Vec3> x, std::span<const Mat3> df, std::span<const Vec3> u, std::span<Vec3> force,
+                            std::span<Mat3> pseudo_stress) const;
+
   /// Per particle, the sum over its pairs of twice their stiffness: a bound on its rows of the
   /// springs' stiffness matrix (force per length), for the stable step.
   [[nodiscard]] std::span<const double> row_bounds() const { return row_bound_; }

@@ -69,6 +69,7 @@
 #include <vector>
 
 #include "solver/model.hpp"
+#include "solver/highest_frequency.hpp"
 #include "solver/spg_kernel.hpp"
 #include "solver/spg_mode_control.hpp"
 #include "solver/spg_moment_restoration.hpp"
@@ -108,11 +109,12 @@ class SpgParticles {
   /// Takes the constrained velocities back, then writes the smoothed ones into `v`.
   void smooth(std::span<Vec3> v);
 
-  /// The largest stable step without TSSFAC, 2 / omega_max with omega_max^2 bounded per particle
-  /// by Gershgorin's row sums of the DNI stiffness, (lambda + 2 mu) k_J / m_J (see SpgKernel::
-  /// stiffness_bound, taken at each kernel update and scaled by the largest volume growth since:
-  /// the bound is linear in the volumes): about 0.6 of spacing / c on a regular lattice, shorter where broken bonds
-  /// leave one-sided neighbourhoods (spacing / c there is not stable). `step_elsewhere[p]`
+  /// The largest stable step without TSSFAC, 2 / omega_max: per particle, Gershgorin's row sums
+  /// of the DNI stiffness through the smoothing, (lambda + 2 mu) k_J / m_J (SpgKernel::
+  /// stiffness_bound, taken at each kernel update and grown since with the neighbourhood's
+  /// stiffening()) and the mode control's; where the neighbourhood is whole, scaled by one ratio
+  /// so that their largest is the highest squared frequency of the particle system that Lanczos
+  /// finds at the update, times a safety factor of 3 (spg_particles_step.cpp). `step_elsewhere[p]`
   /// (empty: none) is the smallest stable step of the other elements at particle p's node
   /// (infinite where there are none): their squared frequency adds to the particle's. The
   /// particle setting it.
@@ -145,11 +147,28 @@ class SpgParticles {
   /// What the kernel updates gave back so far: the spins' kinetic energy, and the moment of the
   /// groups that could not take one (spg_moment_restoration.hpp).
   [[nodiscard]] const MomentRestoration& moment_restoration() const { return restoration_; }
+  /// The highest squared frequency of the particle system found at the last kernel update (or
+  /// mass change), and the ratio it scales the row bounds of whole neighbourhoods by (at most 1).
+  [[nodiscard]] const FrequencyEstimate& frequency_estimate() const { return frequency_; }
+  [[nodiscard]] double frequency_ratio() const { return frequency_ratio_; }
 
  private:
   void build_kernel(std::span<const Vec3> x);
-  /// The bound on particle i's stiffness (force per length): (lambda + 2 mu) k_i, grown with the volumes.
+  /// The stiffness the unsmoothed velocities see, S^T (K + K_m) S, acting on `q` (held components
+  /// out of it), for the step's estimate (spg_particles_step.cpp).
+  void apply_stiffness(std::span<const Vec3> q, std::span<Vec3> force);
+  /// Lanczos on it, warm-started; sets frequency_ and frequency_ratio_.
+  /// What particle i's row bound is scaled by: the ratio where its neighbourhood is intact, 1
+  /// (the rigorous bound) where a bond broke in it.
+  [[nodiscard]] double step_scale(std::size_t i) const { return intact_[i] ? frequency_ratio_ : 1.0; }
+  void estimate_highest_frequency();
+  /// The bound on particle i's stiffness (force per length): (lambda + 2 mu) k_i times the
+  /// largest stiffening() in its neighbourhood, plus the mode control's.
   [[nodiscard]] double stiffness(std::size_t i) const;
+  /// How much particle p's deformation since the kernel update, f, stiffens it: the stresses'
+  /// forces are V sigma f^-T through the update's gradients, so that the stiffness goes as
+  /// (V / V_update) |f^-1|^2 (at least 1).
+  [[nodiscard]] double stiffening(std::size_t p) const;
   [[nodiscard]] NeighbourLists neighbours_within_parts(std::span<const Vec3> x) const;
   bool break_bonds(std::span<const Vec3> x);
 
@@ -183,10 +202,18 @@ class SpgParticles {
   // Scratch, one entry per particle.
   std::vector<Vec3> scratch_x_, scratch_u_, scratch_v_, scratch_force_;
   std::vector<Mat3> f_, f_inverse_, gradient_, weighted_stress_;
-  // The stiffness bound at the last kernel update, the volumes it was taken with, and the largest
-  // V / V_bound since (the bound is linear in the volumes).
-  std::vector<double> bound_, bound_volume_;
-  double volume_growth_ = 1.0;
+  // The stiffness bound at the last kernel update, the volumes it was taken with, and each
+  // particle's stiffening since (stiffening()).
+  std::vector<double> bound_, bound_volume_, stiffening_;
+  // The highest squared frequency of the particle system at the last estimate, its Ritz vector
+  // (the next one's start), and the ratio that scales every row bound so that the largest is it
+  // (times a safety factor); scratch of the stiffness's action.
+  FrequencyEstimate frequency_;
+  std::vector<Vec3> top_mode_;
+  double frequency_ratio_ = 1.0;
+  std::vector<unsigned char> intact_;  // per particle: it and its neighbours have every bond they started with
+  std::vector<Vec3> step_q_, step_u_, step_force_, step_spring_;
+  std::vector<Mat3> step_f_, step_stress_;
   // The low-energy modes' springs: QM (lambda + 2 mu) h per particle, the bound on their rows
   // through the smoothing (for the step), the total deformation gradient at the last kernel
   // update, and the springs' central forces of the last update().
