@@ -158,7 +158,7 @@ SpgParticles::SpgParticles(const Model& model, std::span<const double> node_mass
   }
   total_at_update_.assign(n, Mat3::Identity()), mode_force_.assign(n, Vec3::Zero());
   bonds_ = neighbours_within_parts(initial_);
-  build_kernel(initial_);
+  build_kernel(initial_, true);
   initial_bonds_.resize(n);
   for (std::size_t p = 0; p < n; ++p) initial_bonds_[p] = static_cast<double>(kernel_.neighbours().count(p)) - 1.0;
 }
@@ -190,7 +190,7 @@ NeighbourLists SpgParticles::neighbours_within_parts(std::span<const Vec3> x) co
   return lists;
 }
 
-void SpgParticles::build_kernel(std::span<const Vec3> x) {
+void SpgParticles::build_kernel(std::span<const Vec3> x, bool estimate) {
   const std::size_t n = size();
   if (kernel_.size() == n) {
     // The total deformation gradient carried through the update: the old kernel's increment to x.
@@ -245,7 +245,7 @@ void SpgParticles::build_kernel(std::span<const Vec3> x) {
   reference_.assign(x.begin(), x.end());
   steps_since_update_ = 0;
   ++kernel_updates_;
-  estimate_highest_frequency();
+  if (estimate) estimate_highest_frequency();
 }
 
 bool SpgParticles::break_bonds(std::span<const Vec3> x) {
@@ -390,7 +390,10 @@ void SpgParticles::update_kernel(std::span<const Vec3> x, double dt) {
   // Bonds can break only once a particle's plastic strain reaches FS, or with a stretch limit.
   const bool broke = (largest_plastic_strain_ >= smallest_failure_strain_ || smallest_stretch_ < 1e9) && break_bonds(scratch_x_);
   if (!broke && !kernel_due_) return;
-  build_kernel(scratch_x_);
+  // Bonds break every cycle or two while a sheet tears: the estimate (a few cycles' work) is
+  // taken at the updates SMSTEP or the deformation call for, and the broken bonds' particles
+  // keep their own bounds in between.
+  build_kernel(scratch_x_, kernel_due_);
   kernel_due_ = false;
 }
 

@@ -9,6 +9,7 @@
 
 #include <malloc.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -28,12 +29,14 @@ int main(int argc, char** argv) {
   // The heap a domain holds, from glibc's allocator statistics around its construction.
   const std::size_t before = mallinfo2().uordblks;
   std::size_t particles = 0, held = 0;
-  double neighbours = 0.0;
+  double neighbours = 0.0, step = 0.0, bound_step = 0.0;
   {
     solver::Domain domain(model);
     held = mallinfo2().uordblks - before;
     particles = domain.particles().size();
     neighbours = domain.particles().mean_neighbours();
+    step = domain.stable_time_step();
+    bound_step = step * std::sqrt(domain.particles().frequency_ratio());  // the row bounds' own
   }
   std::printf("bench_spg_block: %zu particles (%.1f neighbours each, itself included), %ld cycles per run\n", particles,
               neighbours, cycles);
@@ -41,5 +44,6 @@ int main(int argc, char** argv) {
   if (const int failed = bench::print_thread_table(model, cycles, only_threads, particles, false)) return failed;
   std::printf("memory: %.0f bytes per particle held by the domain (all of its heap, nodes included)\n",
               static_cast<double>(held) / static_cast<double>(particles));
+  std::printf("stable step at the start: %.4g ms (TSSFAC included; %.2f times the row bounds' own)\n", step, step / bound_step);
   return 0;
 }

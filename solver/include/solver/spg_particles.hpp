@@ -153,7 +153,8 @@ class SpgParticles {
   [[nodiscard]] double frequency_ratio() const { return frequency_ratio_; }
 
  private:
-  void build_kernel(std::span<const Vec3> x);
+  /// With `estimate`, the highest frequency too (estimate_highest_frequency()).
+  void build_kernel(std::span<const Vec3> x, bool estimate);
   /// The stiffness the unsmoothed velocities see, S^T (K + K_m) S, acting on `q` (held components
   /// out of it), for the step's estimate (spg_particles_step.cpp).
   void apply_stiffness(std::span<const Vec3> q, std::span<Vec3> force);
