@@ -36,9 +36,11 @@ namespace {
 // random velocities and FS 0.005 gains 2.8 % at 1.1, 1.7 % at 1.5, 1.1 % at 2 and under 1 %
 // from 2.5 (the bonds' forces vanish within a cycle, and the kick after a kernel update gives
 // the new forces half of the last step too). 3 keeps the balances of tests/verification within
-// their 1 % with a step 1.5 times Gershgorin's on a regular lattice.
+// their 1 % with a step 1.76 times Gershgorin's on a regular lattice (bench_spg_block).
 constexpr double frequency_safety = 3.0;
 // Lanczos steps: from a start at the first build, then from the last estimate's Ritz vector.
+// Over the 1,288 updates of two tearing tests of tests/verification, 6 warm steps came within
+// 0.2 % below a cold 60-step estimate at 99 % of them and 5.3 % below at worst; 3 steps, 17 %.
 constexpr int cold_iterations = 24, warm_iterations = 6;
 
 // A start that touches every particle with a weight of its own bound (so that a particle whose
