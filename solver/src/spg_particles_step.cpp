@@ -34,9 +34,10 @@ namespace {
 // 1.1 would cover what the elastic moduli leave out of the present tangent; but a step that
 // close to the limit breaks the energy balance where bonds break: a free-flying block with
 // random velocities and FS 0.005 gains 2.8 % at 1.1, 1.7 % at 1.5, 1.1 % at 2 and under 1 %
-// from 2.5 (the bonds' forces vanish within a cycle, and the kick after a kernel update gives
-// the new forces half of the last step too). 3 keeps the balances of tests/verification within
-// their 1 % with a step 1.76 times Gershgorin's on a regular lattice (bench_spg_block).
+// from 2.5. Why is open: giving the first kick after a break its first half with the old
+// kernel's forces (the stresses advanced to the new positions with it) did not lessen it (3.3 %
+// at 1.1). 3 keeps the balances of tests/verification within their 1 % with a step 1.76 times
+// Gershgorin's on a regular lattice (bench_spg_block).
 constexpr double frequency_safety = 3.0;
 // Lanczos steps: from a start at the first build, then from the last estimate's Ritz vector.
 // Over the 1,288 updates of two tearing tests of tests/verification, 6 warm steps came within
