@@ -168,18 +168,16 @@ bool SpgParticles::hold_step(double target, double budget, std::span<const doubl
     if (!(room > 0.0)) continue;
     const double needed = step_scale(i) * stiffness(i) / room - mass_[i];
     if (!(needed > 0.0)) continue;
-    if (used + needed > budget) {  // in particle order, so that the same particles get it on any thread count
-      if (!added.empty()) estimate_highest_frequency();
-      return true;
-    }
+    if (used + needed > budget) return true;  // in particle order, so that the same particles get it on any thread count
     used += needed;
     mass_[i] += needed;
     node_mass[static_cast<std::size_t>(node_[i])] += needed;
     added.emplace_back(static_cast<int>(i), needed);
   }
-  if (!added.empty()) estimate_highest_frequency();  // the masses changed the spectrum
+  // Added mass only lowers the frequencies: the last estimate's ratio stays on the safe side until
+  // the next kernel update takes a new one (an estimate here, at every cycle a torn particle
+  // takes mass, cost a few cycles' work each time).
   return false;
 }
-
 
 }  // namespace solver

@@ -147,8 +147,9 @@ class SpgParticles {
   /// What the kernel updates gave back so far: the spins' kinetic energy, and the moment of the
   /// groups that could not take one (spg_moment_restoration.hpp).
   [[nodiscard]] const MomentRestoration& moment_restoration() const { return restoration_; }
-  /// The highest squared frequency of the particle system found at the last kernel update (or
-  /// mass change), and the ratio it scales the row bounds of whole neighbourhoods by (at most 1).
+  /// The highest squared frequency of the particle system found at the last estimate (the first
+  /// kernel and the updates SMSTEP or the deformation call for), and the ratio it scales the row
+  /// bounds of whole neighbourhoods by (at most 1).
   [[nodiscard]] const FrequencyEstimate& frequency_estimate() const { return frequency_; }
   [[nodiscard]] double frequency_ratio() const { return frequency_ratio_; }
 
