@@ -425,6 +425,7 @@ double Domain::stable_time_step(int* controlling_element) {
     if (step < m.dt) m = {step, static_cast<int>(e)};
   });
   Smallest overall = smallest;
+  double penalty_step = smallest.dt;
   if (!particles_->empty()) {
     // A node that particles share with shells or hexahedra takes the stiffness of both: the
     // smallest step of those elements goes into the particle's bound.
@@ -451,9 +452,11 @@ double Domain::stable_time_step(int* controlling_element) {
       }
     }
     if (step < overall.dt) overall = {step, static_cast<int>(shell_count + model_.n_solids()) + particle};
+    penalty_step = std::min(smallest.dt, particles_->row_bound_time_step(particle_step_elsewhere_));
   }
   if (controlling_element) *controlling_element = overall.element;
   stable_step_ = model_.time_step_scale * overall.dt;
+  penalty_step_ = model_.time_step_scale * penalty_step;
   return after_previous_step(stable_step_);
 }
 
@@ -634,7 +637,13 @@ std::optional<NumericalFailure> Domain::prepare() {
   // meet the end time, and not a step that shrinks (a meso domain tearing), which would stiffen a
   // penalty that holds a penetration (a bolt's clamp) and make energy; LS-DYNA's soft constraint
   // likewise keeps its initial step unless the step grows.
-  const double present_step = contacts_.empty() && fastener_contacts_.empty() ? 0.0 : stable_step_ > 0.0 ? stable_step_ : stable_time_step();
+  // Particles count with their row bounds alone (SpgParticles::row_bound_time_step): the
+  // sharper estimate of their step is not to soften the contacts (three times, in a joint).
+  double present_step = 0.0;
+  if (!contacts_.empty() || !fastener_contacts_.empty()) {
+    if (!(penalty_step_ > 0.0)) (void)stable_time_step();  // sets penalty_step_
+    present_step = penalty_step_;
+  }
   contact_step_ = std::max(contact_step_, present_step);
   const double stiffness_step = contact_step_;
   if (!contacts_.empty()) {

@@ -115,6 +115,14 @@ void SpgParticles::estimate_highest_frequency() {
 }
 
 double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, int* controlling) const {
+  return smallest_step(step_elsewhere, true, controlling);
+}
+
+double SpgParticles::row_bound_time_step(std::span<const double> step_elsewhere) const {
+  return smallest_step(step_elsewhere, false, nullptr);
+}
+
+double SpgParticles::smallest_step(std::span<const double> step_elsewhere, bool scaled, int* controlling) const {
   struct Smallest {
     double dt = std::numeric_limits<double>::infinity();
     int particle = -1;
@@ -127,7 +135,7 @@ double SpgParticles::stable_time_step(std::span<const double> step_elsewhere, in
     // Stiffnesses at a node add: so do the squared frequencies of the particle and of the other
     // elements at its node (2 / their step).
     const double other = step_elsewhere.empty() ? std::numeric_limits<double>::infinity() : step_elsewhere[i];
-    const double omega_squared = step_scale(i) * stiffness(i) / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
+    const double omega_squared = (scaled ? step_scale(i) : 1.0) * stiffness(i) / mass_[i] + (std::isfinite(other) ? 4.0 / (other * other) : 0.0);
     const double step = omega_squared > 0.0 ? 2.0 / std::sqrt(omega_squared) : std::numeric_limits<double>::infinity();
     if (step < m.dt) m = {step, static_cast<int>(i)};
   });

@@ -162,7 +162,8 @@ class Domain {
   std::vector<double> element_time_step_;                  // per element, scratch of stable_time_step()
   std::vector<double> element_mass_scale_;                 // density factor from mass scaling (1: none)
   double added_mass_ = 0.0;
-  double stable_step_ = 0.0;  // the last stable_time_step(), for the contact penalty
+  double stable_step_ = 0.0;   // the last stable_time_step() before the shortening after a fall
+  double penalty_step_ = 0.0;  // the same with the particles' row bounds alone, for the contacts' penalty
   double element_seconds_ = 0.0, contact_seconds_ = 0.0;
   bool mass_scaling_started_ = false;
   double particle_step_floor_ = 0.0, particle_mass_budget_ = 0.0;  // hold_particle_step(): fraction, then mass

@@ -119,6 +119,9 @@ class SpgParticles {
   /// (infinite where there are none): their squared frequency adds to the particle's. The
   /// particle setting it.
   double stable_time_step(std::span<const double> step_elsewhere = {}, int* controlling = nullptr) const;
+  /// The same with the row bounds alone (no estimate): the step the contacts' penalty is taken
+  /// with (Domain::stable_time_step), so that a sharper estimate does not soften the contacts.
+  [[nodiscard]] double row_bound_time_step(std::span<const double> step_elsewhere = {}) const;
   /// Selective mass scaling: adds mass to each particle free in some direction (not held in all
   /// three, nor carried by a rigid body) whose step (as stable_time_step() takes it) is below `target`, just enough to bring it there, in particle order until the added
   /// mass would pass `budget` (mass). The mass goes to the particle and to its node in
@@ -154,6 +157,8 @@ class SpgParticles {
   [[nodiscard]] double frequency_ratio() const { return frequency_ratio_; }
 
  private:
+  /// The smallest step over the particles, with each row bound scaled by step_scale() or not.
+  double smallest_step(std::span<const double> step_elsewhere, bool scaled, int* controlling) const;
   /// With `estimate`, the highest frequency too (estimate_highest_frequency()).
   void build_kernel(std::span<const Vec3> x, bool estimate);
   /// The stiffness the unsmoothed velocities see, S^T (K + K_m) S, acting on `q` (held components
