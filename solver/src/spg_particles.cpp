@@ -231,7 +231,7 @@ void SpgParticles::build_kernel(std::span<const Vec3> x, bool estimate) {
   bound_.resize(n);
   kernel_.stiffness_bound(volume_, bound_);
   bound_volume_ = volume_;
-  stiffening_.assign(n, 1.0);
+  stiffening_.assign(n, 1.0), bound_growth_.assign(n, 1.0);
   // The estimate's ratio holds where the lattice is whole; where bonds broke, the one-sided
   // neighbourhoods' bounds are much closer to their own frequencies than the lattice's are.
   const NeighbourLists& lists = kernel_.neighbours();
@@ -367,6 +367,15 @@ SpgParticles::Update SpgParticles::update(std::span<const Vec3> x, std::span<con
     result.failed = static_cast<int>(sums.failed);
     result.reason = !(density_[sums.failed] > 0.0) ? "was compressed to a non-positive density" : "produced a non-finite stress";
     return result;
+  }
+  // Each row bound grows with the largest stiffening in its neighbourhood: taken once here for
+  // the step and the penalty's step of the next cycle.
+  const NeighbourLists& lists = kernel_.neighbours();
+  for (std::size_t p = 0; p < n; ++p) {
+    double growth = 1.0;
+    for (std::size_t k = lists.offset[p]; k < lists.offset[p + 1]; ++k)
+      growth = std::max(growth, stiffening_[static_cast<std::size_t>(lists.index[k])]);
+    bound_growth_[p] = growth;
   }
   result.internal_energy = sums.energy;
   ++steps_since_update_;

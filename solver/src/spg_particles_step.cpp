@@ -146,11 +146,7 @@ double SpgParticles::smallest_step(std::span<const double> step_elsewhere, bool 
 double SpgParticles::stiffness(std::size_t i) const {
   const MaterialLaw& law = laws_[static_cast<std::size_t>(law_[i])];
   const double modulus = law.density * law.dilatational_wave_speed * law.dilatational_wave_speed;  // lambda + 2 mu
-  const NeighbourLists& lists = kernel_.neighbours();
-  double stiffening = 1.0;
-  for (std::size_t k = lists.offset[i]; k < lists.offset[i + 1]; ++k)
-    stiffening = std::max(stiffening, stiffening_[static_cast<std::size_t>(lists.index[k])]);
-  return modulus * stiffening * bound_[i] + mode_bound_[i];
+  return modulus * bound_growth_[i] * bound_[i] + mode_bound_[i];
 }
 
 double SpgParticles::stiffening(std::size_t p) const {

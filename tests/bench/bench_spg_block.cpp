@@ -9,7 +9,6 @@
 
 #include <malloc.h>
 
-#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -29,14 +28,14 @@ int main(int argc, char** argv) {
   // The heap a domain holds, from glibc's allocator statistics around its construction.
   const std::size_t before = mallinfo2().uordblks;
   std::size_t particles = 0, held = 0;
-  double neighbours = 0.0, step = 0.0, bound_step = 0.0;
+  double neighbours = 0.0, step = 0.0, over_bounds = 0.0;  // the particles' step over that of their row bounds alone
   {
     solver::Domain domain(model);
     held = mallinfo2().uordblks - before;
     particles = domain.particles().size();
     neighbours = domain.particles().mean_neighbours();
     step = domain.stable_time_step();
-    bound_step = step * std::sqrt(domain.particles().frequency_ratio());  // the row bounds' own
+    over_bounds = domain.particles().stable_time_step() / domain.particles().row_bound_time_step();
   }
   std::printf("bench_spg_block: %zu particles (%.1f neighbours each, itself included), %ld cycles per run\n", particles,
               neighbours, cycles);
@@ -44,6 +43,6 @@ int main(int argc, char** argv) {
   if (const int failed = bench::print_thread_table(model, cycles, only_threads, particles, false)) return failed;
   std::printf("memory: %.0f bytes per particle held by the domain (all of its heap, nodes included)\n",
               static_cast<double>(held) / static_cast<double>(particles));
-  std::printf("stable step at the start: %.4g ms (TSSFAC included; %.2f times the row bounds' own)\n", step, step / bound_step);
+  std::printf("stable step at the start: %.4g ms (TSSFAC included; %.2f times the row bounds' own)\n", step, over_bounds);
   return 0;
 }

@@ -96,7 +96,7 @@ TEST(SpgStableStep, TheHighestFrequencyEstimateIsTheMeasuredLimitAndTheStepIsBel
     const double taken = domain.stable_time_step();
     const FrequencyEstimate& estimate = domain.particles().frequency_estimate();
     const double estimated = 2.0 / std::sqrt(estimate.squared());
-    const double gershgorin = taken * std::sqrt(domain.particles().frequency_ratio());  // the row bounds' own step
+    const double gershgorin = domain.particles().row_bound_time_step();  // the row bounds' own step (TSSFAC 1)
     const double limit = measured_limit(model, estimated);
     std::printf("[ step ] QM %.1f: stable up to %.3f times the estimate's step; the step taken is %.3f of it, Gershgorin's %.3f\n", qm,
                 limit, taken / estimated, gershgorin / estimated);

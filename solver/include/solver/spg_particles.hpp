@@ -210,8 +210,9 @@ class SpgParticles {
   std::vector<Vec3> scratch_x_, scratch_u_, scratch_v_, scratch_force_;
   std::vector<Mat3> f_, f_inverse_, gradient_, weighted_stress_;
   // The stiffness bound at the last kernel update, the volumes it was taken with, and each
-  // particle's stiffening since (stiffening()).
-  std::vector<double> bound_, bound_volume_, stiffening_;
+  // particle's stiffening since (stiffening()) and the largest in its neighbourhood, which its
+  // bound grows by (taken once per cycle in update()).
+  std::vector<double> bound_, bound_volume_, stiffening_, bound_growth_;
   // The highest squared frequency of the particle system at the last estimate, its Ritz vector
   // (the next one's start), and the ratio that scales every row bound so that the largest is it
   // (times a safety factor); scratch of the stiffness's action.
